@@ -1,0 +1,45 @@
+//! # tyre — the Vil'ke–Dvornikov pneumatic-tyre model
+//!
+//! A physically based model of a wheel with a pneumatic tyre rolling without slip on a plane,
+//! after V. G. Vil'ke and M. V. Dvornikov, "The rolling of a wheel with a pneumatic tyre on a
+//! plane", *J. Appl. Math. Mech.* (PMM) 62(3), 1998. The sidewall is part of a torus under
+//! inflation pressure; the tread is an inextensible ring. Everything is derived from the
+//! geometry and the pressure: there are no fitted parameters.
+//!
+//! ## Notation
+//! | paper | Rust | unit |
+//! |---|---|---|
+//! | `a` | [`TorusGeometry::torus_radius`] | m |
+//! | `b` | [`TorusGeometry::tube_radius`] | m |
+//! | `ψ0` | [`TorusGeometry::bead_half_angle`] | rad |
+//! | `r = a + b` | [`TorusGeometry::tread_radius`] | m |
+//! | `p` | [`Tyre::pressure`] | Pa |
+//! | `u, v, w` | [`TreadDisplacement`] `radial, circumferential, lateral` | 1 (displacement / r) |
+//! | `u_1, u_2, u_3` | [`SidewallDisplacement`] | 1 (displacement / b) |
+//! | `f, g` | [`Sidewall::shape_f`], [`Sidewall::shape_g`] | 1 |
+//! | `n0, n1, n2, n3, n12` | [`Coefficients`] | N·m |
+//! | `−n0/r` | [`Derived::tread_tension`] | N |
+//!
+//! Equation numbers `(1.9)` refer to the paper; labels `D1.5` to the derivation document
+//! `docs/derivation.md`, and `E1.1` to `docs/errata.md`.
+//!
+//! ## Example
+//! ```
+//! use tyre::{Reading, TorusGeometry};
+//! let tyre = Tyre::preset("passenger").unwrap();
+//! let n = tyre.coefficients(Reading::Consistent);
+//! assert!(n.n0 < 0.0 && n.n3 > 0.0);
+//! ```
+
+pub mod derived;
+pub mod geometry;
+
+pub mod sidewall;
+pub mod stiffness;
+mod trig_poly;
+
+pub use derived::{Derived, Stability};
+pub use geometry::{GeometryError, TorusGeometry};
+
+pub use sidewall::{Reading, Sidewall, SidewallDisplacement, TreadDisplacement};
+pub use stiffness::{Coefficients, Method};

@@ -1,0 +1,173 @@
+//! The potential-energy coefficients `n0, n1, n2, n3, n12` of (1.13) and what follows from them.
+//!
+//! The pressure `p` does work `p ΔV` on the enclosed volume, so the potential of the sidewall is
+//! `Π_p = −p ΔV`. Expanded to second order in the tread fields (D1.7, D1.8),
+//!
+//! `−p ΔV = ∫₀^{2π} [n0 u + ½ n1 u² + ½ n2 v² + ½ n3 w² + n12 u' v] dφ`,
+//!
+//! whose variation is (1.13). With `u, v, w` dimensionless and φ in radians every `n_k` is in
+//! N·m, and `n_k / (p b³)` depends only on `ψ0` and `a/b` (D1.10).
+
+use std::num::NonZeroUsize;
+
+use crate::geometry::TorusGeometry;
+use crate::sidewall::{HalfFibreFunction, Reading, Sidewall};
+use crate::trig_poly::TrigPoly;
+
+/// How the ψ-integrals of D1.8 are evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Exact antiderivatives of the elementary functions (closed form in ψ0, a/b).
+    ClosedForm,
+    /// Gauss–Legendre quadrature with the given number of nodes on each half-fibre.
+    Quadrature(NonZeroUsize),
+}
+
+/// The coefficients of (1.13), N·m each (energy per radian of φ for unit dimensionless
+/// displacement).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Coefficients {
+    /// `n0`, N·m: first-order coefficient of `u`; `n0 < 0`, the tread is in tension `−n0/r`.
+    pub n0: f64,
+    /// `n1`, N·m: coefficient of `u²/2`.
+    pub n1: f64,
+    /// `n2`, N·m: coefficient of `v²/2`.
+    pub n2: f64,
+    /// `n3`, N·m: coefficient of `w²/2` (lateral foundation).
+    pub n3: f64,
+    /// `n12`, N·m: coefficient of the coupling `u' v`.
+    pub n12: f64,
+}
+
+impl Coefficients {
+    /// The coefficients as `[n0, n1, n2, n3, n12]`.
+    pub fn to_array(&self) -> [f64; 5] {
+        [self.n0, self.n1, self.n2, self.n3, self.n12]
+    }
+
+    /// Multiplies every coefficient by `factor`.
+    pub fn scaled(&self, factor: f64) -> Self {
+        Self {
+            n0: self.n0 * factor,
+            n1: self.n1 * factor,
+            n2: self.n2 * factor,
+            n3: self.n3 * factor,
+            n12: self.n12 * factor,
+        }
+    }
+}
+
+/// Computes `n0, n1, n2, n3, n12` of (1.13) for a geometry and gauge pressure `pressure` (Pa).
+///
+/// Implements D1.8: with `k = a/b`, `f, g` of (1.9) (times r/b) and `A11, A33, A22` of the
+/// normal correction (1.12) in the given reading,
+///
+/// * `n0  =  2 p b³ ∫₀^ψ0 f'(k + cos ψ) dψ`
+/// * `n1  = −4 p b³ ∫₀^ψ0 [A11 (k + cos ψ) + ½(f'² cos ψ + f f' sin ψ + (k + cos ψ) f (f + f''))] dψ`
+/// * `n3  =` the same with `g, A33`
+/// * `n2  = −4 p b³ ∫₀^ψ0 [A22 (k + cos ψ) + ½ (r/b)² (1 − ψ/ψ0)² cos ψ] dψ`
+/// * `n12 = −2 p b³ (r/b) ∫₀^ψ0 (1 − ψ/ψ0) f' dψ`
+pub fn coefficients(
+    geometry: &TorusGeometry,
+    pressure: f64,
+    reading: Reading,
+    method: Method,
+) -> Coefficients {
+    let sidewall = Sidewall::new(geometry, reading);
+    let scale = pressure * geometry.tube_radius().powi(3);
+    let k = geometry.aspect_ratio();
+    let dimensionless = match method {
+        Method::ClosedForm => closed_form(&sidewall, k),
+        Method::Quadrature(nodes) => quadrature(&sidewall, k, nodes),
+    };
+    dimensionless.scaled(scale)
+}
+
+/// The integrands of D1.8 as [`TrigPoly`]s, integrated exactly.
+fn closed_form(s: &Sidewall, k: f64) -> Coefficients {
+    let psi0 = s.bead_half_angle();
+    let rb = s.tread_to_tube_ratio();
+    let weight = TrigPoly::constant(k).add(&TrigPoly::cos(1.0));
+    let cos = TrigPoly::cos(1.0);
+    let sin = TrigPoly::sin(1.0);
+    let half = TrigPoly::constant(0.5);
+    let energy = |shape: &HalfFibreFunction, z: &HalfFibreFunction| {
+        let f = TrigPoly::from(shape);
+        let d1 = TrigPoly::from(&shape.derivative());
+        let d2 = TrigPoly::from(&shape.derivative().derivative());
+        let quad = d1
+            .mul(&d1)
+            .mul(&cos)
+            .add(&f.mul(&d1).mul(&sin))
+            .add(&weight.mul(&f).mul(&f.add(&d2)));
+        let integrand = TrigPoly::from(z).mul(&weight).add(&half.mul(&quad));
+        -4.0 * integrand.integral(psi0)
+    };
+    let f_prime = TrigPoly::from(&s.f.derivative());
+    let taper = TrigPoly::poly(&[1.0, -1.0 / psi0]);
+    let n0 = 2.0 * f_prime.mul(&weight).integral(psi0);
+    let n1 = energy(&s.f, &s.z_uu);
+    let n3 = energy(&s.g, &s.z_ww);
+    let n2 = -4.0
+        * TrigPoly::from(&s.z_vv)
+            .mul(&weight)
+            .add(&TrigPoly::constant(0.5 * rb * rb).mul(&taper).mul(&taper).mul(&cos))
+            .integral(psi0);
+    let n12 = -2.0 * rb * taper.mul(&f_prime).integral(psi0);
+    Coefficients {
+        n0,
+        n1,
+        n2,
+        n3,
+        n12,
+    }
+}
+
+/// The same integrals of D1.8 by Gauss–Legendre quadrature of the pointwise shape functions.
+fn quadrature(s: &Sidewall, k: f64, nodes: NonZeroUsize) -> Coefficients {
+    let psi0 = s.bead_half_angle();
+    let rb = s.tread_to_tube_ratio();
+    let rule = gauss_quad::GaussLegendre::new(nodes);
+    let integrate = |f: &dyn Fn(f64) -> f64| rule.integrate(0.0, psi0, f);
+    let energy = |shape: &HalfFibreFunction, z: &HalfFibreFunction| {
+        let d1 = shape.derivative();
+        let d2 = d1.derivative();
+        -4.0 * integrate(&|psi| {
+            let (sp, cp) = psi.sin_cos();
+            let (v, v1, v2) = (shape.value(psi), d1.value(psi), d2.value(psi));
+            z.value(psi) * (k + cp) + 0.5 * (v1 * v1 * cp + v * v1 * sp + (k + cp) * v * (v + v2))
+        })
+    };
+    let f1 = s.f.derivative();
+    Coefficients {
+        n0: 2.0 * integrate(&|psi| f1.value(psi) * (k + psi.cos())),
+        n1: energy(&s.f, &s.z_uu),
+        n3: energy(&s.g, &s.z_ww),
+        n2: -4.0
+            * integrate(&|psi| {
+                let taper = 1.0 - psi / psi0;
+                s.z_vv.value(psi) * (k + psi.cos()) + 0.5 * rb * rb * taper * taper * psi.cos()
+            }),
+        n12: -2.0 * rb * integrate(&|psi| (1.0 - psi / psi0) * f1.value(psi)),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn closed_form_matches_quadrature_for_the_default_tyre() {
+        let g = TorusGeometry::new(0.2285, 0.085, 116.6_f64.to_radians()).unwrap();
+        for reading in [Reading::Consistent, Reading::Printed] {
+            let exact = coefficients(&g, 2.2e5, reading, Method::ClosedForm);
+            let numeric =
+                coefficients(&g, 2.2e5, reading, Method::Quadrature(NonZeroUsize::new(40).unwrap()));
+            for (e, n) in exact.to_array().iter().zip(numeric.to_array()) {
+                assert!((e - n).abs() <= 1e-12 * e.abs(), "{reading:?}: {e} vs {n}");
+            }
+            eprintln!("{reading:?}: {exact:?}");
+        }
+    }
+}

@@ -301,6 +301,26 @@ impl Sidewall {
         Self::eval_derivative(&self.g, psi, false)
     }
 
+    /// `f''(ψ)`; odd.
+    pub fn shape_f_second_derivative(&self, psi: f64) -> f64 {
+        Self::eval(&self.f.derivative().derivative(), psi, true)
+    }
+
+    /// `g''(ψ)`; even.
+    pub fn shape_g_second_derivative(&self, psi: f64) -> f64 {
+        Self::eval(&self.g.derivative().derivative(), psi, false)
+    }
+
+    /// ψ-derivatives of [`Sidewall::second_order_coefficients`] at ψ.
+    pub fn second_order_coefficients_derivative(&self, psi: f64) -> [f64; 4] {
+        [
+            Self::eval_derivative(&self.z_uu, psi, false),
+            Self::eval_derivative(&self.z_ww, psi, false),
+            Self::eval_derivative(&self.z_uw, psi, true),
+            Self::eval_derivative(&self.z_vv, psi, false),
+        ]
+    }
+
     /// The coefficients `(A11, A33, 2A13, A22)` of `z_1 = A11 u² + A33 w² + 2A13 uw + A22 v²`
     /// at ψ (D1.6). `A11, A33, A22` are even, `A13` odd.
     pub fn second_order_coefficients(&self, psi: f64) -> [f64; 4] {

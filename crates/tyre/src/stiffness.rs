@@ -84,6 +84,18 @@ pub fn coefficients(
     dimensionless.scaled(scale)
 }
 
+/// The dimensionless coefficients `n_k / (p b³)`, which depend on `ψ0` (rad) and `a/b` only
+/// (D1.10). Fails where the geometry is invalid (`a/b ≤ 1`, ψ0 outside (0, π)).
+pub fn dimensionless_coefficients(
+    bead_half_angle: f64,
+    aspect_ratio: f64,
+    reading: Reading,
+    method: Method,
+) -> Result<Coefficients, crate::geometry::GeometryError> {
+    let geometry = TorusGeometry::new(aspect_ratio, 1.0, bead_half_angle)?;
+    Ok(coefficients(&geometry, 1.0, reading, method))
+}
+
 /// The integrands of D1.8 as [`TrigPoly`]s, integrated exactly.
 fn closed_form(s: &Sidewall, k: f64) -> Coefficients {
     let psi0 = s.bead_half_angle();
@@ -156,6 +168,32 @@ fn quadrature(s: &Sidewall, k: f64, nodes: NonZeroUsize) -> Coefficients {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The explicit formulas D1.9a, D1.9b for n0 and n12, written out by hand from (1.9).
+    #[test]
+    fn explicit_n0_and_n12_match_the_trig_poly_integration() {
+        for (a, b, deg) in [(0.2285, 0.085, 116.6), (0.5, 0.1, 40.0), (0.3, 0.2, 170.0)] {
+            let g = TorusGeometry::new(a, b, f64::to_radians(deg)).unwrap();
+            let p = 3.0e5;
+            let n = coefficients(&g, p, Reading::Consistent, Method::ClosedForm);
+            let psi0: f64 = g.bead_half_angle();
+            let (s0, c0) = psi0.sin_cos();
+            let delta = psi0 * s0 - 2.0 + 2.0 * c0;
+            let delta1 = psi0 * c0 - s0;
+            let delta2 = 1.0 - c0 - psi0 * s0;
+            let rb = g.tread_to_tube_ratio();
+            let pb3 = p * b.powi(3);
+            let n0 = 2.0 * pb3 * rb / delta
+                * ((1.0 - c0) * (s0 - psi0 * c0) + delta1 * (1.0 - c0) - 0.5 * delta1 * s0 * s0
+                    + 0.5 * delta2 * (psi0 - s0 * c0));
+            let n12 = -2.0 * pb3 * rb * rb / (psi0 * delta)
+                * (0.5 * (1.0 - c0) * psi0 * psi0 + delta1 * psi0 - delta1 * s0
+                    + delta2 * (1.0 - c0));
+            // Δ ≈ −ψ0⁴/12 cancels about log10(12/ψ0⁴) digits, differently in the two routes.
+            assert!((n.n0 - n0).abs() < 1e-10 * n0.abs(), "{} vs {n0}", n.n0);
+            assert!((n.n12 - n12).abs() < 1e-10 * n12.abs(), "{} vs {n12}", n.n12);
+        }
+    }
 
     #[test]
     fn closed_form_matches_quadrature_for_the_default_tyre() {

@@ -91,8 +91,16 @@ pub fn complete_potential(n: &Coefficients, v: &[f64], w: &[f64]) -> Option<f64>
         // Mean-square weight: ∫ (a cos + b sin)² = π (a² + b²) for m > 0; the Nyquist and
         // m = 0 terms carry the full 2π weight of their single real coefficient.
         let nyquist = len % 2 == 0 && m == len / 2;
-        let scale = if m == 0 || nyquist { 1.0 / len as f64 } else { 2.0 / len as f64 };
-        let weight = if m == 0 || nyquist { std::f64::consts::TAU } else { std::f64::consts::PI };
+        let scale = if m == 0 || nyquist {
+            1.0 / len as f64
+        } else {
+            2.0 / len as f64
+        };
+        let weight = if m == 0 || nyquist {
+            std::f64::consts::TAU
+        } else {
+            std::f64::consts::PI
+        };
         let amp_v = (vc * scale).powi(2) + (vs * scale).powi(2);
         let amp_w = (wc * scale).powi(2) + (ws * scale).powi(2);
         let m = m as u32;
@@ -166,7 +174,13 @@ mod tests {
     /// equations, so `D = ±i` (double). The printed sign of n̄ in (3.5) gives `D = ±1`.
     #[test]
     fn rigid_translation_is_a_free_arc_solution_without_sidewall() {
-        let n = Coefficients { n0: -100.0, n1: 0.0, n2: 0.0, n3: 0.0, n12: 0.0 };
+        let n = Coefficients {
+            n0: -100.0,
+            n1: 0.0,
+            n2: 0.0,
+            n3: 0.0,
+            n12: 0.0,
+        };
         for d in in_plane_roots(&n) {
             assert!((d * d + 1.0).norm() < 1e-12, "{d}");
         }
@@ -174,7 +188,13 @@ mod tests {
 
     #[test]
     fn roots_solve_the_quartic() {
-        let n = Coefficients { n0: -300.0, n1: 5000.0, n2: 800.0, n3: 900.0, n12: 120.0 };
+        let n = Coefficients {
+            n0: -300.0,
+            n1: 5000.0,
+            n2: 800.0,
+            n3: 900.0,
+            n12: 120.0,
+        };
         let n_bar = 1.0 + (0.5 * n.n1 + n.n12) / n.n0;
         for d in in_plane_roots(&n) {
             let d2 = d * d;
@@ -185,14 +205,23 @@ mod tests {
 
     #[test]
     fn sampled_potential_matches_mode_formula() {
-        let n = Coefficients { n0: -300.0, n1: 5000.0, n2: 800.0, n3: 900.0, n12: 120.0 };
+        let n = Coefficients {
+            n0: -300.0,
+            n1: 5000.0,
+            n2: 800.0,
+            n3: 900.0,
+            n12: 120.0,
+        };
         let len = 32;
-        let phi: Vec<f64> = (0..len).map(|j| std::f64::consts::TAU * j as f64 / len as f64).collect();
+        let phi: Vec<f64> = (0..len)
+            .map(|j| std::f64::consts::TAU * j as f64 / len as f64)
+            .collect();
         let v: Vec<f64> = phi.iter().map(|p| 0.3 + 0.01 * (2.0 * p).cos()).collect();
         let w: Vec<f64> = phi.iter().map(|p| 0.02 * (3.0 * p).sin()).collect();
         let e = complete_potential(&n, &v, &w).unwrap();
         let expected = 0.5 * std::f64::consts::TAU * in_plane_mode_stiffness(&n, 0) * 0.09
-            + 0.5 * std::f64::consts::PI
+            + 0.5
+                * std::f64::consts::PI
                 * (in_plane_mode_stiffness(&n, 2) * 1e-4 + lateral_mode_stiffness(&n, 3) * 4e-4);
         assert!((e - expected).abs() < 1e-10 * expected.abs());
     }

@@ -25,7 +25,7 @@
 //!
 //! ## Example
 //! ```
-//! use tyre::{Reading, TorusGeometry};
+//! use tyre::{Reading, Tyre};
 //! let tyre = Tyre::preset("passenger").unwrap();
 //! let n = tyre.coefficients(Reading::Consistent);
 //! assert!(n.n0 < 0.0 && n.n3 > 0.0);
@@ -33,6 +33,7 @@
 
 pub mod derived;
 pub mod geometry;
+pub mod params;
 
 pub mod sidewall;
 pub mod stiffness;
@@ -40,6 +41,7 @@ mod trig_poly;
 
 pub use derived::{Derived, Stability};
 pub use geometry::{GeometryError, TorusGeometry};
+pub use params::{MassProperties, Preset, Tyre, TyreFileError, PRESETS};
 
 pub use sidewall::{Reading, Sidewall, SidewallDisplacement, TreadDisplacement};
 pub use stiffness::{Coefficients, Method};

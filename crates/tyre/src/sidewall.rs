@@ -178,11 +178,7 @@ pub struct Sidewall {
 /// The three constants of (1.9): `Δ, Δ1, Δ2`.
 fn deltas(psi0: f64) -> (f64, f64, f64) {
     let (s, c) = psi0.sin_cos();
-    (
-        psi0 * s - 2.0 + 2.0 * c,
-        psi0 * c - s,
-        1.0 - c - psi0 * s,
-    )
+    (psi0 * s - 2.0 + 2.0 * c, psi0 * c - s, 1.0 - c - psi0 * s)
 }
 
 impl Sidewall {
@@ -360,7 +356,6 @@ impl Sidewall {
         d.normal += self.normal_correction(psi, tread);
         d
     }
-
 }
 
 /// Position `R(φ, ψ)` of a point of the deformed sidewall in the disc frame `Cxyz`, m, (1.1)
@@ -392,11 +387,7 @@ pub fn point_from_displacement(
     let radial = a + b * ((1.0 + d.normal) * cp - d.meridional * sp);
     let axial = b * ((1.0 + d.normal) * sp + d.meridional * cp);
     let circ = b * d.circumferential;
-    [
-        radial * cf + circ * sf,
-        axial,
-        -radial * sf + circ * cf,
-    ]
+    [radial * cf + circ * sf, axial, -radial * sf + circ * cf]
 }
 
 #[cfg(test)]

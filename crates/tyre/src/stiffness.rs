@@ -124,7 +124,12 @@ fn closed_form(s: &Sidewall, k: f64) -> Coefficients {
     let n2 = -4.0
         * TrigPoly::from(&s.z_vv)
             .mul(&weight)
-            .add(&TrigPoly::constant(0.5 * rb * rb).mul(&taper).mul(&taper).mul(&cos))
+            .add(
+                &TrigPoly::constant(0.5 * rb * rb)
+                    .mul(&taper)
+                    .mul(&taper)
+                    .mul(&cos),
+            )
             .integral(psi0);
     let n12 = -2.0 * rb * taper.mul(&f_prime).integral(psi0);
     Coefficients {
@@ -191,7 +196,11 @@ mod tests {
                     + delta2 * (1.0 - c0));
             // Δ ≈ −ψ0⁴/12 cancels about log10(12/ψ0⁴) digits, differently in the two routes.
             assert!((n.n0 - n0).abs() < 1e-10 * n0.abs(), "{} vs {n0}", n.n0);
-            assert!((n.n12 - n12).abs() < 1e-10 * n12.abs(), "{} vs {n12}", n.n12);
+            assert!(
+                (n.n12 - n12).abs() < 1e-10 * n12.abs(),
+                "{} vs {n12}",
+                n.n12
+            );
         }
     }
 
@@ -200,8 +209,12 @@ mod tests {
         let g = TorusGeometry::new(0.2285, 0.085, 116.6_f64.to_radians()).unwrap();
         for reading in [Reading::Consistent, Reading::Printed] {
             let exact = coefficients(&g, 2.2e5, reading, Method::ClosedForm);
-            let numeric =
-                coefficients(&g, 2.2e5, reading, Method::Quadrature(NonZeroUsize::new(40).unwrap()));
+            let numeric = coefficients(
+                &g,
+                2.2e5,
+                reading,
+                Method::Quadrature(NonZeroUsize::new(40).unwrap()),
+            );
             for (e, n) in exact.to_array().iter().zip(numeric.to_array()) {
                 assert!((e - n).abs() <= 1e-12 * e.abs(), "{reading:?}: {e} vs {n}");
             }

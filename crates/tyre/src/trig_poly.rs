@@ -9,8 +9,8 @@
 use crate::sidewall::HalfFibreFunction;
 
 /// Highest power of ψ and highest frequency that products of our functions reach.
-const MAX_POWER: usize = 6;
-const MAX_FREQ: usize = 4;
+const MAX_POWER: usize = 3;
+const MAX_FREQ: usize = 3;
 
 /// `Σ ψⁿ (c[n][m] cos mψ + s[n][m] sin mψ)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -184,8 +184,12 @@ mod tests {
 
     #[test]
     fn products_and_integrals_match_pointwise_evaluation() {
-        let a = TrigPoly::poly(&[0.3, -1.2, 0.7]).add(&TrigPoly::cos(0.4)).add(&TrigPoly::sin(-0.9));
-        let b = TrigPoly::poly(&[1.0, 0.5]).add(&TrigPoly::sin(2.0)).add(&TrigPoly::cos(0.1));
+        let a = TrigPoly::poly(&[0.3, -1.2, 0.7])
+            .add(&TrigPoly::cos(0.4))
+            .add(&TrigPoly::sin(-0.9));
+        let b = TrigPoly::poly(&[1.0, 0.5])
+            .add(&TrigPoly::sin(2.0))
+            .add(&TrigPoly::cos(0.1));
         let c = TrigPoly::constant(3.0).add(&TrigPoly::cos(1.0));
         let p = a.mul(&b).mul(&c);
         for psi in [0.1, 0.9, 2.3] {
@@ -195,6 +199,9 @@ mod tests {
         let x = 2.7;
         let exact = p.integral(x);
         let numeric = simpson(|s| p.value(s), x);
-        assert!((exact - numeric).abs() < 1e-9 * exact.abs(), "{exact} vs {numeric}");
+        assert!(
+            (exact - numeric).abs() < 1e-9 * exact.abs(),
+            "{exact} vs {numeric}"
+        );
     }
 }

@@ -1,0 +1,71 @@
+//! `tyre`: command-line front end of the `tyre` library.
+//!
+//! Exit status: 0 on success, 2 for bad user input (command line, tyre files, preset names),
+//! 1 for anything else (e.g. failing to write the output).
+
+mod cli;
+mod commands;
+mod output;
+
+use std::process::ExitCode;
+
+use clap::Parser;
+
+/// Why a command failed; decides the exit status.
+#[derive(Debug)]
+pub enum Failure {
+    /// Bad user input: a tyre file or preset name (exit status 2).
+    User(tyre::TyreFileError),
+    /// Anything else (exit status 1).
+    Other(anyhow::Error),
+}
+
+impl From<tyre::TyreFileError> for Failure {
+    fn from(e: tyre::TyreFileError) -> Self {
+        Failure::User(e)
+    }
+}
+
+impl From<std::io::Error> for Failure {
+    fn from(e: std::io::Error) -> Self {
+        Failure::Other(anyhow::Error::new(e).context("cannot write the output"))
+    }
+}
+
+impl From<serde_json::Error> for Failure {
+    fn from(e: serde_json::Error) -> Self {
+        Failure::Other(anyhow::Error::new(e).context("cannot serialise the JSON output"))
+    }
+}
+
+fn run(cli: cli::Cli) -> Result<(), Failure> {
+    match cli.command {
+        None => commands::coeffs::run(&cli.coeffs),
+        Some(cli::Command::Coeffs(args)) => commands::coeffs::run(&args),
+        Some(cli::Command::Presets(args)) => commands::presets::run(&args),
+    }
+}
+
+fn main() -> ExitCode {
+    // clap prints usage errors itself and exits with status 2 (0 for --help/--version).
+    let cli = cli::Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::User(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Other(e)) => {
+            // A closed pipe (`tyre | head`) is not worth a message.
+            let broken_pipe = e
+                .chain()
+                .filter_map(|c| c.downcast_ref::<std::io::Error>())
+                .any(|io| io.kind() == std::io::ErrorKind::BrokenPipe);
+            if broken_pipe {
+                return ExitCode::SUCCESS;
+            }
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
+    }
+}

@@ -1,0 +1,125 @@
+//! Plain-text table helpers: number formatting and column alignment.
+
+use std::fmt::Write as _;
+
+use num_complex::Complex64;
+
+/// Formats `x` with `sig` significant digits: fixed notation for 1e-3 ≤ |x| < 1e7, otherwise
+/// scientific. Non-finite values print as `undefined`.
+pub fn num(x: f64, sig: usize) -> String {
+    if !x.is_finite() {
+        return "undefined".into();
+    }
+    if x == 0.0 {
+        return "0".into();
+    }
+    let exponent = x.abs().log10().floor() as i32;
+    if (-3..7).contains(&exponent) {
+        let decimals = (sig as i32 - 1 - exponent).max(0) as usize;
+        let s = format!("{x:.decimals$}");
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    } else {
+        format!("{x:.prec$e}", prec = sig.saturating_sub(1))
+    }
+}
+
+/// `re ± im i` with `sig` significant digits each.
+pub fn complex(z: Complex64, sig: usize) -> String {
+    let sign = if z.im < 0.0 { '−' } else { '+' };
+    format!("{} {sign} {}i", num(z.re, sig), num(z.im.abs(), sig))
+}
+
+/// Display width of `s`: its characters, not counting combining marks (U+0300–U+036F).
+fn width(s: &str) -> usize {
+    s.chars()
+        .filter(|c| !('\u{300}'..='\u{36f}').contains(c))
+        .count()
+}
+
+/// A table of left-aligned text columns, printed with two spaces between columns and an
+/// optional heading line.
+#[derive(Debug, Default)]
+pub struct Table {
+    heading: Option<String>,
+    rows: Vec<Vec<String>>,
+}
+
+impl Table {
+    /// An empty table under `heading`.
+    pub fn new(heading: impl Into<String>) -> Self {
+        Self {
+            heading: Some(heading.into()),
+            rows: Vec::new(),
+        }
+    }
+
+    /// Appends a row of cells.
+    pub fn row<I, S>(&mut self, cells: I) -> &mut Self
+    where
+        I: IntoIterator<Item = S>,
+        S: Into<String>,
+    {
+        self.rows.push(cells.into_iter().map(Into::into).collect());
+        self
+    }
+
+    /// The table as text (each line indented by two spaces, trailing newline).
+    pub fn render(&self) -> String {
+        let columns = self.rows.iter().map(Vec::len).max().unwrap_or(0);
+        let mut widths = vec![0; columns];
+        for row in &self.rows {
+            for (w, cell) in widths.iter_mut().zip(row) {
+                *w = (*w).max(width(cell));
+            }
+        }
+        let mut out = String::new();
+        if let Some(h) = &self.heading {
+            out.push_str(h);
+            out.push('\n');
+        }
+        for row in &self.rows {
+            let mut line = String::from(" ");
+            for (i, cell) in row.iter().enumerate() {
+                let pad = widths[i] - width(cell);
+                let _ = write!(line, " {cell}{}", " ".repeat(pad));
+                if i + 1 < row.len() {
+                    line.push(' ');
+                }
+            }
+            out.push_str(line.trim_end());
+            out.push('\n');
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers() {
+        assert_eq!(num(0.2285, 6), "0.2285");
+        assert_eq!(num(220000.0, 6), "220000");
+        assert_eq!(num(-1234.56789, 6), "-1234.57");
+        assert_eq!(num(1.5e-5, 4), "1.500e-5");
+        assert_eq!(num(f64::NAN, 4), "undefined");
+        assert_eq!(num(0.0, 4), "0");
+        assert_eq!(complex(Complex64::new(1.0, -2.0), 3), "1 − 2i");
+        assert_eq!(complex(Complex64::new(-1.0, -0.0), 3), "-1 + 0i");
+    }
+
+    #[test]
+    fn table_aligns_columns() {
+        let mut t = Table::new("T");
+        t.row(["a", "1", "m"]).row(["long name", "22", "N"]);
+        assert_eq!(t.render(), "T\n  a          1   m\n  long name  22  N\n");
+        let mut t = Table::new("T");
+        t.row(["n̄", "1"]).row(["ab", "2"]);
+        assert_eq!(t.render(), "T\n  n̄   1\n  ab  2\n");
+    }
+}

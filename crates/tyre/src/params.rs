@@ -1,0 +1,1145 @@
+//! Tyre files: a TOML description of one tyre (geometry, inflation, masses, optionally measured
+//! coefficients), read in two stages into a validated [`Tyre`].
+//!
+//! # Format
+//!
+//! All lengths in m, pressure in Pa (gauge), masses in kg, inertias in kg·m². The four tables
+//! `[geometry]`, `[inflation]`, `[mass]` and every key in them are required; unknown keys are
+//! rejected anywhere in the file.
+//!
+//! ```toml
+//! name = "passenger"                 # optional, default: file stem
+//! description = "205/55 R16 car tyre" # optional, one line
+//! source = "fitted to ETRTO nominal"  # optional, free text: where the numbers come from
+//!
+//! [geometry]
+//! a = 0.2285        # m, wheel axis to the centre circle of the torus tube
+//! b = 0.085         # m, tube radius; r = a + b is the tread radius
+//! psi0_deg = 116.6  # degrees, bead half-angle, 0 < ψ0 < 180
+//!
+//! [inflation]
+//! pressure = 2.2e5  # Pa, gauge, > 0
+//!
+//! [mass]
+//! tread_density = 2.0     # kg/m, ρ: mass of the tread per unit length
+//! wheel_mass = 20.0       # kg, m
+//! inertia_axle = 0.9      # kg·m², J2: about the axle
+//! inertia_vertical = 0.5  # kg·m², J1: about the vertical axis through the centre
+//!
+//! # Optional: measured coefficients (N·m each) replacing the closed-form ones.
+//! # [coefficients]
+//! # n0 = -1200.0
+//! # n1 = 9000.0
+//! # n2 = 1500.0
+//! # n3 = 1800.0
+//! # n12 = 300.0
+//! ```
+//!
+//! Stage 1 is serde with `deny_unknown_fields` (syntax, unknown/missing keys, wrong types);
+//! stage 2 checks values (finite, positive, ψ0 in (0°, 180°), `a > b`, a stable override).
+//! Every error is a [`TyreFileError`] that names the file, the dotted key (`geometry.psi0_deg`),
+//! the offending value and the valid range.
+
+use std::fmt;
+use std::path::Path;
+
+use serde::Deserialize;
+
+use crate::derived::{self, Derived};
+use crate::geometry::{GeometryError, TorusGeometry};
+use crate::sidewall::Reading;
+use crate::stiffness::{self, Coefficients, Method};
+
+/// Mass properties of the wheel (section 2 of the paper).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct MassProperties {
+    /// `ρ`, kg/m: mass of the tread per unit length of the tread line.
+    pub tread_density: f64,
+    /// `m`, kg: mass of the wheel.
+    pub wheel_mass: f64,
+    /// `J2`, kg·m²: moment of inertia about the axle.
+    pub inertia_axle: f64,
+    /// `J1`, kg·m²: moment of inertia about the vertical axis through the wheel centre.
+    pub inertia_vertical: f64,
+}
+
+/// Where in a tyre file something went wrong: the file (or preset, or API call) and, when
+/// known, the 1-based line.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Location {
+    /// The file path, `preset `NAME``, or `Tyre::new(NAME)`.
+    pub origin: String,
+    /// 1-based line in the file, when known.
+    pub line: Option<usize>,
+}
+
+impl fmt::Display for Location {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.line {
+            Some(line) => write!(f, "{}:{line}", self.origin),
+            None => write!(f, "{}", self.origin),
+        }
+    }
+}
+
+/// Why a tyre file (or a [`Tyre::new`] call) was rejected.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum TyreFileError {
+    /// The file could not be read.
+    #[error("{origin}: cannot read tyre file: {source}")]
+    Io {
+        /// The path as given.
+        origin: String,
+        /// The underlying I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// The text is not valid TOML.
+    #[error("{location}: TOML syntax error: {message}")]
+    Syntax {
+        /// File and line.
+        location: Location,
+        /// What the TOML parser said.
+        message: String,
+    },
+    /// A key the format does not know.
+    #[error("{location}: unknown key `{key}`; valid keys here: {expected}")]
+    UnknownKey {
+        /// File and line.
+        location: Location,
+        /// Dotted key path, e.g. `geometry.radius`.
+        key: String,
+        /// The keys allowed at that place.
+        expected: String,
+    },
+    /// A required key (or table) is absent.
+    #[error("{location}: missing key `{key}`: expected {expected}")]
+    MissingKey {
+        /// File (and the line of the enclosing table, when known).
+        location: Location,
+        /// Dotted key path, e.g. `geometry.b`.
+        key: String,
+        /// What should be there, with unit and valid range.
+        expected: String,
+    },
+    /// A key has a value of the wrong TOML type.
+    #[error("{location}: `{key}` has the wrong type: {message}; expected {expected}")]
+    WrongType {
+        /// File and line.
+        location: Location,
+        /// Dotted key path.
+        key: String,
+        /// What the deserializer said (includes the value found).
+        message: String,
+        /// What should be there, with unit and valid range.
+        expected: String,
+    },
+    /// A numeric value outside its valid range (including NaN and ±inf).
+    #[error("{location}: `{key}` = {value} {unit} is not valid: valid range is {range}")]
+    OutOfRange {
+        /// File and line.
+        location: Location,
+        /// Dotted key path.
+        key: String,
+        /// The value given.
+        value: f64,
+        /// Its unit as written in the file.
+        unit: &'static str,
+        /// The valid range, e.g. `0 < ψ0 < 180 degrees`.
+        range: &'static str,
+    },
+    /// `a ≤ b`: the torus would self-intersect.
+    #[error(
+        "{location}: `geometry.a` = {a} m must exceed `geometry.b` = {b} m (a/b = {ratio:.4}; valid range a/b > 1: the torus would self-intersect)",
+        ratio = a / b
+    )]
+    SelfIntersectingTorus {
+        /// File and line of `geometry.a`.
+        location: Location,
+        /// `a`, m.
+        a: f64,
+        /// `b`, m.
+        b: f64,
+    },
+    /// A `[coefficients]` override whose complete second-order potential is not positive definite.
+    #[error(
+        "{location}: `coefficients` override is unstable: the {kind} mode m = {mode} has energy {energy} N·m (valid range > 0 N·m for every mode; in-plane κ_v(m) = (n1 + 2 n12) m² + n2 − n0 (1 − m²)², lateral κ_w(m) = n3 − n0 m²)"
+    )]
+    UnstableOverride {
+        /// File and line of the `[coefficients]` table.
+        location: Location,
+        /// `"in-plane"` or `"lateral"`.
+        kind: &'static str,
+        /// Wave number of the weakest mode.
+        mode: u32,
+        /// Its energy per π/2, N·m (≤ 0).
+        energy: f64,
+    },
+    /// The geometry was rejected by [`TorusGeometry::new`] (not reached from files, which are
+    /// checked key by key first).
+    #[error("{location}: invalid geometry: {source}")]
+    Geometry {
+        /// File.
+        location: Location,
+        /// The geometry error.
+        #[source]
+        source: GeometryError,
+    },
+    /// No built-in preset of that name.
+    #[error("unknown preset `{name}`; available presets: {available}")]
+    UnknownPreset {
+        /// The name asked for.
+        name: String,
+        /// Comma-separated list of the built-in presets.
+        available: String,
+    },
+}
+
+/// A built-in tyre file.
+#[derive(Debug, Clone, Copy)]
+pub struct Preset {
+    /// Name, as used by [`Tyre::preset`] and `tyre --preset`.
+    pub name: &'static str,
+    /// One-line description.
+    pub description: &'static str,
+    /// The TOML text of the tyre file.
+    pub toml: &'static str,
+}
+
+/// The built-in presets (the files in `presets/` of the repository).
+pub static PRESETS: &[Preset] = &[
+    Preset {
+        name: "passenger",
+        description: "passenger-car tyre, torus fitted to ETRTO 205/55 R16 at 2.2 bar",
+        toml: include_str!("../../../presets/passenger.toml"),
+    },
+    Preset {
+        name: "truck",
+        description: "truck tyre, torus fitted to ETRTO 315/80 R22.5 at 8.5 bar",
+        toml: include_str!("../../../presets/truck.toml"),
+    },
+    Preset {
+        name: "bicycle",
+        description: "road-bicycle tyre, torus fitted to ETRTO 25-622 (700x25C) at 6.5 bar",
+        toml: include_str!("../../../presets/bicycle.toml"),
+    },
+];
+
+/// A validated tyre: geometry, inflation pressure, masses and optionally measured coefficients.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Tyre {
+    name: String,
+    description: String,
+    source: String,
+    geometry: TorusGeometry,
+    pressure: f64,
+    mass: MassProperties,
+    coefficients_override: Option<Coefficients>,
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stage 1: the raw file, as serde sees it.
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawFile {
+    name: Option<String>,
+    description: Option<String>,
+    source: Option<String>,
+    geometry: RawGeometry,
+    inflation: RawInflation,
+    mass: RawMass,
+    coefficients: Option<RawCoefficients>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawGeometry {
+    a: f64,
+    b: f64,
+    psi0_deg: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawInflation {
+    pressure: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMass {
+    tread_density: f64,
+    wheel_mass: f64,
+    inertia_axle: f64,
+    inertia_vertical: f64,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawCoefficients {
+    n0: f64,
+    n1: f64,
+    n2: f64,
+    n3: f64,
+    n12: f64,
+}
+
+/// What each key of the format holds (for missing-key and wrong-type messages).
+fn expectation(key: &str) -> &'static str {
+    match key {
+        "name" | "description" | "source" => "a string (optional)",
+        "geometry" => "a table [geometry] with a, b (m) and psi0_deg (degrees)",
+        "inflation" => "a table [inflation] with pressure (Pa)",
+        "mass" => {
+            "a table [mass] with tread_density (kg/m), wheel_mass (kg), inertia_axle and inertia_vertical (kg m^2)"
+        }
+        "coefficients" => "an optional table [coefficients] with n0, n1, n2, n3, n12 (N·m)",
+        "geometry.a" => "a number, m, finite, > 0 and > geometry.b",
+        "geometry.b" => "a number, m, finite, > 0 and < geometry.a",
+        "geometry.psi0_deg" => "a number, degrees, 0 < psi0_deg < 180",
+        "inflation.pressure" => "a number, Pa (gauge), finite, > 0",
+        "mass.tread_density" => "a number, kg/m, finite, > 0",
+        "mass.wheel_mass" => "a number, kg, finite, > 0",
+        "mass.inertia_axle" | "mass.inertia_vertical" => "a number, kg m^2, finite, > 0",
+        "coefficients.n0" => "a number, N·m, finite, < 0",
+        k if k.starts_with("coefficients.") => "a number, N·m, finite",
+        _ => "a valid value",
+    }
+}
+
+/// 1-based line of byte offset `offset` in `text`.
+fn line_of(text: &str, offset: usize) -> usize {
+    let end = offset.min(text.len());
+    text.as_bytes()[..end]
+        .iter()
+        .filter(|&&c| c == b'\n')
+        .count()
+        + 1
+}
+
+/// Pushes onto `path` the dotted path of the deepest key whose key or value span contains
+/// `span` (a `[table]` header's value span is the header only, so tables are searched whether or
+/// not they contain it). Returns whether a key was found.
+fn locate(
+    table: &toml::de::DeTable<'_>,
+    span: &std::ops::Range<usize>,
+    path: &mut Vec<String>,
+) -> bool {
+    let contains = |s: std::ops::Range<usize>| s.start <= span.start && span.end <= s.end;
+    for (key, value) in table {
+        let here = contains(key.span()) || contains(value.span());
+        path.push(key.get_ref().to_string());
+        let deeper = match value.get_ref() {
+            toml::de::DeValue::Table(inner) => locate(inner, span, path),
+            _ => false,
+        };
+        if here || deeper {
+            return true;
+        }
+        path.pop();
+    }
+    false
+}
+
+/// Span of the key at dotted `path`, if present.
+fn key_span(table: &toml::de::DeTable<'_>, path: &[&str]) -> Option<std::ops::Range<usize>> {
+    let (first, rest) = path.split_first()?;
+    let (key, value) = table.iter().find(|(k, _)| k.get_ref() == first)?;
+    if rest.is_empty() {
+        return Some(key.span());
+    }
+    match value.get_ref() {
+        toml::de::DeValue::Table(inner) => key_span(inner, rest),
+        _ => None,
+    }
+}
+
+/// The name inside the first pair of backticks of a serde message.
+fn backticked(message: &str) -> Option<&str> {
+    let start = message.find('`')? + 1;
+    let len = message[start..].find('`')?;
+    Some(&message[start..start + len])
+}
+
+fn join(path: &[String], leaf: Option<&str>) -> String {
+    let mut parts: Vec<&str> = path.iter().map(String::as_str).collect();
+    parts.extend(leaf);
+    parts.join(".")
+}
+
+/// Turns a serde error of stage 1 into a structured [`TyreFileError`] naming file and key.
+fn classify(
+    err: &toml::de::Error,
+    text: &str,
+    doc: &toml::de::DeTable<'_>,
+    origin: &str,
+) -> TyreFileError {
+    let message = err.message().trim().to_string();
+    let span = err.span();
+    let line = span.as_ref().map(|s| line_of(text, s.start));
+    let mut path = Vec::new();
+    if let Some(span) = &span {
+        if span.end > span.start {
+            locate(doc, span, &mut path);
+        }
+    }
+    let location = Location {
+        origin: origin.to_string(),
+        line,
+    };
+    if message.starts_with("unknown field") {
+        let expected = message
+            .split_once("expected ")
+            .map(|(_, e)| e.to_string())
+            .unwrap_or_else(|| "see the tyre-file format".into());
+        // `locate` already ends at the unknown key itself.
+        let key = if path.is_empty() {
+            backticked(&message).unwrap_or("?").to_string()
+        } else {
+            join(&path, None)
+        };
+        return TyreFileError::UnknownKey {
+            location,
+            key,
+            expected,
+        };
+    }
+    if message.starts_with("missing field") {
+        let key = join(&path, backticked(&message));
+        let line = key_span(doc, &path.iter().map(String::as_str).collect::<Vec<_>>())
+            .map(|s| line_of(text, s.start));
+        return TyreFileError::MissingKey {
+            location: Location {
+                origin: origin.to_string(),
+                line,
+            },
+            expected: expectation(&key).to_string(),
+            key,
+        };
+    }
+    if message.starts_with("invalid type") || message.starts_with("invalid value") {
+        let key = join(&path, None);
+        return TyreFileError::WrongType {
+            location,
+            expected: expectation(&key).to_string(),
+            key,
+            message,
+        };
+    }
+    TyreFileError::Syntax { location, message }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stage 2: values.
+
+/// Checks one value, producing an [`TyreFileError::OutOfRange`] naming `key`.
+struct Checker<'a> {
+    origin: &'a str,
+    line: &'a dyn Fn(&str) -> Option<usize>,
+}
+
+impl Checker<'_> {
+    fn location(&self, key: &str) -> Location {
+        Location {
+            origin: self.origin.to_string(),
+            line: (self.line)(key),
+        }
+    }
+
+    fn check(
+        &self,
+        key: &str,
+        value: f64,
+        unit: &'static str,
+        range: &'static str,
+        ok: impl Fn(f64) -> bool,
+    ) -> Result<f64, TyreFileError> {
+        if value.is_finite() && ok(value) {
+            Ok(value)
+        } else {
+            Err(TyreFileError::OutOfRange {
+                location: self.location(key),
+                key: key.to_string(),
+                value,
+                unit,
+                range,
+            })
+        }
+    }
+
+    fn positive(&self, key: &str, value: f64, unit: &'static str) -> Result<f64, TyreFileError> {
+        let range = match unit {
+            "m" => "finite, > 0 m",
+            "Pa" => "finite, > 0 Pa (gauge pressure)",
+            "kg" => "finite, > 0 kg",
+            "kg/m" => "finite, > 0 kg/m",
+            "kg m^2" => "finite, > 0 kg m^2",
+            _ => "finite, > 0",
+        };
+        self.check(key, value, unit, range, |v| v > 0.0)
+    }
+
+    fn mass(&self, m: &MassProperties) -> Result<(), TyreFileError> {
+        self.positive("mass.tread_density", m.tread_density, "kg/m")?;
+        self.positive("mass.wheel_mass", m.wheel_mass, "kg")?;
+        self.positive("mass.inertia_axle", m.inertia_axle, "kg m^2")?;
+        self.positive("mass.inertia_vertical", m.inertia_vertical, "kg m^2")?;
+        Ok(())
+    }
+
+    fn coefficients(&self, c: &Coefficients) -> Result<(), TyreFileError> {
+        self.check(
+            "coefficients.n0",
+            c.n0,
+            "N·m",
+            "finite, < 0 N·m (the tread is in tension -n0/r)",
+            |v| v < 0.0,
+        )?;
+        for (key, value) in [
+            ("coefficients.n1", c.n1),
+            ("coefficients.n2", c.n2),
+            ("coefficients.n3", c.n3),
+            ("coefficients.n12", c.n12),
+        ] {
+            self.check(key, value, "N·m", "finite", |_| true)?;
+        }
+        let s = derived::stability(c);
+        if !s.is_stable() {
+            let (kind, mode, energy) = if s.in_plane_min <= s.lateral_min {
+                ("in-plane", s.in_plane_min_mode, s.in_plane_min)
+            } else {
+                ("lateral", s.lateral_min_mode, s.lateral_min)
+            };
+            return Err(TyreFileError::UnstableOverride {
+                location: self.location("coefficients"),
+                kind,
+                mode,
+                energy,
+            });
+        }
+        Ok(())
+    }
+}
+
+impl Tyre {
+    /// Builds a tyre from a validated geometry, gauge pressure `pressure` (Pa) and masses.
+    ///
+    /// Fails unless the pressure and every mass and inertia are finite and positive.
+    pub fn new(
+        name: impl Into<String>,
+        geometry: TorusGeometry,
+        pressure: f64,
+        mass: MassProperties,
+    ) -> Result<Tyre, TyreFileError> {
+        let name = name.into();
+        let origin = format!("Tyre::new({name})");
+        let checker = Checker {
+            origin: &origin,
+            line: &|_| None,
+        };
+        checker.positive("inflation.pressure", pressure, "Pa")?;
+        checker.mass(&mass)?;
+        Ok(Tyre {
+            name,
+            description: String::new(),
+            source: String::new(),
+            geometry,
+            pressure,
+            mass,
+            coefficients_override: None,
+        })
+    }
+
+    /// Replaces the closed-form coefficients by `c` (N·m each), e.g. calibrated to a measured
+    /// tyre. Fails unless all are finite, `n0 < 0`, and the complete second-order potential is
+    /// positive definite mode by mode ([`derived::stability`]).
+    pub fn with_coefficients(self, c: Coefficients) -> Result<Tyre, TyreFileError> {
+        let origin = format!("Tyre::with_coefficients({})", self.name);
+        Checker {
+            origin: &origin,
+            line: &|_| None,
+        }
+        .coefficients(&c)?;
+        Ok(Tyre {
+            coefficients_override: Some(c),
+            ..self
+        })
+    }
+
+    /// Sets the one-line description.
+    pub fn with_description(self, description: impl Into<String>) -> Tyre {
+        Tyre {
+            description: description.into(),
+            ..self
+        }
+    }
+
+    /// Parses and validates a tyre file. `origin` names the file in error messages (a path, or
+    /// e.g. `preset `truck``); it is also the default name (its file stem).
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Tyre, TyreFileError> {
+        let doc = toml::de::DeTable::parse(text).map_err(|e| TyreFileError::Syntax {
+            location: Location {
+                origin: origin.to_string(),
+                line: e.span().map(|s| line_of(text, s.start)),
+            },
+            message: e.message().trim().to_string(),
+        })?;
+        let doc = doc.get_ref();
+        let raw: RawFile = toml::from_str(text).map_err(|e| classify(&e, text, doc, origin))?;
+        let line = |key: &str| {
+            let path: Vec<&str> = key.split('.').collect();
+            key_span(doc, &path).map(|s| line_of(text, s.start))
+        };
+        let checker = Checker {
+            origin,
+            line: &line,
+        };
+
+        let g = &raw.geometry;
+        let a = checker.positive("geometry.a", g.a, "m")?;
+        let b = checker.positive("geometry.b", g.b, "m")?;
+        let psi0_deg = checker.check(
+            "geometry.psi0_deg",
+            g.psi0_deg,
+            "degrees",
+            "0 < psi0_deg < 180 degrees",
+            |v| v > 0.0 && v < 180.0,
+        )?;
+        if a <= b {
+            return Err(TyreFileError::SelfIntersectingTorus {
+                location: checker.location("geometry.a"),
+                a,
+                b,
+            });
+        }
+        let geometry = TorusGeometry::new(a, b, psi0_deg.to_radians()).map_err(|source| {
+            TyreFileError::Geometry {
+                location: checker.location("geometry"),
+                source,
+            }
+        })?;
+        let pressure = checker.positive("inflation.pressure", raw.inflation.pressure, "Pa")?;
+        let m = &raw.mass;
+        let mass = MassProperties {
+            tread_density: m.tread_density,
+            wheel_mass: m.wheel_mass,
+            inertia_axle: m.inertia_axle,
+            inertia_vertical: m.inertia_vertical,
+        };
+        checker.mass(&mass)?;
+        let coefficients_override = match &raw.coefficients {
+            None => None,
+            Some(c) => {
+                let c = Coefficients {
+                    n0: c.n0,
+                    n1: c.n1,
+                    n2: c.n2,
+                    n3: c.n3,
+                    n12: c.n12,
+                };
+                checker.coefficients(&c)?;
+                Some(c)
+            }
+        };
+        let name = raw.name.unwrap_or_else(|| {
+            Path::new(origin)
+                .file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_else(|| origin.to_string())
+        });
+        Ok(Tyre {
+            name,
+            description: raw.description.unwrap_or_default(),
+            source: raw.source.unwrap_or_default(),
+            geometry,
+            pressure,
+            mass,
+            coefficients_override,
+        })
+    }
+
+    /// Reads and validates the tyre file at `path` (see the module docs for the format).
+    pub fn from_path(path: &Path) -> Result<Tyre, TyreFileError> {
+        let origin = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| TyreFileError::Io {
+            origin: origin.clone(),
+            source,
+        })?;
+        Tyre::from_toml_str(&text, &origin)
+    }
+
+    /// One of the built-in [`PRESETS`] by name.
+    pub fn preset(name: &str) -> Result<Tyre, TyreFileError> {
+        let preset = PRESETS.iter().find(|p| p.name == name).ok_or_else(|| {
+            TyreFileError::UnknownPreset {
+                name: name.to_string(),
+                available: PRESETS
+                    .iter()
+                    .map(|p| p.name)
+                    .collect::<Vec<_>>()
+                    .join(", "),
+            }
+        })?;
+        Tyre::from_toml_str(preset.toml, &format!("presets/{}.toml", preset.name))
+    }
+
+    /// Name of the tyre.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// One-line description (empty if none was given).
+    pub fn description(&self) -> &str {
+        &self.description
+    }
+
+    /// Where the numbers come from (the file's `source` string; empty if none was given).
+    pub fn source(&self) -> &str {
+        &self.source
+    }
+
+    /// Undeformed torus geometry.
+    pub fn geometry(&self) -> &TorusGeometry {
+        &self.geometry
+    }
+
+    /// Gauge inflation pressure `p`, Pa.
+    pub fn pressure(&self) -> f64 {
+        self.pressure
+    }
+
+    /// Masses and moments of inertia.
+    pub fn mass(&self) -> &MassProperties {
+        &self.mass
+    }
+
+    /// The `[coefficients]` override, N·m each, if one was given.
+    pub fn coefficients_override(&self) -> Option<&Coefficients> {
+        self.coefficients_override.as_ref()
+    }
+
+    /// The coefficients `n0, n1, n2, n3, n12` (N·m): the override if present (`reading` is then
+    /// irrelevant), else the closed form of (1.13) in the given reading of (1.12).
+    pub fn coefficients(&self, reading: Reading) -> Coefficients {
+        self.coefficients_override.unwrap_or_else(|| {
+            stiffness::coefficients(&self.geometry, self.pressure, reading, Method::ClosedForm)
+        })
+    }
+
+    /// Derived quantities (tread tension, foundation stiffnesses, relaxation length, free-arc
+    /// roots, stability) of [`Tyre::coefficients`].
+    pub fn derived(&self, reading: Reading) -> Derived {
+        Derived::new(&self.coefficients(reading), self.geometry.tread_radius())
+    }
+}
+
+/// JSON/TOML view of a tyre; every key carries its unit (`_m`, `_pa`, `_kg`, ...).
+#[derive(serde::Serialize)]
+struct TyreSummary<'a> {
+    name: &'a str,
+    description: &'a str,
+    source: &'a str,
+    geometry: GeometrySummary,
+    pressure_pa: f64,
+    mass: MassSummary,
+    coefficients_override: Option<&'a Coefficients>,
+}
+
+#[derive(serde::Serialize)]
+struct GeometrySummary {
+    a_m: f64,
+    b_m: f64,
+    psi0_deg: f64,
+    psi0_rad: f64,
+    tread_radius_m: f64,
+    aspect_ratio: f64,
+    bead_radius_m: f64,
+    bead_half_width_m: f64,
+    section_height_m: f64,
+    section_width_m: f64,
+    enclosed_volume_m3: f64,
+}
+
+#[derive(serde::Serialize)]
+struct MassSummary {
+    tread_density_kg_per_m: f64,
+    wheel_mass_kg: f64,
+    inertia_axle_kg_m2: f64,
+    inertia_vertical_kg_m2: f64,
+}
+
+impl serde::Serialize for Tyre {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let g = &self.geometry;
+        let m = &self.mass;
+        TyreSummary {
+            name: &self.name,
+            description: &self.description,
+            source: &self.source,
+            geometry: GeometrySummary {
+                a_m: g.torus_radius(),
+                b_m: g.tube_radius(),
+                psi0_deg: g.bead_half_angle().to_degrees(),
+                psi0_rad: g.bead_half_angle(),
+                tread_radius_m: g.tread_radius(),
+                aspect_ratio: g.aspect_ratio(),
+                bead_radius_m: g.bead_radius(),
+                bead_half_width_m: g.bead_half_width(),
+                section_height_m: g.section_height(),
+                section_width_m: g.section_width(),
+                enclosed_volume_m3: g.enclosed_volume(),
+            },
+            pressure_pa: self.pressure,
+            mass: MassSummary {
+                tread_density_kg_per_m: m.tread_density,
+                wheel_mass_kg: m.wheel_mass,
+                inertia_axle_kg_m2: m.inertia_axle,
+                inertia_vertical_kg_m2: m.inertia_vertical,
+            },
+            coefficients_override: self.coefficients_override.as_ref(),
+        }
+        .serialize(serializer)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const GOOD: &str = r#"
+name = "test"
+[geometry]
+a = 0.2285
+b = 0.085
+psi0_deg = 116.6
+[inflation]
+pressure = 2.2e5
+[mass]
+tread_density = 2.0
+wheel_mass = 20.0
+inertia_axle = 0.9
+inertia_vertical = 0.5
+"#;
+
+    const ORIGIN: &str = "dir/my-tyre.toml";
+
+    /// `GOOD` with `line` (a `key = value` line or a fragment) replaced by `with`.
+    fn edit(line: &str, with: &str) -> String {
+        assert!(GOOD.contains(line), "{line}");
+        GOOD.replacen(line, with, 1)
+    }
+
+    fn error_of(text: &str) -> String {
+        let err = Tyre::from_toml_str(text, ORIGIN).expect_err("should be rejected");
+        let msg = err.to_string();
+        assert!(msg.contains(ORIGIN), "no origin in: {msg}");
+        msg
+    }
+
+    fn assert_has(msg: &str, parts: &[&str]) {
+        for p in parts {
+            assert!(msg.contains(p), "`{p}` missing from: {msg}");
+        }
+    }
+
+    #[test]
+    fn good_file_parses() {
+        let t = Tyre::from_toml_str(GOOD, ORIGIN).unwrap();
+        assert_eq!(t.name(), "test");
+        assert!((t.geometry().tread_radius() - 0.3135).abs() < 1e-12);
+        assert!((t.geometry().bead_half_angle().to_degrees() - 116.6).abs() < 1e-9);
+        assert_eq!(t.pressure(), 2.2e5);
+        assert_eq!(t.mass().inertia_axle, 0.9);
+        assert!(t.coefficients_override().is_none());
+    }
+
+    #[test]
+    fn name_defaults_to_file_stem() {
+        let t = Tyre::from_toml_str(&edit("name = \"test\"\n", ""), ORIGIN).unwrap();
+        assert_eq!(t.name(), "my-tyre");
+    }
+
+    #[test]
+    fn unknown_key_is_named_with_its_table() {
+        let msg = error_of(&edit("b = 0.085", "b = 0.085\nradius = 0.3"));
+        assert_has(&msg, &["geometry.radius", "psi0_deg", ":6"]);
+        let msg = error_of(&format!("{GOOD}\n[extra]\nx = 1\n"));
+        assert_has(&msg, &["`extra`", "geometry", "coefficients"]);
+        let msg = error_of(&format!("colour = \"red\"\n{GOOD}"));
+        assert_has(&msg, &["`colour`", ":1"]);
+    }
+
+    #[test]
+    fn missing_key_is_named() {
+        let msg = error_of(&edit("psi0_deg = 116.6\n", ""));
+        assert_has(
+            &msg,
+            &[
+                "missing key `geometry.psi0_deg`",
+                "degrees",
+                "0 < psi0_deg < 180",
+            ],
+        );
+        let msg = error_of(&edit("[inflation]\npressure = 2.2e5\n", ""));
+        assert_has(&msg, &["missing key `inflation`", "Pa"]);
+    }
+
+    #[test]
+    fn wrong_type_is_named() {
+        let msg = error_of(&edit("wheel_mass = 20.0", "wheel_mass = \"heavy\""));
+        assert_has(&msg, &["`mass.wheel_mass`", "heavy", "kg", "> 0", ":11"]);
+        let msg = error_of(&edit("pressure = 2.2e5", "pressure = true"));
+        assert_has(&msg, &["`inflation.pressure`", "true", "Pa"]);
+    }
+
+    #[test]
+    fn integers_are_accepted_as_numbers() {
+        let t = Tyre::from_toml_str(&edit("wheel_mass = 20.0", "wheel_mass = 20"), ORIGIN).unwrap();
+        assert_eq!(t.mass().wheel_mass, 20.0);
+    }
+
+    #[test]
+    fn nan_and_inf_are_rejected() {
+        let msg = error_of(&edit("pressure = 2.2e5", "pressure = nan"));
+        assert_has(
+            &msg,
+            &["`inflation.pressure` = NaN Pa", "finite, > 0 Pa", ":8"],
+        );
+        let msg = error_of(&edit("a = 0.2285", "a = inf"));
+        assert_has(&msg, &["`geometry.a` = inf m", "finite, > 0 m"]);
+        let msg = error_of(&edit("psi0_deg = 116.6", "psi0_deg = -nan"));
+        assert_has(
+            &msg,
+            &["`geometry.psi0_deg` = NaN degrees", "0 < psi0_deg < 180"],
+        );
+    }
+
+    #[test]
+    fn non_positive_values_are_rejected() {
+        for (line, with, key, value, range) in [
+            ("b = 0.085", "b = 0.0", "geometry.b", "0 m", "> 0 m"),
+            ("a = 0.2285", "a = -0.2", "geometry.a", "-0.2 m", "> 0 m"),
+            (
+                "pressure = 2.2e5",
+                "pressure = -1e5",
+                "inflation.pressure",
+                "-100000 Pa",
+                "> 0 Pa",
+            ),
+            (
+                "tread_density = 2.0",
+                "tread_density = 0",
+                "mass.tread_density",
+                "0 kg/m",
+                "> 0 kg/m",
+            ),
+            (
+                "wheel_mass = 20.0",
+                "wheel_mass = -20",
+                "mass.wheel_mass",
+                "-20 kg",
+                "> 0 kg",
+            ),
+            (
+                "inertia_axle = 0.9",
+                "inertia_axle = 0",
+                "mass.inertia_axle",
+                "0 kg m^2",
+                "> 0 kg m^2",
+            ),
+            (
+                "inertia_vertical = 0.5",
+                "inertia_vertical = -0.5",
+                "mass.inertia_vertical",
+                "-0.5 kg m^2",
+                "> 0 kg m^2",
+            ),
+        ] {
+            let msg = error_of(&edit(line, with));
+            assert_has(&msg, &[&format!("`{key}` = {value}"), range]);
+        }
+    }
+
+    #[test]
+    fn bead_angle_limits_are_rejected() {
+        for value in ["0", "0.0", "180", "180.0", "200.5"] {
+            let msg = error_of(&edit("psi0_deg = 116.6", &format!("psi0_deg = {value}")));
+            let shown = value.trim_end_matches(".0");
+            assert_has(
+                &msg,
+                &[
+                    &format!("`geometry.psi0_deg` = {shown} degrees"),
+                    "0 < psi0_deg < 180",
+                    ":6",
+                ],
+            );
+        }
+    }
+
+    #[test]
+    fn self_intersecting_torus_is_rejected() {
+        let msg = error_of(&edit("a = 0.2285", "a = 0.085"));
+        assert_has(
+            &msg,
+            &[
+                "`geometry.a` = 0.085 m",
+                "`geometry.b` = 0.085 m",
+                "a/b > 1",
+                ":4",
+            ],
+        );
+        let msg = error_of(&edit("a = 0.2285", "a = 0.05"));
+        assert_has(&msg, &["`geometry.a` = 0.05 m", "a/b = 0.5882"]);
+    }
+
+    #[test]
+    fn syntax_errors_give_the_line() {
+        let msg = error_of(&edit("b = 0.085", "b = = 0.085"));
+        assert_has(&msg, &["TOML syntax error", ":5"]);
+    }
+
+    #[test]
+    fn unreadable_file_is_named() {
+        let path = Path::new("/nonexistent/dir/tyre.toml");
+        let msg = Tyre::from_path(path).unwrap_err().to_string();
+        assert_has(&msg, &["/nonexistent/dir/tyre.toml", "cannot read"]);
+    }
+
+    fn with_override(n: [f64; 5]) -> String {
+        let v: Vec<String> = n
+            .iter()
+            .map(|x| {
+                if x.is_nan() {
+                    "nan".into()
+                } else {
+                    format!("{x:?}")
+                }
+            })
+            .collect();
+        format!(
+            "{GOOD}[coefficients]\nn0 = {}\nn1 = {}\nn2 = {}\nn3 = {}\nn12 = {}\n",
+            v[0], v[1], v[2], v[3], v[4]
+        )
+    }
+
+    #[test]
+    fn good_override_replaces_the_closed_form() {
+        let t = Tyre::from_toml_str(
+            &with_override([-300.0, 5000.0, 800.0, 900.0, 120.0]),
+            ORIGIN,
+        )
+        .unwrap();
+        let expected = Coefficients {
+            n0: -300.0,
+            n1: 5000.0,
+            n2: 800.0,
+            n3: 900.0,
+            n12: 120.0,
+        };
+        assert_eq!(t.coefficients_override(), Some(&expected));
+        assert_eq!(t.coefficients(Reading::Printed), expected);
+        assert_eq!(t.coefficients(Reading::Consistent), expected);
+        assert!((t.derived(Reading::Consistent).tread_tension - 300.0 / 0.3135).abs() < 1e-9);
+    }
+
+    #[test]
+    fn bad_overrides_are_rejected() {
+        let msg = error_of(&with_override([300.0, 5000.0, 800.0, 900.0, 120.0]));
+        assert_has(&msg, &["`coefficients.n0` = 300 N·m", "< 0 N·m", ":15"]);
+        let msg = error_of(&with_override([-300.0, f64::NAN, 800.0, 900.0, 120.0]));
+        assert_has(&msg, &["`coefficients.n1` = NaN N·m", "finite"]);
+        let msg = error_of(&with_override([-300.0, 5000.0, 800.0, -900.0, 120.0]));
+        assert_has(
+            &msg,
+            &["unstable", "lateral mode m = 0", "-900 N·m", "> 0 N·m"],
+        );
+        let msg = error_of(&with_override([-300.0, 5000.0, -800.0, 900.0, 120.0]));
+        assert_has(
+            &msg,
+            &["unstable", "in-plane mode m = 0", "-500 N·m", "> 0 N·m"],
+        );
+        let msg = error_of(&format!("{GOOD}[coefficients]\nn0 = -1.0\n"));
+        assert_has(&msg, &["missing key `coefficients.n1`"]);
+        let err = Tyre::preset("passenger")
+            .unwrap()
+            .with_coefficients(Coefficients {
+                n0: -1.0,
+                n1: 0.0,
+                n2: 0.0,
+                n3: -1.0,
+                n12: 0.0,
+            })
+            .unwrap_err()
+            .to_string();
+        assert_has(
+            &err,
+            &["Tyre::with_coefficients(passenger)", "lateral mode m = 0"],
+        );
+    }
+
+    #[test]
+    fn unknown_preset_lists_the_available_ones() {
+        let msg = Tyre::preset("tractor").unwrap_err().to_string();
+        assert_has(&msg, &["`tractor`", "passenger", "truck", "bicycle"]);
+    }
+
+    #[test]
+    fn new_validates_pressure_and_masses() {
+        let g = TorusGeometry::new(0.2285, 0.085, 116.6_f64.to_radians()).unwrap();
+        let mass = MassProperties {
+            tread_density: 2.0,
+            wheel_mass: 20.0,
+            inertia_axle: 0.9,
+            inertia_vertical: 0.5,
+        };
+        assert!(Tyre::new("t", g, 2.2e5, mass).is_ok());
+        let msg = Tyre::new("t", g, f64::NAN, mass).unwrap_err().to_string();
+        assert_has(&msg, &["Tyre::new(t)", "`inflation.pressure` = NaN Pa"]);
+        let bad = MassProperties {
+            wheel_mass: 0.0,
+            ..mass
+        };
+        let msg = Tyre::new("t", g, 2.2e5, bad).unwrap_err().to_string();
+        assert_has(&msg, &["`mass.wheel_mass` = 0 kg", "> 0 kg"]);
+    }
+
+    #[test]
+    fn every_preset_is_valid_and_stable() {
+        assert!(PRESETS.len() >= 2);
+        for p in PRESETS {
+            let t = Tyre::preset(p.name).unwrap_or_else(|e| panic!("{}: {e}", p.name));
+            assert_eq!(t.name(), p.name);
+            assert_eq!(t.description(), p.description, "{}", p.name);
+            assert!(!t.source().is_empty(), "{}", p.name);
+            assert!(t.coefficients_override().is_none());
+            let d = t.derived(Reading::Consistent);
+            assert!(d.stability.is_stable(), "{}: {:?}", p.name, d.stability);
+            let n = t.coefficients(Reading::Consistent);
+            assert!(n.to_array().iter().all(|x| x.is_finite()), "{}", p.name);
+            assert!(n.n0 < 0.0 && n.n3 > 0.0, "{}: {n:?}", p.name);
+            assert!(d.relaxation_length.is_finite() && d.relaxation_length > 0.0);
+        }
+    }
+
+    #[test]
+    fn passenger_preset_is_the_reference_tyre() {
+        let t = Tyre::preset("passenger").unwrap();
+        let g = t.geometry();
+        assert_eq!(
+            (g.torus_radius(), g.tube_radius(), t.pressure()),
+            (0.2285, 0.085, 2.2e5)
+        );
+        assert!((g.bead_half_angle().to_degrees() - 116.6).abs() < 1e-12);
+        assert_eq!(
+            *t.mass(),
+            MassProperties {
+                tread_density: 2.0,
+                wheel_mass: 20.0,
+                inertia_axle: 0.9,
+                inertia_vertical: 0.5
+            }
+        );
+    }
+}

@@ -63,30 +63,49 @@ pub struct SidewallDisplacement {
     pub circumferential: f64,
 }
 
-/// A function `p0 + p1 ψ + p2 ψ² + c cos ψ + s sin ψ` on the half-fibre `0 ≤ ψ ≤ ψ0`.
+/// A function `p0 + p1 ψ + p2 ψ² + p3 ψ³ + c cos ψ + s sin ψ` on the half-fibre `0 ≤ ψ ≤ ψ0`.
 ///
 /// Every shape function of the first- and second-order sidewall solution has this form
-/// (D1.3, D1.6), so each one is stored as its five coefficients and integrated exactly.
+/// (D1.3, D1.6), so each one is stored as its six coefficients and integrated exactly.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub(crate) struct HalfFibreFunction {
-    pub(crate) poly: [f64; 3],
+    pub(crate) poly: [f64; 4],
     pub(crate) cos: f64,
     pub(crate) sin: f64,
 }
 
 impl HalfFibreFunction {
     pub(crate) fn value(&self, psi: f64) -> f64 {
-        let [p0, p1, p2] = self.poly;
-        p0 + psi * (p1 + psi * p2) + self.cos * psi.cos() + self.sin * psi.sin()
+        let [p0, p1, p2, p3] = self.poly;
+        p0 + psi * (p1 + psi * (p2 + psi * p3)) + self.cos * psi.cos() + self.sin * psi.sin()
     }
 
     pub(crate) fn derivative(&self) -> Self {
-        let [_, p1, p2] = self.poly;
+        let [_, p1, p2, p3] = self.poly;
         Self {
-            poly: [p1, 2.0 * p2, 0.0],
+            poly: [p1, 2.0 * p2, 3.0 * p3, 0.0],
             cos: self.sin,
             sin: -self.cos,
         }
+    }
+
+    /// `∫₀^ψ` of the function, which must have no cubic term.
+    fn antiderivative(&self) -> Self {
+        let [p0, p1, p2, p3] = self.poly;
+        debug_assert!(p3 == 0.0, "antiderivative would leave the cubic range");
+        Self {
+            poly: [self.sin, p0, p1 / 2.0, p2 / 3.0],
+            cos: -self.sin,
+            sin: self.cos,
+        }
+    }
+
+    /// `∫₀^x` of the function.
+    fn integral_to(&self, x: f64) -> f64 {
+        let [p0, p1, p2, p3] = self.poly;
+        x * (p0 + x * (p1 / 2.0 + x * (p2 / 3.0 + x * p3 / 4.0)))
+            + self.cos * x.sin()
+            + self.sin * (1.0 - x.cos())
     }
 
     fn scaled(&self, k: f64) -> Self {
@@ -96,48 +115,70 @@ impl HalfFibreFunction {
             sin: self.sin * k,
         }
     }
+
+    fn minus(&self, other: &Self) -> Self {
+        Self {
+            poly: std::array::from_fn(|i| self.poly[i] - other.poly[i]),
+            cos: self.cos - other.cos,
+            sin: self.sin - other.sin,
+        }
+    }
+
+    fn polynomial(poly: [f64; 3]) -> Self {
+        Self {
+            poly: [poly[0], poly[1], poly[2], 0.0],
+            cos: 0.0,
+            sin: 0.0,
+        }
+    }
 }
 
-/// The right-hand side of the second-order problem (D1.5) for one quadratic monomial of the
-/// tread fields: `z'' + z = K + P(ψ)`, `P = P2 ψ² + P1 ψ + P0`, with the length condition
-/// `∫₀^ψ0 z dψ = length_integral`.
+/// The second-order problem (D1.5) for one quadratic monomial of the tread fields:
+/// `z1'' + z1 = −K + P(ψ)` with `P = P0 + P1 ψ + P2 ψ²` (`rhs`), and the second-order
+/// fibre stretch `s2 = z1 + z2'` (D1.2) that the normal correction must cancel,
+/// `s2 = S0 + S1 ψ + S2 ψ²` (`stretch`).
 struct SecondOrderSource {
-    poly: [f64; 3],
-    length_integral: f64,
+    rhs: [f64; 3],
+    stretch: [f64; 3],
+}
+
+/// The second-order corrections of one monomial on the right half-fibre: normal `z1` and
+/// meridional `z2`.
+struct SecondOrderSolution {
+    normal: HalfFibreFunction,
+    meridional: HalfFibreFunction,
 }
 
 /// Solves the second-order problem on the right half-fibre, D1.6.
 ///
-/// Consistent reading: `z = Q + K + C1 cos ψ + C2 sin ψ`, `z(0) = z(ψ0) = 0`, `∫z = L`, with
-/// `Q` the polynomial particular solution; written in the basis
-/// `Q − Q̄ − ΔQ sin(ψ − h)/sin h + β [cos h − cos(ψ − h)]`, `h = ψ0/2`, which is regular on
-/// the whole range `0 < ψ0 < π`. Printed reading: `K = 0` and no length condition; singular
-/// where `sin ψ0 = 0`.
+/// Consistent reading: `z1 = Q + K + C1 cos ψ + C2 sin ψ`, `z1(0) = z1(ψ0) = 0`, and the length
+/// condition `∫₀^ψ0 z1 = ∫₀^ψ0 s2` (D1.5a), with `Q` the polynomial particular solution;
+/// written in the basis `Q − Q̄ − ΔQ sin(ψ − h)/sin h + β [cos h − cos(ψ − h)]`, `h = ψ0/2`,
+/// which is regular on the whole range `0 < ψ0 < π`, and `z2 = ∫₀^ψ (s2 − z1)` (D1.6b), which
+/// vanishes at the bead by the length condition. Printed reading: `K = 0` and no length
+/// condition (singular where `sin ψ0 = 0`), and no meridional correction, as in the paper
+/// (with `z2 = ∫(s2 − z1)` the bead would slide along the meridian).
 fn solve_second_order(
     source: &SecondOrderSource,
     psi0: f64,
     reading: Reading,
-) -> HalfFibreFunction {
-    let [s0, s1, s2] = source.poly;
+) -> SecondOrderSolution {
+    let [s0, s1, s2] = source.rhs;
     // Particular solution of z'' + z = s2 ψ² + s1 ψ + s0.
-    let q = HalfFibreFunction {
-        poly: [s0 - 2.0 * s2, s1, s2],
-        cos: 0.0,
-        sin: 0.0,
-    };
+    let q = HalfFibreFunction::polynomial([s0 - 2.0 * s2, s1, s2]);
+    let stretch = HalfFibreFunction::polynomial(source.stretch);
     let q_start = q.value(0.0);
     let q_end = q.value(psi0);
-    match reading {
+    let normal = match reading {
         Reading::Consistent => {
             let h = 0.5 * psi0;
             let mean = 0.5 * (q_start + q_end);
             let half_jump = 0.5 * (q_end - q_start);
-            let q_integral = psi0 * (q.poly[0] + psi0 * (q.poly[1] / 2.0 + psi0 * q.poly[2] / 3.0));
             // ∫₀^ψ0 [cos h − cos(ψ − h)] dψ = ψ0 cos h − 2 sin h  (< 0 for 0 < ψ0 < π).
-            let beta = (source.length_integral - q_integral + psi0 * mean)
+            let beta = (stretch.integral_to(psi0) - q.integral_to(psi0) + psi0 * mean)
                 / (psi0 * h.cos() - 2.0 * h.sin());
             HalfFibreFunction {
-                poly: [q.poly[0] - mean + beta * h.cos(), q.poly[1], q.poly[2]],
+                poly: [q.poly[0] - mean + beta * h.cos(), q.poly[1], q.poly[2], 0.0],
                 cos: half_jump - beta * h.cos(),
                 sin: -half_jump * h.cos() / h.sin() - beta * h.sin(),
             }
@@ -151,7 +192,12 @@ fn solve_second_order(
                 sin: c2,
             }
         }
-    }
+    };
+    let meridional = match reading {
+        Reading::Consistent => stretch.minus(&normal).antiderivative(),
+        Reading::Printed => HalfFibreFunction::default(),
+    };
+    SecondOrderSolution { meridional, normal }
 }
 
 /// Sidewall kinematics of one tyre geometry: the first-order shape functions (1.9), (1.10) and
@@ -173,6 +219,11 @@ pub struct Sidewall {
     pub(crate) z_ww: HalfFibreFunction,
     pub(crate) z_uw: HalfFibreFunction,
     pub(crate) z_vv: HalfFibreFunction,
+    /// Coefficients of `u², w², uw, v²` in the meridional correction `z_2` on the right half.
+    t_uu: HalfFibreFunction,
+    t_ww: HalfFibreFunction,
+    t_uw: HalfFibreFunction,
+    t_vv: HalfFibreFunction,
 }
 
 /// The three constants of (1.9): `Δ, Δ1, Δ2`.
@@ -191,13 +242,13 @@ impl Sidewall {
         // (1.9), right half, times r/(bΔ).
         let k = rb / delta;
         let f = HalfFibreFunction {
-            poly: [delta1, 1.0 - c0, 0.0],
+            poly: [delta1, 1.0 - c0, 0.0, 0.0],
             cos: -delta1,
             sin: delta2,
         }
         .scaled(k);
         let g = HalfFibreFunction {
-            poly: [-delta2, -s0, 0.0],
+            poly: [-delta2, -s0, 0.0, 0.0],
             cos: c0 - 1.0,
             sin: s0,
         }
@@ -205,43 +256,46 @@ impl Sidewall {
         // f'' + f and g'' + g are linear in ψ (D1.3): coefficients (constant, slope).
         let (fa0, fa1) = (k * delta1, k * (1.0 - c0));
         let (ga0, ga1) = (-k * delta2, -k * s0);
-        // z'' + z = −K − ½ (u10' − u20)² − u30'², with u10' − u20 = −(u (f''+f) + w (g''+g)),
-        // u30' = (r/b) v / ψ0 on the right half (D1.5). Length: ∫ z = −½ ∫ [(u10'−u20)² + u30'²].
-        let quadratic = |x0: f64, x1: f64, y0: f64, y1: f64, weight: f64| {
-            // weight · (x1 ψ + x0)(y1 ψ + y0) as [const, lin, quad], and its integral over [0, ψ0].
-            let poly = [
+        // z1'' + z1 = −K − ½ (u10' − u20)² − u30'², with u10' − u20 = −(u (f''+f) + w (g''+g)),
+        // u30' = (r/b) v / ψ0 on the right half; stretch s2 = −½ [(u10' − u20)² + u30'²] (D1.5).
+        let product = |x0: f64, x1: f64, y0: f64, y1: f64, weight: f64| {
+            // weight · (x1 ψ + x0)(y1 ψ + y0) as [const, lin, quad].
+            [
                 weight * x0 * y0,
                 weight * (x0 * y1 + x1 * y0),
                 weight * x1 * y1,
-            ];
-            let integral = psi0 * (poly[0] + psi0 * (poly[1] / 2.0 + psi0 * poly[2] / 3.0));
-            SecondOrderSource {
-                poly,
-                length_integral: integral,
-            }
+            ]
         };
-        let z_uu = solve_second_order(&quadratic(fa0, fa1, fa0, fa1, -0.5), psi0, reading);
-        let z_ww = solve_second_order(&quadratic(ga0, ga1, ga0, ga1, -0.5), psi0, reading);
-        let z_uw = solve_second_order(&quadratic(fa0, fa1, ga0, ga1, -1.0), psi0, reading);
+        // For u², w², uw the right-hand side equals the stretch; for v² it is twice it.
+        let from_square = |poly: [f64; 3]| SecondOrderSource {
+            rhs: poly,
+            stretch: poly,
+        };
         let slope_sq = (rb / psi0).powi(2);
-        let z_vv = solve_second_order(
-            &SecondOrderSource {
-                poly: [-slope_sq, 0.0, 0.0],
-                length_integral: -0.5 * slope_sq * psi0,
+        let [uu, ww, uw, vv] = [
+            from_square(product(fa0, fa1, fa0, fa1, -0.5)),
+            from_square(product(ga0, ga1, ga0, ga1, -0.5)),
+            from_square(product(fa0, fa1, ga0, ga1, -1.0)),
+            SecondOrderSource {
+                rhs: [-slope_sq, 0.0, 0.0],
+                stretch: [-0.5 * slope_sq, 0.0, 0.0],
             },
-            psi0,
-            reading,
-        );
+        ]
+        .map(|source| solve_second_order(&source, psi0, reading));
         Self {
             psi0,
             tread_to_tube: rb,
             reading,
             f,
             g,
-            z_uu,
-            z_ww,
-            z_uw,
-            z_vv,
+            z_uu: uu.normal,
+            z_ww: ww.normal,
+            z_uw: uw.normal,
+            z_vv: vv.normal,
+            t_uu: uu.meridional,
+            t_ww: ww.meridional,
+            t_uw: uw.meridional,
+            t_vv: vv.meridional,
         }
     }
 
@@ -350,10 +404,24 @@ impl Sidewall {
         }
     }
 
-    /// Sidewall displacement to second order: (1.9), (1.10) plus the normal correction `z_1`.
+    /// The second-order meridional correction `z_2(ψ) = ∫₀^ψ (s_2 − z_1)` (D1.6b), which keeps
+    /// every material point of the fibre at its arc length `bψ` from the tread point. Odd in ψ
+    /// for `u², w², v²`, even for `uw`. Zero in the printed reading, which has none.
+    pub fn meridional_correction(&self, psi: f64, tread: TreadDisplacement) -> f64 {
+        let (u, v, w) = (tread.radial, tread.circumferential, tread.lateral);
+        Self::eval(&self.t_uu, psi, true) * u * u
+            + Self::eval(&self.t_ww, psi, true) * w * w
+            + Self::eval(&self.t_uw, psi, false) * u * w
+            + Self::eval(&self.t_vv, psi, true) * v * v
+    }
+
+    /// Sidewall displacement to second order: (1.9), (1.10) plus the normal correction `z_1`
+    /// and the meridional correction `z_2`. The circumferential field is the linear
+    /// interpolation (1.10), which the model's hypotheses do not refine (D1.6b).
     pub fn displacement(&self, psi: f64, tread: TreadDisplacement) -> SidewallDisplacement {
         let mut d = self.first_order_displacement(psi, tread);
         d.normal += self.normal_correction(psi, tread);
+        d.meridional += self.meridional_correction(psi, tread);
         d
     }
 }
@@ -417,6 +485,11 @@ mod tests {
 
     #[test]
     fn second_order_correction_vanishes_at_ends_and_keeps_fibre_length() {
+        let tread = TreadDisplacement {
+            radial: 0.3,
+            circumferential: -0.7,
+            lateral: 0.5,
+        };
         for reading in [Reading::Consistent, Reading::Printed] {
             let s = Sidewall::new(&geometry(), reading);
             let p0 = s.bead_half_angle();
@@ -425,6 +498,60 @@ mod tests {
                     assert!(c.abs() < 1e-11, "{reading:?} at {psi}: {c}");
                 }
             }
+            // z2(0) = 0 by construction; z2(±ψ0) = 0 is the fibre-length condition (D1.5a).
+            // The printed reading has no z2 at all.
+            assert!(s.meridional_correction(0.0, tread).abs() < 1e-14);
+            for psi in [p0, -p0, 0.5 * p0] {
+                let z2 = s.meridional_correction(psi, tread).abs();
+                match reading {
+                    Reading::Consistent if psi.abs() == p0 => assert!(z2 < 1e-11, "{z2}"),
+                    Reading::Consistent => assert!(z2 > 1e-3, "z2 is not trivially zero: {z2}"),
+                    Reading::Printed => assert_eq!(z2, 0.0),
+                }
+            }
         }
+    }
+
+    /// (1.2) to second order: the fibre stretch `s = u1 + u2'` must equal
+    /// `−½[(u1' − u2)² + u3'²]` up to third order, pointwise along the fibre.
+    #[test]
+    fn fibre_is_inextensible_to_second_order_pointwise() {
+        let s = Sidewall::new(&geometry(), Reading::Consistent);
+        let p0 = s.bead_half_angle();
+        let errors: Vec<f64> = [1e-3, 5e-4]
+            .iter()
+            .map(|&eps| {
+                let tread = TreadDisplacement {
+                    radial: 0.4 * eps,
+                    circumferential: -0.9 * eps,
+                    lateral: 0.6 * eps,
+                };
+                let h = 1e-5;
+                let mut worst: f64 = 0.0;
+                for i in 1..40 {
+                    let psi = -p0 + 2.0 * p0 * f64::from(i) / 40.0;
+                    if psi.abs() < 2.0 * h {
+                        continue;
+                    }
+                    let d = s.displacement(psi, tread);
+                    let plus = s.displacement(psi + h, tread);
+                    let minus = s.displacement(psi - h, tread);
+                    let d1 = (plus.normal - minus.normal) / (2.0 * h);
+                    let d2 = (plus.meridional - minus.meridional) / (2.0 * h);
+                    let d3 = (plus.circumferential - minus.circumferential) / (2.0 * h);
+                    // Exact (1.2): (1 + u1 + u2')² + (u1' − u2)² + u3'² − 1.
+                    let residual =
+                        (1.0 + d.normal + d2).powi(2) + (d1 - d.meridional).powi(2) + d3 * d3 - 1.0;
+                    worst = worst.max(residual.abs());
+                }
+                worst
+            })
+            .collect();
+        // Third-order residual: halving the amplitude divides it by about 8.
+        let ratio = errors[0] / errors[1];
+        assert!(
+            (6.5..9.5).contains(&ratio),
+            "ratio {ratio}, errors {errors:?}"
+        );
     }
 }

@@ -415,11 +415,10 @@ fn displacement_errors(g: &TorusGeometry, s: &Sidewall, u: f64, w: f64) -> [f64;
 ///   component of its offset from the exact material point, are O(ε³): halving ε divides them
 ///   by ≈ 8. The band 6.5..9.5 allows the O(ε⁴) correction at ε ≤ 0.05 × the straightening
 ///   distance (relative correction ≲ 10 %).
-/// * Tangential: the library corrects only the normal displacement (z1, erratum E1.4); the
-///   tangential second-order correction z2 needed to make ψ a material (arc-length) coordinate
-///   is not carried, so the tangential offset is O(ε²): ratio ≈ 4 (band 3.2..4.8). Tangential
-///   offsets do no pressure work at this order, so the coefficients are unaffected; this
-///   assertion documents the current kinematics and must be revisited if z2 is added.
+/// * Tangential: the library carries the meridional correction z2 (D1.6b) that keeps ψ a
+///   material (arc-length) coordinate, so the tangential offset is O(ε³) too: ratio ≈ 8 (same
+///   band). Without z2 it would be O(ε²), ratio ≈ 4; tangential offsets do no pressure work at
+///   this order, so the coefficients do not depend on z2, but the 3D shape does.
 #[test]
 fn second_order_displacement_matches_exact_arcs_to_third_order() {
     for g in [
@@ -456,7 +455,7 @@ fn second_order_displacement_matches_exact_arcs_to_third_order() {
                 ratio[2]
             );
             assert!(
-                (3.2..=4.8).contains(&ratio[1]),
+                (6.5..=9.5).contains(&ratio[1]),
                 "tangential ratio {}",
                 ratio[1]
             );

@@ -177,16 +177,33 @@ fn disp_vec(d: SidewallDisplacement) -> V3 {
 // The 3D volume.
 
 /// `∂(u1, u2, u3)/∂ψ` at fixed tread state, from the public ψ-derivatives of the shape
-/// functions: `u1 = −u f' − w g' + z1`, `u2 = u f + w g`, `u3 = −v (1 − |ψ|/ψ0) r/b`.
+/// functions: `u1 = −u f' − w g' + z1`, `u2 = u f + w g + z2`, `u3 = −v (1 − |ψ|/ψ0) r/b`,
+/// where the meridional correction obeys `z2' = s2 − z1` with the second-order stretch
+/// `s2 = −½[(u10' − u20)² + u30'²]` (D1.2, D1.6b), `u10' − u20 = −u (f'' + f) − w (g'' + g)`.
 /// Valid for ψ ≠ 0 (the fields have a kink at the tread line).
 pub fn displacement_psi_derivative(s: &Sidewall, psi: f64, q: V3) -> V3 {
     let [u, v, w] = q;
     let [duu, dww, duw, dvv] = s.second_order_coefficients_derivative(psi);
-    let dz = duu * u * u + dww * w * w + duw * u * w + dvv * v * v;
+    let dz1 = duu * u * u + dww * w * w + duw * u * w + dvv * v * v;
+    let du3 = v * psi.signum() * s.tread_to_tube_ratio() / s.bead_half_angle();
+    let shear = -u * (s.shape_f_second_derivative(psi) + s.shape_f(psi))
+        - w * (s.shape_g_second_derivative(psi) + s.shape_g(psi));
+    let tread = TreadDisplacement {
+        radial: u,
+        circumferential: v,
+        lateral: w,
+    };
+    // The printed reading carries no meridional correction (see `Sidewall::displacement`).
+    let dz2 = match s.reading() {
+        tyre::Reading::Consistent => {
+            -0.5 * (shear * shear + du3 * du3) - s.normal_correction(psi, tread)
+        }
+        tyre::Reading::Printed => 0.0,
+    };
     [
-        -u * s.shape_f_second_derivative(psi) - w * s.shape_g_second_derivative(psi) + dz,
-        u * s.shape_f_derivative(psi) + w * s.shape_g_derivative(psi),
-        v * psi.signum() * s.tread_to_tube_ratio() / s.bead_half_angle(),
+        -u * s.shape_f_second_derivative(psi) - w * s.shape_g_second_derivative(psi) + dz1,
+        u * s.shape_f_derivative(psi) + w * s.shape_g_derivative(psi) + dz2,
+        du3,
     ]
 }
 

@@ -25,13 +25,23 @@ pub enum GeometryError {
         /// Value given, rad.
         value: f64,
     },
-    /// The torus would self-intersect: the model needs `a > b`.
-    #[error("torus radius a = {a} m must exceed the tube radius b = {b} m (a/b = {ratio:.4}; valid range a/b > 1)", ratio = a / b)]
-    SelfIntersectingTorus {
+    /// The beads would sit on or across the wheel axis: the model needs a bead radius
+    /// `a + b cos ψ0 > 0`, i.e. `a/b > −cos ψ0` (always met for ψ0 ≤ 90°).
+    #[error(
+        "bead radius a + b cos ψ0 = {bead_radius} m (a = {a} m, b = {b} m, ψ0 = {deg:.3}°) is not valid: \
+         it must be > 0, i.e. a/b = {ratio:.4} must exceed −cos ψ0 = {min_ratio:.4}, or the sidewall crosses the axle",
+        bead_radius = a + b * bead_half_angle.cos(),
+        deg = bead_half_angle.to_degrees(),
+        ratio = a / b,
+        min_ratio = -bead_half_angle.cos()
+    )]
+    SidewallCrossesAxle {
         /// Torus centre-circle radius, m.
         a: f64,
         /// Tube radius, m.
         b: f64,
+        /// Bead half-angle, rad.
+        bead_half_angle: f64,
     },
 }
 
@@ -64,10 +74,13 @@ impl TorusGeometry {
                 value: bead_half_angle,
             });
         }
-        if torus_radius <= tube_radius {
-            return Err(GeometryError::SelfIntersectingTorus {
+        // The sidewall |ψ| ≤ ψ0 must stay clear of the axle; the rest of the torus (which
+        // self-intersects when a < b) is not part of the tyre.
+        if torus_radius + tube_radius * bead_half_angle.cos() <= 0.0 {
+            return Err(GeometryError::SidewallCrossesAxle {
                 a: torus_radius,
                 b: tube_radius,
+                bead_half_angle,
             });
         }
         Ok(Self {

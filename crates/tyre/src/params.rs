@@ -36,7 +36,7 @@
 //! ```
 //!
 //! Stage 1 is serde with `deny_unknown_fields` (syntax, unknown/missing keys, wrong types);
-//! stage 2 checks values (finite, positive, ψ0 in (0°, 180°), `a > b`, a stable override).
+//! stage 2 checks values (finite, positive, ψ0 in (0°, 180°), beads clear of the axle `a + b cos ψ0 > 0`, a stable override).
 //! Every error is a [`TyreFileError`] that names the file, the dotted key (`geometry.psi0_deg`),
 //! the offending value and the valid range.
 
@@ -149,18 +149,23 @@ pub enum TyreFileError {
         /// The valid range, e.g. `0 < ψ0 < 180 degrees`.
         range: &'static str,
     },
-    /// `a ≤ b`: the torus would self-intersect.
+    /// `a + b cos ψ0 ≤ 0`: the beads would sit on or across the wheel axis.
     #[error(
-        "{location}: `geometry.a` = {a} m must exceed `geometry.b` = {b} m (a/b = {ratio:.4}; valid range a/b > 1: the torus would self-intersect)",
+        "{location}: `geometry.a` = {a} m is too small for `geometry.b` = {b} m and `geometry.psi0_deg` = {psi0_deg}: \
+         the bead radius a + b cos ψ0 = {bead_radius:.6} m must be > 0 (valid range a/b > −cos ψ0 = {min_ratio:.4}; a/b = {ratio:.4}), or the sidewall crosses the axle",
+        bead_radius = a + b * psi0_deg.to_radians().cos(),
+        min_ratio = -psi0_deg.to_radians().cos(),
         ratio = a / b
     )]
-    SelfIntersectingTorus {
+    SidewallCrossesAxle {
         /// File and line of `geometry.a`.
         location: Location,
         /// `a`, m.
         a: f64,
         /// `b`, m.
         b: f64,
+        /// `ψ0`, degrees.
+        psi0_deg: f64,
     },
     /// A `[coefficients]` override whose complete second-order potential is not positive definite.
     #[error(
@@ -607,11 +612,12 @@ impl Tyre {
             "0 < psi0_deg < 180 degrees",
             |v| v > 0.0 && v < 180.0,
         )?;
-        if a <= b {
-            return Err(TyreFileError::SelfIntersectingTorus {
+        if a + b * psi0_deg.to_radians().cos() <= 0.0 {
+            return Err(TyreFileError::SidewallCrossesAxle {
                 location: checker.location("geometry.a"),
                 a,
                 b,
+                psi0_deg,
             });
         }
         let geometry = TorusGeometry::new(a, b, psi0_deg.to_radians()).map_err(|source| {
@@ -979,19 +985,22 @@ inertia_vertical = 0.5
     }
 
     #[test]
-    fn self_intersecting_torus_is_rejected() {
-        let msg = error_of(&edit("a = 0.2285", "a = 0.085"));
+    fn sidewall_crossing_the_axle_is_rejected() {
+        // ψ0 = 116.6°: −cos ψ0 = 0.4478, so a/b = 0.4 puts the beads across the axle …
+        let msg = error_of(&edit("a = 0.2285", "a = 0.034"));
         assert_has(
             &msg,
             &[
-                "`geometry.a` = 0.085 m",
+                "`geometry.a` = 0.034 m",
                 "`geometry.b` = 0.085 m",
-                "a/b > 1",
+                "a/b > −cos ψ0 = 0.4478",
+                "a/b = 0.4000",
                 ":4",
             ],
         );
-        let msg = error_of(&edit("a = 0.2285", "a = 0.05"));
-        assert_has(&msg, &["`geometry.a` = 0.05 m", "a/b = 0.5882"]);
+        // … while a/b = 0.6 < 1 is a valid sidewall (the rest of the torus is not the tyre).
+        let text = edit("a = 0.2285", "a = 0.051");
+        assert!(Tyre::from_toml_str(&text, "ok.toml").is_ok());
     }
 
     #[test]

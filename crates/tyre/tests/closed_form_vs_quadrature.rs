@@ -48,12 +48,18 @@ fn psi_grid() -> Vec<f64> {
         .collect()
 }
 
-/// a/b grid. The issue asks for a/b from 0.5 to 10, but a torus with a ≤ b self-intersects
-/// (the tube crosses the axle) and `TorusGeometry::new` rejects it (see
-/// `sub_unit_aspect_ratios_are_rejected`), so the grid starts just above 1.
-const RATIOS: [f64; 12] = [
-    1.05, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.5, 9.0, 10.0,
+/// a/b grid, 0.5 to 10. Below a/b = 1 the full torus self-intersects, but the sidewall
+/// `|ψ| ≤ ψ0` is a valid surface as long as the beads stay clear of the axle,
+/// `a/b > −cos ψ0`; grid points that violate this are rejected by `TorusGeometry::new`
+/// (checked in `sidewall_crossing_the_axle_is_rejected`) and skipped here.
+const RATIOS: [f64; 14] = [
+    0.5, 0.75, 1.05, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.5, 9.0, 10.0,
 ];
+
+/// Whether `(ψ0, a/b)` is a valid sidewall: bead radius `a + b cos ψ0 > 0`.
+fn beads_clear_of_axle(psi0: f64, k: f64) -> bool {
+    k + psi0.cos() > 0.0
+}
 
 /// Relative difference per coefficient, against `max(|n_k|, 1e-12 · max_j |n_j|)`, so a
 /// coefficient that happens to be (near) zero is not hidden by a tiny denominator nor
@@ -69,7 +75,7 @@ fn relative_differences(exact: &Coefficients, numeric: &Coefficients) -> [f64; 5
 fn grid_max(reading: Reading, nodes: usize) -> (f64, f64, f64, usize) {
     let mut worst = (0.0, 0.0, 0.0, 0);
     for &psi0 in &psi_grid() {
-        for &k in &RATIOS {
+        for &k in RATIOS.iter().filter(|&&k| beads_clear_of_axle(psi0, k)) {
             let exact = dimensionless_coefficients(psi0, k, reading, Method::ClosedForm)
                 .expect("valid grid point");
             if reading == Reading::Printed
@@ -138,15 +144,23 @@ fn difference_shrinks_as_nodes_are_added() {
 }
 
 #[test]
-fn sub_unit_aspect_ratios_are_rejected() {
-    for k in [0.5, 1.0] {
-        for method in [Method::ClosedForm, quadrature(NODES)] {
+fn sidewall_crossing_the_axle_is_rejected() {
+    let mut rejected = 0;
+    for &psi0 in &psi_grid() {
+        for &k in &RATIOS {
             let result =
-                dimensionless_coefficients(90_f64.to_radians(), k, Reading::Consistent, method);
-            assert!(
-                matches!(result, Err(GeometryError::SelfIntersectingTorus { .. })),
-                "a/b = {k}: {result:?}"
-            );
+                dimensionless_coefficients(psi0, k, Reading::Consistent, Method::ClosedForm);
+            if beads_clear_of_axle(psi0, k) {
+                assert!(result.is_ok(), "ψ0 = {psi0}, a/b = {k}: {result:?}");
+            } else {
+                assert!(
+                    matches!(result, Err(GeometryError::SidewallCrossesAxle { .. })),
+                    "ψ0 = {psi0}, a/b = {k}: {result:?}"
+                );
+                rejected += 1;
+            }
         }
     }
+    // a/b = 0.5 fails from ψ0 = 120° on, a/b = 0.75 from about 139°: the grid does reach them.
+    assert!(rejected > 10, "{rejected}");
 }

@@ -9,7 +9,8 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 /// With no subcommand, `tyre` behaves like `tyre coeffs`: it prints the potential-energy
 /// coefficients n0, n1, n2, n3, n12 (N·m) of the built-in `passenger` tyre and what follows
 /// from them (tread tension, foundation stiffnesses, relaxation length, free-arc roots,
-/// stability). All quantities are SI.
+/// stability), then the steady-rolling characteristics at a load of 300 N. All quantities are
+/// SI; angles on the command line are in degrees.
 #[derive(Debug, Parser)]
 #[command(name = "tyre", version, args_conflicts_with_subcommands = true)]
 pub struct Cli {
@@ -29,11 +30,18 @@ pub enum Command {
     Coeffs(CoeffsArgs),
     /// List the built-in tyre presets.
     Presets(PresetsArgs),
+    /// Steady rolling at one operating point: contact, deformation, forces and moments.
+    Steady(SteadyArgs),
+    /// Steady states over a range of slip angles, loads or speeds, as CSV.
+    Sweep(SweepArgs),
+    /// Cornering and aligning stiffness, trail, relaxation length, contact length and vertical
+    /// stiffness against load.
+    Characteristics(CharacteristicsArgs),
 }
 
-/// Options of `tyre coeffs`.
+/// Which tyre, and which reading of (1.12): shared by every command that needs a tyre.
 #[derive(Debug, Args, Clone)]
-pub struct CoeffsArgs {
+pub struct TyreArgs {
     /// Read the tyre from this TOML tyre file (format: `tyre::params` docs, or `presets/*.toml`).
     #[arg(long, value_name = "FILE", conflicts_with = "preset")]
     pub tyre: Option<PathBuf>,
@@ -46,8 +54,244 @@ pub struct CoeffsArgs {
     /// `printed` (as printed in the paper; unstable, for comparison only).
     #[arg(long, value_enum, default_value_t = ReadingArg::Consistent)]
     pub reading: ReadingArg,
+}
+
+/// Options of `tyre coeffs`.
+#[derive(Debug, Args, Clone)]
+pub struct CoeffsArgs {
+    /// The tyre.
+    #[command(flatten)]
+    pub tyre: TyreArgs,
 
     /// Print one JSON object instead of a table (members documented in docs/cli-json.md).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Everything of the operating point except the three sweepable inputs (load, slip angle,
+/// speed): shared by `tyre steady` and `tyre sweep`.
+#[derive(Debug, Args, Clone)]
+pub struct PointArgs {
+    /// Longitudinal force F1 applied to the disc along its heading, N (paper's sign, (2.8)).
+    #[arg(
+        long,
+        value_name = "F1",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub longitudinal_force: f64,
+
+    /// Radius R of a circular path, m (positive: centre of the turn on the +x2, axle, side).
+    /// Without it: straight rolling.
+    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    pub path_radius: Option<f64>,
+
+    /// Rolling direction (backward swaps which contact edge is leading).
+    #[arg(long, value_enum, default_value_t = DirectionArg::Forward)]
+    pub direction: DirectionArg,
+
+    /// Lateral closure: `leading-edge` (no lateral kink where the tread enters the contact;
+    /// F2 is an output) or `paper` (F2 is the input --lateral-force; d3 resp. δ1 is the output).
+    #[arg(long, value_enum, default_value_t = ClosureArg::LeadingEdge)]
+    pub closure: ClosureArg,
+
+    /// Lateral force F2 applied to the disc, N: the input of `--closure paper` (required there,
+    /// rejected otherwise).
+    #[arg(
+        long,
+        value_name = "F2",
+        allow_negative_numbers = true,
+        required_if_eq("closure", "paper")
+    )]
+    pub lateral_force: Option<f64>,
+
+    /// Method: `exact` (the exact solution of the linearised problem, default) or `closed-form`
+    /// (the paper's corrected first-order results).
+    #[arg(long, value_enum, default_value_t = MethodArg::Exact)]
+    pub method: MethodArg,
+}
+
+/// Options of `tyre steady`.
+#[derive(Debug, Args, Clone)]
+pub struct SteadyArgs {
+    /// The tyre.
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+
+    /// Vertical load P on the disc, N (> 0).
+    #[arg(long, value_name = "P", allow_negative_numbers = true)]
+    pub load: f64,
+
+    /// Slip angle ε between the wheel plane and the velocity of the centre, degrees (straight
+    /// rolling; default 0).
+    #[arg(
+        long = "slip-angle-deg",
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub slip_angle_deg: f64,
+
+    /// Speed c of the wheel centre, m/s (≥ 0).
+    #[arg(
+        long,
+        value_name = "V",
+        default_value_t = 10.0,
+        allow_negative_numbers = true
+    )]
+    pub speed: f64,
+
+    /// The rest of the operating point.
+    #[command(flatten)]
+    pub point: PointArgs,
+
+    /// Print one JSON object instead of a table (keys in the README).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// A sweep input: one value, or a range `START:STOP:STEP` (both ends included).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Sweepable {
+    /// A fixed value.
+    Fixed(f64),
+    /// `START:STOP:STEP`.
+    Range {
+        /// First value.
+        start: f64,
+        /// Last value (included when reached within rounding).
+        stop: f64,
+        /// Increment (its sign must go from START towards STOP).
+        step: f64,
+    },
+}
+
+/// Largest number of points of one sweep.
+pub const MAX_SWEEP_POINTS: usize = 10_000_000;
+
+impl Sweepable {
+    /// The values, in order.
+    pub fn values(&self) -> Vec<f64> {
+        match *self {
+            Sweepable::Fixed(x) => vec![x],
+            Sweepable::Range { start, stop, step } => {
+                let n = range_len(start, stop, step);
+                (0..n).map(|i| start + i as f64 * step).collect()
+            }
+        }
+    }
+
+    /// Whether this is a range.
+    pub fn is_range(&self) -> bool {
+        matches!(self, Sweepable::Range { .. })
+    }
+}
+
+fn range_len(start: f64, stop: f64, step: f64) -> usize {
+    // Tolerance so that `0:1:0.1` includes 1.
+    ((stop - start) / step + 1e-9).floor() as usize + 1
+}
+
+/// Parses `X` or `START:STOP:STEP` (clap value parser).
+pub fn parse_sweepable(s: &str) -> Result<Sweepable, String> {
+    let number = |part: &str, what: &str| -> Result<f64, String> {
+        let x: f64 = part.trim().parse().map_err(|_| {
+            format!("{what} `{part}` is not a number (expected X or START:STOP:STEP)")
+        })?;
+        if x.is_finite() {
+            Ok(x)
+        } else {
+            Err(format!("{what} `{part}` is not finite"))
+        }
+    };
+    let parts: Vec<&str> = s.split(':').collect();
+    match parts.as_slice() {
+        [x] => Ok(Sweepable::Fixed(number(x, "value")?)),
+        [a, b, c] => {
+            let (start, stop, step) = (number(a, "START")?, number(b, "STOP")?, number(c, "STEP")?);
+            if step == 0.0 {
+                return Err("STEP must not be 0 (expected START:STOP:STEP)".into());
+            }
+            if (stop - start) * step < 0.0 {
+                return Err(format!(
+                    "STEP {step} goes away from STOP {stop} (START {start}); use a STEP of the other sign"
+                ));
+            }
+            let n = ((stop - start) / step).abs();
+            if n + 1.0 > MAX_SWEEP_POINTS as f64 {
+                return Err(format!(
+                    "the range has {} points, more than the maximum {MAX_SWEEP_POINTS}",
+                    n.floor() + 1.0
+                ));
+            }
+            Ok(Sweepable::Range { start, stop, step })
+        }
+        _ => Err(format!(
+            "`{s}` is neither a number nor a range START:STOP:STEP (three numbers separated by `:`)"
+        )),
+    }
+}
+
+/// Options of `tyre sweep`.
+#[derive(Debug, Args, Clone)]
+pub struct SweepArgs {
+    /// The tyre.
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+
+    /// Slip angle ε, degrees: a value, or the swept range START:STOP:STEP (default 0).
+    #[arg(
+        long = "slip-angle-deg",
+        value_name = "DEG|START:STOP:STEP",
+        value_parser = parse_sweepable,
+        allow_hyphen_values = true
+    )]
+    pub slip_angle_deg: Option<Sweepable>,
+
+    /// Vertical load P, N: a value, or the swept range START:STOP:STEP.
+    #[arg(
+        long,
+        value_name = "P|START:STOP:STEP",
+        value_parser = parse_sweepable,
+        allow_hyphen_values = true
+    )]
+    pub load: Sweepable,
+
+    /// Speed c, m/s: a value, or the swept range START:STOP:STEP (default 10).
+    #[arg(
+        long,
+        value_name = "V|START:STOP:STEP",
+        value_parser = parse_sweepable,
+        allow_hyphen_values = true
+    )]
+    pub speed: Option<Sweepable>,
+
+    /// The rest of the operating point (as in `tyre steady`).
+    #[command(flatten)]
+    pub point: PointArgs,
+
+    /// Write the CSV to this file instead of standard output.
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+}
+
+/// Options of `tyre characteristics`.
+#[derive(Debug, Args, Clone)]
+pub struct CharacteristicsArgs {
+    /// The tyre.
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+
+    /// Loads P, N, comma-separated (default: 10,30,100,200,300,500,1000,2000,3000).
+    #[arg(
+        long,
+        value_name = "P1,P2,...",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
+    pub loads: Option<Vec<f64>>,
+
+    /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
 }
@@ -75,5 +319,81 @@ impl From<ReadingArg> for tyre::Reading {
             ReadingArg::Consistent => tyre::Reading::Consistent,
             ReadingArg::Printed => tyre::Reading::Printed,
         }
+    }
+}
+
+/// `--direction` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DirectionArg {
+    /// Ω > 0: the front edge α1 is leading.
+    Forward,
+    /// Ω < 0: the rear edge α2 is leading.
+    Backward,
+}
+
+impl From<DirectionArg> for tyre::steady::Direction {
+    fn from(d: DirectionArg) -> Self {
+        match d {
+            DirectionArg::Forward => tyre::steady::Direction::Forward,
+            DirectionArg::Backward => tyre::steady::Direction::Backward,
+        }
+    }
+}
+
+/// `--closure` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ClosureArg {
+    /// No lateral kink at the leading edge (D3.11): F2 is an output.
+    LeadingEdge,
+    /// The paper's reading: F2 (`--lateral-force`) is an input.
+    Paper,
+}
+
+/// `--method` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    /// Exact solution of the linearised problem (problem E, D3.10).
+    Exact,
+    /// The paper's corrected first-order closed forms.
+    ClosedForm,
+}
+
+impl From<MethodArg> for tyre::steady::SteadyMethod {
+    fn from(m: MethodArg) -> Self {
+        match m {
+            MethodArg::Exact => tyre::steady::SteadyMethod::Exact,
+            MethodArg::ClosedForm => tyre::steady::SteadyMethod::ClosedForm,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranges() {
+        assert_eq!(parse_sweepable("3"), Ok(Sweepable::Fixed(3.0)));
+        assert_eq!(
+            parse_sweepable("-2:2:1").unwrap().values(),
+            [-2.0, -1.0, 0.0, 1.0, 2.0]
+        );
+        assert_eq!(parse_sweepable("0:1:0.1").unwrap().values().len(), 11);
+        assert_eq!(
+            parse_sweepable("2:-2:-2").unwrap().values(),
+            [2.0, 0.0, -2.0]
+        );
+        assert_eq!(parse_sweepable("1:1:1").unwrap().values(), [1.0]);
+        assert!(parse_sweepable("0:1:0").is_err());
+        assert!(parse_sweepable("0:1:-1").is_err());
+        assert!(parse_sweepable("0:1").is_err());
+        assert!(parse_sweepable("a:1:1").is_err());
+        assert!(parse_sweepable("0:1e9:1e-3").is_err());
+    }
+
+    #[test]
+    fn cli_is_consistent() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
     }
 }

@@ -1,7 +1,8 @@
 //! `tyre`: command-line front end of the `tyre` library.
 //!
-//! Exit status: 0 on success, 2 for bad user input (command line, tyre files, preset names),
-//! 1 for anything else (e.g. failing to write the output).
+//! Exit status: 0 on success, 2 for bad user input (command line, tyre files, preset names,
+//! inputs the steady solver rejects, tyres it cannot roll), 1 for anything else (e.g. a steady
+//! state that did not converge, failing to write the output).
 
 mod cli;
 mod commands;
@@ -16,8 +17,19 @@ use clap::Parser;
 pub enum Failure {
     /// Bad user input: a tyre file or preset name (exit status 2).
     User(tyre::TyreFileError),
+    /// Bad user input found after parsing the command line (exit status 2).
+    Usage(String),
+    /// The steady solver refused or failed: exit status 2 for invalid input or an unsuitable
+    /// tyre, 1 when it did not converge.
+    Steady(tyre::steady::SteadyError),
     /// Anything else (exit status 1).
     Other(anyhow::Error),
+}
+
+impl From<tyre::steady::SteadyError> for Failure {
+    fn from(e: tyre::steady::SteadyError) -> Self {
+        Failure::Steady(e)
+    }
 }
 
 impl From<tyre::TyreFileError> for Failure {
@@ -43,6 +55,9 @@ fn run(cli: cli::Cli) -> Result<(), Failure> {
         None => commands::coeffs::run(&cli.coeffs),
         Some(cli::Command::Coeffs(args)) => commands::coeffs::run(&args),
         Some(cli::Command::Presets(args)) => commands::presets::run(&args),
+        Some(cli::Command::Steady(args)) => commands::steady::run(&args),
+        Some(cli::Command::Sweep(args)) => commands::sweep::run(&args),
+        Some(cli::Command::Characteristics(args)) => commands::characteristics::run(&args),
     }
 }
 
@@ -54,6 +69,14 @@ fn main() -> ExitCode {
         Err(Failure::User(e)) => {
             eprintln!("error: {e}");
             ExitCode::from(2)
+        }
+        Err(Failure::Usage(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Steady(e)) => {
+            eprintln!("error: {e}");
+            ExitCode::from(commands::steady::exit_status(&e))
         }
         Err(Failure::Other(e)) => {
             // A closed pipe (`tyre | head`) is not worth a message.

@@ -36,6 +36,7 @@ pub mod geometry;
 pub mod params;
 
 pub mod sidewall;
+pub mod steady;
 pub mod stiffness;
 mod trig_poly;
 

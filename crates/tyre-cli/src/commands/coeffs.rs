@@ -10,8 +10,10 @@ use crate::cli::CoeffsArgs;
 use crate::output::{complex, num, Table};
 use crate::Failure;
 
-/// The preset used when neither `--tyre` nor `--preset` is given.
-pub const DEFAULT_PRESET: &str = "passenger";
+/// The load at which the main job prints the steady-rolling characteristics, N. The linear
+/// theory's validity for the passenger tyre is limited to small loads (derivation D3.15): at
+/// 300 N the indicator `(n1 + n12) d2 / |n0|` is already about 1, and the table says so.
+pub const DEFAULT_LOAD: f64 = 300.0;
 
 /// Significant digits in the table.
 const SIG: usize = 6;
@@ -29,16 +31,9 @@ struct Report {
     warnings: Vec<String>,
 }
 
-fn load(args: &CoeffsArgs) -> Result<Tyre, tyre::TyreFileError> {
-    match &args.tyre {
-        Some(path) => Tyre::from_path(path),
-        None => Tyre::preset(args.preset.as_deref().unwrap_or(DEFAULT_PRESET)),
-    }
-}
-
 fn report(args: &CoeffsArgs) -> Result<Report, Failure> {
-    let tyre = load(args)?;
-    let reading = Reading::from(args.reading);
+    let tyre = super::load_tyre(&args.tyre)?;
+    let reading = Reading::from(args.tyre.reading);
     let coefficients = tyre.coefficients(reading);
     let g = tyre.geometry();
     let dimensionless = coefficients.scaled(1.0 / (tyre.pressure() * g.tube_radius().powi(3)));
@@ -83,7 +78,8 @@ fn report(args: &CoeffsArgs) -> Result<Report, Failure> {
     })
 }
 
-/// Runs `tyre coeffs`.
+/// Runs `tyre coeffs` (and the default command). The table ends with the steady-rolling
+/// characteristics of the tyre at [`DEFAULT_LOAD`]; the JSON output has the coefficients only.
 pub fn run(args: &CoeffsArgs) -> Result<(), Failure> {
     let report = report(args)?;
     let mut out = std::io::stdout().lock();
@@ -92,6 +88,10 @@ pub fn run(args: &CoeffsArgs) -> Result<(), Failure> {
         writeln!(out)?;
     } else {
         out.write_all(table(&report).as_bytes())?;
+        out.write_all(b"\n")?;
+        out.write_all(
+            super::characteristics::default_load_section(&report.tyre, report.reading).as_bytes(),
+        )?;
     }
     out.flush()?;
     Ok(())

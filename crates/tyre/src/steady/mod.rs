@@ -1,0 +1,315 @@
+//! Steady rolling: straight at a slip angle (section 3 of the paper) and on a circle
+//! (section 4). Derivation chapters D3 and D4 in `docs/derivation-steady.md`.
+//!
+//! The state is found for a vertical load `P` and a longitudinal force `F1` applied to the disc
+//! (2.8); the contact edges `α1 < α2` (α = 0 at the bottom, α < 0 in front), the constants of
+//! the contact solution (3.2) / (4.5)–(4.6), the free-arc solution (3.5), the concentrated edge
+//! reactions and the remaining forces and moments follow. The lateral force `F2` is an output
+//! under the default [`LateralClosure::LeadingEdge`] (D3.11), an input under
+//! [`LateralClosure::Paper`].
+
+use crate::derived::Derived;
+use crate::params::Tyre;
+use crate::sidewall::Reading;
+use crate::stiffness::Coefficients;
+
+mod circle;
+mod closed_form;
+mod contact;
+mod free_arc;
+mod linalg;
+mod straight;
+
+/// Rolling direction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Direction {
+    /// `Ω > 0`, the wheel centre moves along `+X1` (for ε = 0): the leading edge is α1.
+    #[default]
+    Forward,
+    /// `Ω < 0`: the leading edge is α2.
+    Backward,
+}
+
+/// The condition that fixes the lateral position of the contact line (D3.11).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+#[serde(rename_all = "kebab-case", tag = "kind")]
+pub enum LateralClosure {
+    /// The tread enters the contact without a lateral kink, `[W'] = 0` at the leading edge
+    /// (D3.11); `F2` is an output and depends on ε (or on R).
+    #[default]
+    LeadingEdge,
+    /// The paper's reading: `F2` (N) is given and the lateral offset of the contact line
+    /// (`d3`, resp. `δ1`) is the output.
+    Paper {
+        /// `F2`, N, applied to the disc.
+        lateral_force: f64,
+    },
+}
+
+/// How the steady state is computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SteadyMethod {
+    /// The exact solution of the linearised boundary-value problem (problem E, D3.10).
+    #[default]
+    Exact,
+    /// The paper's first-order closed forms (3.9)–(3.11), (4.8), corrected (D3.23, D4.5).
+    ClosedForm,
+}
+
+/// Where the wheel is going and what is applied to it.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct OperatingPoint {
+    /// `P`, N: vertical load on the disc (> 0).
+    pub load: f64,
+    /// `F1`, N: longitudinal force applied to the disc along its heading.
+    pub longitudinal_force: f64,
+    /// `ε`, rad: slip angle between the wheel plane and the velocity of the centre (straight).
+    pub slip_angle: f64,
+    /// `c`, m/s: speed of the wheel centre (≥ 0).
+    pub speed: f64,
+    /// `R`, m: radius of the circular path; `None` for straight rolling. Positive: the centre of
+    /// the turn is on the `+x2` (axle) side.
+    pub path_radius: Option<f64>,
+    /// Rolling direction.
+    pub direction: Direction,
+    /// Lateral closure.
+    pub closure: LateralClosure,
+}
+
+impl OperatingPoint {
+    /// Straight rolling at load `load` (N) and slip angle `slip_angle` (rad), forward, at
+    /// 10 m/s, with no longitudinal force and the leading-edge closure.
+    pub fn straight(load: f64, slip_angle: f64) -> Self {
+        Self {
+            load,
+            longitudinal_force: 0.0,
+            slip_angle,
+            speed: 10.0,
+            path_radius: None,
+            direction: Direction::Forward,
+            closure: LateralClosure::LeadingEdge,
+        }
+    }
+}
+
+/// Forces and moments applied to the disc, with the paper's signs (2.8).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct DiscLoads {
+    /// `F1`, N.
+    pub f1: f64,
+    /// `F2`, N.
+    pub f2: f64,
+    /// `P`, N.
+    pub p: f64,
+    /// `M2`, N·m: about the axle.
+    pub m2: f64,
+    /// `M3`, N·m: about the vertical.
+    pub m3: f64,
+}
+
+/// The concentrated reaction `ν_k` of the plane on the tread at one contact edge (2.5), (2.6),
+/// N, in the components of (2.10) (`ν1` along η1, `ν2` lateral, `ν3` along η3).
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct EdgeReaction {
+    /// Edge angle α_k, rad.
+    pub alpha: f64,
+    /// `ν1k`, N.
+    pub nu1: f64,
+    /// `ν2k`, N.
+    pub nu2: f64,
+    /// `ν3k`, N.
+    pub nu3: f64,
+}
+
+/// The tread sampled around the whole circumference.
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+pub struct TreadShape {
+    /// α, rad, increasing, covering one revolution `[α1, α1 + 2π)`.
+    pub alpha: Vec<f64>,
+    /// `U(α)`, radial displacement / r.
+    pub radial: Vec<f64>,
+    /// `V(α)`, circumferential displacement / r.
+    pub circumferential: Vec<f64>,
+    /// `W(α)`, lateral displacement / r.
+    pub lateral: Vec<f64>,
+    /// Whether the sample lies in the contact `[α1, α2]`.
+    pub in_contact: Vec<bool>,
+    /// Tread tension `(g0 − n0 − ν)/r`, N, on the free arc; `None` in the contact, where the
+    /// model leaves it undetermined (D3.11).
+    pub tension: Vec<Option<f64>>,
+}
+
+/// A warning that the state leaves the model's small-deformation validity.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct ValidityWarning {
+    /// Name of the quantity, e.g. `"(n1 + n12) d2 / |n0|"`.
+    pub quantity: String,
+    /// Its value.
+    pub value: f64,
+    /// The bound it should stay well below.
+    pub limit: f64,
+    /// What it means.
+    pub message: String,
+}
+
+/// A complete steady state.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SteadyState {
+    /// How it was computed.
+    pub method: SteadyMethod,
+    /// The operating point it answers.
+    pub operating_point: OperatingPoint,
+    /// Contact edge `α1` (front; the leading edge in forward rolling), rad.
+    pub alpha1: f64,
+    /// Contact edge `α2` (rear), rad.
+    pub alpha2: f64,
+    /// Contact length `r(α2 − α1)`, m.
+    pub contact_length: f64,
+    /// Longitudinal position of the contact centre behind the axle, `r(α1 + α2)/2`, m.
+    pub contact_centre_shift: f64,
+    /// `d1` of (3.2) (straight) — longitudinal shift of the contact line / r. On a circle
+    /// (exact method): `sin δ/κ ≈ (R/r)δ`, the same unknown (D4.2).
+    pub d1: f64,
+    /// `d2 = 1 − X3/r`: radial deflection of the wheel centre / r.
+    pub d2: f64,
+    /// `d3` of (3.2) (straight): lateral offset of the contact line / r. On a circle (exact
+    /// method): `−δ1`, the offset in `W = (1 − cos(κα + δ))/κ − δ1` (4.5).
+    pub d3: f64,
+    /// `δ` of (4.5) (circle only).
+    pub delta: Option<f64>,
+    /// `δ1 = Ω/ω − R/r` (circle only).
+    pub delta1: Option<f64>,
+    /// `Ω/ω` (circle only).
+    pub spin_ratio: Option<f64>,
+    /// Forces and moments applied to the disc (2.8).
+    pub loads: DiscLoads,
+    /// Concentrated reactions at the two edges `[α1, α2]`.
+    pub edge_reactions: [EdgeReaction; 2],
+    /// Distributed contact reactions `μ1, μ2, μ3` (N per radian of α) sampled on the contact,
+    /// from (3.1): `(α, μ1, μ2, μ3)`.
+    pub contact_reactions: Vec<[f64; 4]>,
+    /// The tread around the circumference.
+    pub shape: TreadShape,
+    /// Validity warnings (empty when the state is well inside the linear theory).
+    pub warnings: Vec<ValidityWarning>,
+}
+
+/// Why a steady state could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SteadyError {
+    /// An input is outside its valid range.
+    #[error("{field} = {value} {unit} is not valid: {range}")]
+    InvalidInput {
+        /// Name of the input (as on the command line).
+        field: &'static str,
+        /// Value given.
+        value: f64,
+        /// Unit.
+        unit: &'static str,
+        /// Valid range.
+        range: &'static str,
+    },
+    /// The tyre's coefficients do not give a stable potential (D1.11a) or have the wrong signs.
+    #[error("the tyre's coefficients do not allow a steady state: {reason}")]
+    UnsuitableTyre {
+        /// What is wrong.
+        reason: String,
+    },
+    /// The root-find for the contact edges did not converge.
+    #[error("no steady state found: {reason} (load {load} N, longitudinal force {longitudinal_force} N)")]
+    NoConvergence {
+        /// What happened.
+        reason: String,
+        /// `P`, N.
+        load: f64,
+        /// `F1`, N.
+        longitudinal_force: f64,
+    },
+}
+
+/// What the steady solvers need to know about a tyre.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct RollingTyre {
+    /// Coefficients of (1.13), N·m.
+    pub coefficients: Coefficients,
+    /// `r`, m.
+    pub tread_radius: f64,
+    /// `ρ`, kg/m.
+    pub tread_density: f64,
+    /// `m`, kg: wheel mass (for the centripetal force on a circle).
+    pub wheel_mass: f64,
+}
+
+impl RollingTyre {
+    /// From a tyre and a reading of (1.12).
+    pub fn new(tyre: &Tyre, reading: Reading) -> Self {
+        Self {
+            coefficients: tyre.coefficients(reading),
+            tread_radius: tyre.geometry().tread_radius(),
+            tread_density: tyre.mass().tread_density,
+            wheel_mass: tyre.mass().wheel_mass,
+        }
+    }
+
+    /// Derived quantities (roots, relaxation length, …).
+    pub fn derived(&self) -> Derived {
+        Derived::new(&self.coefficients, self.tread_radius)
+    }
+
+    /// `g0 = ρ r³ Ω²`, N·m, at centre speed `speed` (m/s), `Ω = c/r`.
+    pub fn g0(&self, speed: f64) -> f64 {
+        self.tread_density * self.tread_radius * speed * speed
+    }
+}
+
+/// The characteristics a vehicle-dynamics engineer reads off the steady states at one load
+/// (straight rolling, F1 = 0, small slip angle, forward).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Characteristics {
+    /// `P`, N.
+    pub load: f64,
+    /// `C_Fα = ∂F2/∂ε` at ε = 0, N/rad (exact for problem E, `= 2c_y(σ + a coth γh)²`, D3.19).
+    pub cornering_stiffness: f64,
+    /// `C_Mα = −∂M3/∂ε` at ε = 0, N·m/rad (positive: aligning), from the consistent-linear
+    /// moment (D3.18), `= 2c_y[(σ² + σa coth γh) r sin(a/r) + a³/3]` (D3.20).
+    pub aligning_stiffness: f64,
+    /// `t = C_Mα / C_Fα`, m.
+    pub pneumatic_trail: f64,
+    /// Relaxation length `C_Fα / C_Fy`, m, with `C_Fy = F2/y` the lateral stiffness of the
+    /// standing tyre (the wheel shifted laterally by `y` over a held contact, the free arc
+    /// following by continuity at both edges). For this model
+    /// `C_Fy = 2c_y(a + σ tanh γh)` and the relaxation length is
+    /// `(σ + a coth γh)²/(a + σ tanh γh) ≈ σ + a`, the stretched-string value.
+    pub relaxation_length: f64,
+    /// Contact length `r(α2 − α1)`, m.
+    pub contact_length: f64,
+    /// Vertical stiffness `∂P/∂(r d2)`, N/m.
+    pub vertical_stiffness: f64,
+    /// Radial deflection `r d2`, m.
+    pub deflection: f64,
+}
+
+/// Computes the steady state at `point` by `method`.
+pub fn solve(
+    tyre: &RollingTyre,
+    point: &OperatingPoint,
+    method: SteadyMethod,
+) -> Result<SteadyState, SteadyError> {
+    match method {
+        SteadyMethod::Exact if point.path_radius.is_some() => circle::solve(tyre, point),
+        SteadyMethod::Exact => straight::solve_exact(tyre, point),
+        SteadyMethod::ClosedForm => closed_form::solve(tyre, point),
+    }
+}
+
+/// The characteristics at vertical load `load` (N): straight rolling, `F1 = 0`, forward, the
+/// default closure, by problem E. `C_Fα` and `C_Mα` are the exact ε-derivatives at ε = 0 (the
+/// lateral problem is linear in sin ε, the in-plane problem depends on cos ε only), the
+/// vertical stiffness is a central difference of P at `P(1 ± 10⁻³)`. Speed does not enter
+/// (D3.14).
+pub fn characteristics(tyre: &RollingTyre, load: f64) -> Result<Characteristics, SteadyError> {
+    straight::characteristics(tyre, load)
+}

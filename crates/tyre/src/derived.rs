@@ -27,7 +27,8 @@ pub struct Derived {
     /// `n̄ = 1 + (n1/2 + n12)/n0` of (3.5).
     pub n_bar: f64,
     /// The four roots `D_k` of `D⁴ + 2n̄ D² + (1 − n2/n0) = 0` (D1.12, erratum E3.1): the
-    /// in-plane free-arc solution is `V = Σ C_k exp(D_k α)`. Ordered `D1, D2 = −D1, D3, D4 = −D3`.
+    /// in-plane free-arc solution is `V = Σ C_k exp(D_k α)`. Ordered `D1, D2 = −D1, D3, D4 = −D3`
+    /// with `Re D1, Re D3 ≥ 0` and `|D1| ≤ |D3|` (see [`in_plane_roots`]).
     pub in_plane_roots: [Complex64; 4],
     /// Mode-by-mode stability of the complete second-order potential.
     pub stability: Stability,
@@ -136,13 +137,17 @@ pub fn stability(n: &Coefficients) -> Stability {
     }
 }
 
-/// The four roots of `D⁴ + 2n̄ D² + (1 − n2/n0) = 0` (D1.12).
+/// The four roots of `D⁴ + 2n̄ D² + (1 − n2/n0) = 0` (D1.12), as `[D1, −D1, D3, −D3]` with
+/// `Re D1, Re D3 ≥ 0` and the slow root first, `|D1| ≤ |D3|` (the labelling of D3.7: for the
+/// default tyre `D1 = 0.4457`, `D3 = 8.919`).
 pub fn in_plane_roots(n: &Coefficients) -> [Complex64; 4] {
     let n_bar = 1.0 + (0.5 * n.n1 + n.n12) / n.n0;
     let q = 1.0 - n.n2 / n.n0;
     let disc = Complex64::new(n_bar * n_bar - q, 0.0).sqrt();
-    let d1 = (Complex64::new(-n_bar, 0.0) + disc).sqrt();
-    let d3 = (Complex64::new(-n_bar, 0.0) - disc).sqrt();
+    let right = |d: Complex64| if d.re < 0.0 { -d } else { d };
+    let a = right((Complex64::new(-n_bar, 0.0) + disc).sqrt());
+    let b = right((Complex64::new(-n_bar, 0.0) - disc).sqrt());
+    let (d1, d3) = if a.norm() <= b.norm() { (a, b) } else { (b, a) };
     [d1, -d1, d3, -d3]
 }
 

@@ -7,6 +7,16 @@
 //! reactions and the remaining forces and moments follow. The lateral force `F2` is an output
 //! under the default [`LateralClosure::LeadingEdge`] (D3.11), an input under
 //! [`LateralClosure::Paper`].
+//!
+//! ```
+//! use tyre::steady::{solve, OperatingPoint, RollingTyre, SteadyMethod};
+//! use tyre::{Reading, Tyre};
+//! let tyre = RollingTyre::new(&Tyre::preset("passenger").unwrap(), Reading::Consistent);
+//! let point = OperatingPoint::straight(300.0, 1f64.to_radians());
+//! let state = solve(&tyre, &point, SteadyMethod::Exact).unwrap();
+//! assert!(state.loads.f2 > 0.0); // lateral force applied to the disc, N
+//! assert!((state.loads.p - 300.0).abs() < 1e-9);
+//! ```
 
 use crate::derived::Derived;
 use crate::params::Tyre;

@@ -1,65 +1,11 @@
 //! End-to-end tests of the `tyre` binary.
 
-use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
+mod common;
 
-use assert_cmd::Command;
+use common::{json_of, stderr_of_failure, stdout_of, tyre, TempDir};
 use serde_json::Value;
 
-fn tyre() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_tyre"))
-}
-
-/// A fresh, empty directory under the system temp dir (removed by [`TempDir::drop`]).
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new() -> Self {
-        static COUNTER: AtomicUsize = AtomicUsize::new(0);
-        let dir = std::env::temp_dir().join(format!(
-            "tyre-cli-test-{}-{}",
-            std::process::id(),
-            COUNTER.fetch_add(1, Ordering::Relaxed)
-        ));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        Self(dir)
-    }
-
-    fn write(&self, name: &str, text: &str) -> PathBuf {
-        let path = self.0.join(name);
-        std::fs::write(&path, text).unwrap();
-        path
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
 const PASSENGER: &str = include_str!("../../../presets/passenger.toml");
-
-fn stdout_of(cmd: &mut Command) -> String {
-    let out = cmd.assert().success().get_output().stdout.clone();
-    String::from_utf8(out).unwrap()
-}
-
-fn stderr_of_failure(cmd: &mut Command, code: i32) -> String {
-    let out = cmd.assert().code(code).get_output().clone();
-    assert!(
-        out.stdout.is_empty(),
-        "stdout on failure: {}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    String::from_utf8(out.stderr).unwrap()
-}
-
-fn json_of(cmd: &mut Command) -> Value {
-    let text = stdout_of(cmd);
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("not one JSON object ({e}): {text}"))
-}
 
 #[test]
 fn default_command_prints_the_passenger_coefficients() {

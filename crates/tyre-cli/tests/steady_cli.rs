@@ -1,58 +1,10 @@
 //! End-to-end tests of `tyre steady`, `tyre sweep`, `tyre characteristics` and the
 //! characteristics section of the default command (the real binary).
 
-use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
+mod common;
 
-use assert_cmd::Command;
+use common::{json_of, stderr_of_failure, stdout_of, tyre, TempDir};
 use serde_json::Value;
-
-fn tyre() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_tyre"))
-}
-
-/// A fresh, empty directory under the system temp dir (removed on drop).
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new() -> Self {
-        static COUNTER: AtomicUsize = AtomicUsize::new(0);
-        let dir = std::env::temp_dir().join(format!(
-            "tyre-steady-cli-test-{}-{}",
-            std::process::id(),
-            COUNTER.fetch_add(1, Ordering::Relaxed)
-        ));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        Self(dir)
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
-
-fn stdout_of(cmd: &mut Command) -> String {
-    let out = cmd.assert().success().get_output().stdout.clone();
-    String::from_utf8(out).unwrap()
-}
-
-fn stderr_of_failure(cmd: &mut Command, code: i32) -> String {
-    let out = cmd.assert().code(code).get_output().clone();
-    assert!(
-        out.stdout.is_empty(),
-        "stdout on failure: {}",
-        String::from_utf8_lossy(&out.stdout)
-    );
-    String::from_utf8(out.stderr).unwrap()
-}
-
-fn json_of(cmd: &mut Command) -> Value {
-    let text = stdout_of(cmd);
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("not one JSON object ({e}): {text}"))
-}
 
 fn steady_json(extra: &[&str]) -> Value {
     json_of(

@@ -201,16 +201,22 @@ fn stretched_string_limit() {
 /// 4). Measured ratios: 2.002, 2.000 (`α2 − α1`), 2.003, 2.000 (`d2`), 4.000, 3.992 (`F2`); the
 /// next order shifts them by ≲ 0.3 % at these loads, so the band is ±1 %.
 ///
-/// The slip angle is small (1e-3 rad) on purpose. The first-order `α2 − α1 = −Pr/n0` (D3.23)
-/// drops an `O(ε²)` term that does not vanish with P: the exact contact has
+/// Run at ε = 1e-3 rad and at ε = 1°. The paper's first-order `α2 − α1 = −Pr/n0` drops an
+/// `O(ε²)` term that does not vanish with P (E3.13): the exact contact has
 /// `V'_c ≈ d2 − (1 − cos ε)`, so `μ1 r ∋ n12 (1 − cos ε)` and
 /// `P → −(n0 + n12 (1 − cos ε))(α2 − α1)/r` as P → 0 (relative `4.1e-4` at ε = 1°, which would
-/// swamp the linear trend below 0.2 N). At ε = 1e-3 it is `1.3e-6`, 0.3 % of the smallest
-/// difference tested.
+/// swamp the linear trend below 0.2 N). The closed form carries that term; the ε = 1° run
+/// fails without it. `d2` keeps a smaller `O(ε²)` offset (3.9e-5 relative at ε = 1°, not
+/// derived yet), so its ratio is asserted at ε = 1e-3 only.
 #[test]
 fn closed_form_converges_to_exact_linearly_in_load() {
+    for eps in [1e-3, 1.0_f64.to_radians()] {
+        converges_linearly_in_load(eps);
+    }
+}
+
+fn converges_linearly_in_load(eps: f64) {
     let tyre = passenger();
-    let eps = 1e-3;
     let mut prev: Option<[f64; 3]> = None;
     for load in [0.1, 0.2, 0.4] {
         let pt = OperatingPoint::straight(load, eps);
@@ -233,11 +239,13 @@ fn closed_form_converges_to_exact_linearly_in_load() {
                 "α2−α1 ratio {}",
                 ratios[0]
             );
-            assert!(
-                (ratios[1] / 2.0 - 1.0).abs() < 0.01,
-                "d2 ratio {}",
-                ratios[1]
-            );
+            if eps < 1e-2 {
+                assert!(
+                    (ratios[1] / 2.0 - 1.0).abs() < 0.01,
+                    "d2 ratio {}",
+                    ratios[1]
+                );
+            }
             assert!(
                 (ratios[2] / 4.0 - 1.0).abs() < 0.01,
                 "F2 ratio {}",

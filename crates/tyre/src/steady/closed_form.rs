@@ -38,6 +38,9 @@ const FREE_SAMPLES: usize = 240;
 const VALIDITY_LIMIT: f64 = 0.1;
 /// Slip angle beyond which the small-angle lateral theory with full adhesion is doubtful.
 const SLIP_LIMIT: f64 = 5.0 * PI / 180.0;
+/// Largest share of the turn-slip force that the omitted tread inertia may reach before the
+/// circle's closed form warns (1 %).
+const INERTIA_LIMIT: f64 = 0.01;
 
 /// The constants of (3.9) with the corrected `G13`, `G31` (E3.5).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -266,7 +269,9 @@ impl InPlane {
 /// The first-order in-plane problem, D3.23 (and D4.5 on the circle with `d1 = (R/r)δ`,
 /// `cos ε = 1`), for load `p` and longitudinal force `f1`.
 ///
-/// * `α2 − α1 = −Pr/n0` (D3.23, (3.11) line 1);
+/// * `α2 − α1 = −Pr/(n0 + n12(1 − cos ε))` (D3.23, (3.11) line 1, with the `O(ε²)` term of
+///   E3.13: in the contact `V'_c = d2 − (1 − cos ε)` at first order, so `μ1 r` carries
+///   `−n12(1 − cos ε)` beside `n0`);
 /// * `α1 + α2 = −(1 + H3) rF1/(Γ n0 H4)`, `Γ = 1 − (g0/n0)(1 − cos ε)` (D3.23; the printed
 ///   factor `1 − g0 cos ε/n0` is E3.7);
 /// * `d2 = (α2 − α1)/(2H2) [1 − (1 − cos ε)(1 + H1) − (g0/n0)(1 − cos ε)]` (D3.23, completing
@@ -288,7 +293,7 @@ pub(super) fn in_plane(
     let [h1, h2, h3, h4, _, _] = hc.h;
     let ce = cos_eps;
     let gamma_cap = 1.0 - g0 / n.n0 * (1.0 - ce);
-    let len = -p * r / n.n0;
+    let len = -p * r / (n.n0 + n.n12 * (1.0 - ce));
     let sum = -(1.0 + h3) * r * f1 / (gamma_cap * n.n0 * h4);
     let d2 = len / (2.0 * h2) * (1.0 - (1.0 - ce) * (1.0 + h1) - g0 / n.n0 * (1.0 - ce));
     let d1 = 0.5 * r * f1 / (n.n0 * h4) * (1.0 - (1.0 - ce) * (1.0 + h3) / gamma_cap);
@@ -662,6 +667,26 @@ pub(super) fn solve(
         });
     }
 
+    if let Some((radius, _, _)) = circle {
+        // The closed form of the circle is the g0 = 0 scheme (E4.4): it leaves out the
+        // centripetal load of the free tread, 2πρ r c²/R, which the exact solver carries (D4.4).
+        let tread_centripetal = TAU * tyre.tread_density * r * point.speed.powi(2) / radius.abs();
+        let turn_slip = (f2 - tyre.wheel_mass * point.speed.powi(2) / radius).abs();
+        let ratio = tread_centripetal / turn_slip.max(f64::MIN_POSITIVE);
+        if ratio > INERTIA_LIMIT {
+            warnings.push(ValidityWarning {
+                quantity: "2πρ r c²/R / |F2 − m c²/R|".into(),
+                value: ratio,
+                limit: INERTIA_LIMIT,
+                message: format!(
+                    "the closed form on a circle omits the tread's own centripetal load \
+                     ({tread_centripetal:.4} N at this speed; E4.4): its F2 and δ1 are valid at \
+                     low speed only; use the exact method"
+                ),
+            });
+        }
+    }
+
     let (delta, delta1, spin_ratio) = match circle {
         Some((radius, delta, delta1)) => (Some(delta), Some(delta1), Some(radius / r + delta1)),
         None => (None, None, None),
@@ -732,7 +757,7 @@ mod tests {
         }
     }
 
-    /// At P = 1 N: `α2 − α1 = −Pr/n0`, and the closure gives `C_Fα = 2c_y(σ + a)²` (D3.19 with
+    /// At P = 1 N: `α2 − α1 = −Pr/(n0 + n12(1 − cos ε))` (E3.13), and the closure gives `C_Fα = 2c_y(σ + a)²` (D3.19 with
     /// `coth γh = 1 + O(10⁻¹⁶)`) to 1e-6.
     #[test]
     fn small_load_cornering_stiffness_is_the_string_value() {
@@ -741,7 +766,9 @@ mod tests {
         let eps = 1e-3;
         let st = solve(&t, &OperatingPoint::straight(1.0, eps)).unwrap();
         let n0 = t.coefficients.n0;
-        assert!(rel(st.alpha2 - st.alpha1, -t.tread_radius / n0) < 1e-14);
+        let n12 = t.coefficients.n12;
+        let len = -t.tread_radius / (n0 + n12 * (1.0 - eps.cos()));
+        assert!(rel(st.alpha2 - st.alpha1, len) < 1e-14);
         let a = 0.5 * st.contact_length;
         let string = 2.0 * der.lateral_stiffness * (der.relaxation_length + a).powi(2);
         assert!(rel(st.loads.f2 / eps.sin(), string) < 1e-6);
@@ -862,5 +889,23 @@ mod tests {
             matches!(e, SteadyError::InvalidInput { field: "speed", .. }),
             "{e}"
         );
+    }
+
+    /// The circle's closed form is the g0 = 0 scheme (E4.4): at speed it must say that the
+    /// tread's centripetal load is missing, and at a crawl it must not.
+    #[test]
+    fn circle_at_speed_warns_about_the_missing_tread_inertia() {
+        let t = passenger();
+        let at = |speed: f64| {
+            let point = OperatingPoint {
+                speed,
+                path_radius: Some(1000.0),
+                ..OperatingPoint::straight(300.0, 0.0)
+            };
+            solve(&t, &point).unwrap().warnings
+        };
+        let inertia = |w: &[ValidityWarning]| w.iter().any(|w| w.quantity.starts_with("2πρ"));
+        assert!(inertia(&at(10.0)));
+        assert!(!inertia(&at(1e-5)));
     }
 }

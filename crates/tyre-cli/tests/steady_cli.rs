@@ -115,6 +115,18 @@ fn bad_load_exits_2_and_names_load() {
 }
 
 #[test]
+fn bad_slip_angle_is_reported_in_degrees() {
+    let err = stderr_of_failure(
+        tyre().args(["steady", "--load", "300", "--slip-angle-deg", "100"]),
+        2,
+    );
+    assert!(
+        err.contains("--slip-angle-deg = 100 deg") && err.contains("< 90 deg"),
+        "{err}"
+    );
+}
+
+#[test]
 fn steady_table_states_units_signs_and_warnings() {
     let out = stdout_of(tyre().args(["steady", "--load", "300", "--slip-angle-deg", "1"]));
     for needle in [

@@ -37,6 +37,12 @@ pub fn operating_point(
     speed: f64,
     point: &PointArgs,
 ) -> Result<OperatingPoint, Failure> {
+    // Checked here, in the unit the user typed; the library checks the radians again.
+    if !(slip_angle_deg.is_finite() && slip_angle_deg.abs() < 90.0) {
+        return Err(Failure::Usage(format!(
+            "--slip-angle-deg = {slip_angle_deg} deg is not valid: finite, |ε| < 90 deg"
+        )));
+    }
     let closure = match (point.closure, point.lateral_force) {
         (ClosureArg::LeadingEdge, None) => LateralClosure::LeadingEdge,
         (ClosureArg::Paper, Some(f2)) => LateralClosure::Paper { lateral_force: f2 },

@@ -37,6 +37,12 @@ pub enum Command {
     /// Cornering and aligning stiffness, trail, relaxation length, contact length and vertical
     /// stiffness against load.
     Characteristics(CharacteristicsArgs),
+    /// The deformed sidewall in 3D at one operating point, as VTK XML (.vtu, ParaView) or
+    /// binary glTF (.glb, any glTF viewer or browser).
+    Shape(ShapeArgs),
+    /// Pictures (SVG or PNG): F2 and M3 against slip angle, contact and stiffness against
+    /// load, the tread shape around the wheel, the top view of the contact.
+    Plot(PlotArgs),
 }
 
 /// Which tyre, and which reading of (1.12): shared by every command that needs a tyre.
@@ -294,6 +300,182 @@ pub struct CharacteristicsArgs {
     /// Print one JSON object instead of a table.
     #[arg(long)]
     pub json: bool,
+}
+
+/// What `tyre plot` draws.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PlotKind {
+    /// F₂ and M₃ against the slip angle for several loads (`--loads`, `--slip-range-deg`),
+    /// with the stretched-string lines dashed.
+    LateralForce,
+    /// Contact length, deflection r·d₂ and vertical stiffness against load (`--loads`), the
+    /// loads outside the linear validity shaded.
+    Load,
+    /// U, V, W against α around the whole circumference, contact arc shaded.
+    TreadShape,
+    /// Top view of the contact line and the lateral deflection of the tread.
+    ContactTopView,
+}
+
+/// A picture size `WIDTHxHEIGHT` in pixels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PlotSize {
+    /// Width, px.
+    pub width: u32,
+    /// Height, px.
+    pub height: u32,
+}
+
+/// Parses `WIDTHxHEIGHT` (clap value parser).
+pub fn parse_plot_size(s: &str) -> Result<PlotSize, String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT (e.g. 900x700)"))?;
+    let px = |t: &str| -> Result<u32, String> {
+        match t.trim().parse::<u32>() {
+            Ok(v) if (100..=10_000).contains(&v) => Ok(v),
+            _ => Err(format!("`{t}` is not a size in pixels from 100 to 10000")),
+        }
+    };
+    Ok(PlotSize {
+        width: px(w)?,
+        height: px(h)?,
+    })
+}
+
+/// Options of `tyre plot`.
+#[derive(Debug, Args, Clone)]
+pub struct PlotArgs {
+    /// What to draw.
+    #[arg(value_enum)]
+    pub kind: PlotKind,
+
+    /// The tyre.
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+
+    /// Vertical load P, N, of tread-shape and contact-top-view (default 300); for
+    /// lateral-force, a single load instead of `--loads`.
+    #[arg(long, value_name = "P", allow_negative_numbers = true)]
+    pub load: Option<f64>,
+
+    /// Slip angle ε, degrees, of the steady states of tread-shape and contact-top-view
+    /// (default 1) and of load (default 0); lateral-force takes `--slip-range-deg`.
+    #[arg(
+        long = "slip-angle-deg",
+        value_name = "DEG",
+        allow_negative_numbers = true
+    )]
+    pub slip_angle_deg: Option<f64>,
+
+    /// Speed c of the wheel centre, m/s (≥ 0).
+    #[arg(
+        long,
+        value_name = "V",
+        default_value_t = 10.0,
+        allow_negative_numbers = true
+    )]
+    pub speed: f64,
+
+    /// The rest of the operating point (as in `tyre steady`).
+    #[command(flatten)]
+    pub point: PointArgs,
+
+    /// Loads P, N, comma-separated: the curves of lateral-force (default 100,300,1000), the
+    /// load axis of load (default 40 loads from 10 to 3000, evenly spaced on a log scale).
+    #[arg(
+        long,
+        value_name = "P1,P2,...",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
+    pub loads: Option<Vec<f64>>,
+
+    /// Slip angles of lateral-force, degrees, as START:STOP:STEP (default -5:5:0.25).
+    #[arg(
+        long = "slip-range-deg",
+        value_name = "START:STOP:STEP",
+        value_parser = parse_sweepable,
+        allow_hyphen_values = true
+    )]
+    pub slip_range_deg: Option<Sweepable>,
+
+    /// The picture: `FILE.svg` or `FILE.png` (the format follows the extension).
+    #[arg(long, value_name = "FILE.svg|FILE.png")]
+    pub out: PathBuf,
+
+    /// Size in pixels, WIDTHxHEIGHT (default: 900x900 lateral-force, 900x1050 load and
+    /// tread-shape, 1000x620 contact-top-view).
+    #[arg(long, value_name = "WxH", value_parser = parse_plot_size)]
+    pub size: Option<PlotSize>,
+}
+
+/// Default displacement scale factor of `tyre shape`.
+pub const DEFAULT_SHAPE_SCALE: f64 = 5.0;
+
+/// Options of `tyre shape`.
+#[derive(Debug, Args, Clone)]
+pub struct ShapeArgs {
+    /// The tyre.
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+
+    /// Vertical load P on the disc, N (> 0).
+    #[arg(long, value_name = "P", allow_negative_numbers = true)]
+    pub load: f64,
+
+    /// Slip angle ε, degrees (straight rolling; default 0).
+    #[arg(
+        long = "slip-angle-deg",
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    pub slip_angle_deg: f64,
+
+    /// Speed c of the wheel centre, m/s (≥ 0).
+    #[arg(
+        long,
+        value_name = "V",
+        default_value_t = 10.0,
+        allow_negative_numbers = true
+    )]
+    pub speed: f64,
+
+    /// The rest of the operating point (as in `tyre steady`).
+    #[command(flatten)]
+    pub point: PointArgs,
+
+    /// Output file: FILE.vtu (VTK XML unstructured grid) or FILE.glb (binary glTF 2.0).
+    #[arg(long, value_name = "FILE.vtu|FILE.glb")]
+    pub out: PathBuf,
+
+    /// Displacement scale factor K (> 0): points are drawn at undeformed + K × displacement
+    /// (default 5; 1 is true scale). Point data keep the true displacement.
+    #[arg(long, value_name = "K", allow_negative_numbers = true)]
+    pub scale: Option<f64>,
+
+    /// Mesh resolution: NPHI columns around the circumference (≥ 3), NPSI rows across the
+    /// sidewall from bead to bead (odd, ≥ 3, so a row lies on the tread line).
+    #[arg(long, value_name = "NPHI,NPSI", value_parser = parse_resolution, default_value = "360,41")]
+    pub resolution: (usize, usize),
+}
+
+/// Parses `NPHI,NPSI` (clap value parser; the ranges are checked by the mesh builder).
+pub fn parse_resolution(s: &str) -> Result<(usize, usize), String> {
+    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
+    match parts.as_slice() {
+        [a, b] => {
+            let n = |x: &str, what: &str| {
+                x.parse::<usize>()
+                    .map_err(|_| format!("{what} `{x}` is not a whole number (expected NPHI,NPSI)"))
+            };
+            Ok((n(a, "NPHI")?, n(b, "NPSI")?))
+        }
+        _ => Err(format!(
+            "`{s}` is not NPHI,NPSI (two whole numbers separated by `,`)"
+        )),
+    }
 }
 
 /// Options of `tyre presets`.

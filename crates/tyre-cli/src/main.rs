@@ -6,7 +6,9 @@
 
 mod cli;
 mod commands;
+mod export;
 mod output;
+mod plot;
 
 use std::process::ExitCode;
 
@@ -58,6 +60,8 @@ fn run(cli: cli::Cli) -> Result<(), Failure> {
         Some(cli::Command::Steady(args)) => commands::steady::run(&args),
         Some(cli::Command::Sweep(args)) => commands::sweep::run(&args),
         Some(cli::Command::Characteristics(args)) => commands::characteristics::run(&args),
+        Some(cli::Command::Shape(args)) => commands::shape::run(&args),
+        Some(cli::Command::Plot(args)) => commands::plot::run(&args),
     }
 }
 

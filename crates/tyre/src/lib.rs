@@ -33,6 +33,7 @@
 
 pub mod derived;
 pub mod geometry;
+pub mod mesh;
 pub mod params;
 
 pub mod sidewall;

@@ -2,7 +2,9 @@
 
 pub mod characteristics;
 pub mod coeffs;
+pub mod plot;
 pub mod presets;
+pub mod shape;
 pub mod steady;
 pub mod sweep;
 

@@ -1,0 +1,317 @@
+//! `tyre plot KIND`: computes the steady states a picture needs with the library and hands
+//! them to the drawing code in `crate::plot` (SVG or PNG by `--out`'s extension).
+
+use tyre::steady::{self, OperatingPoint, RollingTyre, SteadyMethod, SteadyState};
+use tyre::Reading;
+
+use crate::cli::{PlotArgs, PlotKind, Sweepable};
+use crate::output::num;
+use crate::plot::contact_top_view::TopView;
+use crate::plot::lateral_force::{LateralForce, LoadCurve};
+use crate::plot::load::{LoadPoint, LoadSweep};
+use crate::plot::tread_shape::TreadShapePlot;
+use crate::plot::{self, Figure, Format};
+use crate::Failure;
+
+/// Loads of the lateral-force curves when `--loads` is not given, N.
+pub const DEFAULT_CURVE_LOADS: [f64; 3] = [100.0, 300.0, 1000.0];
+/// Slip angles of lateral-force when `--slip-range-deg` is not given, degrees.
+pub const DEFAULT_SLIP_RANGE_DEG: (f64, f64, f64) = (-5.0, 5.0, 0.25);
+/// Load of tread-shape and contact-top-view when `--load` is not given, N.
+pub const DEFAULT_LOAD: f64 = 300.0;
+/// Slip angle of tread-shape and contact-top-view when `--slip-angle-deg` is not given, deg.
+pub const DEFAULT_SHAPE_SLIP_DEG: f64 = 1.0;
+/// Relative load step of the central difference for the vertical stiffness.
+const LOAD_STEP: f64 = 1e-3;
+
+/// The default load axis of `load`: 40 loads from 10 to 3000 N, evenly spaced on a log scale.
+pub fn default_load_axis() -> Vec<f64> {
+    let n = 40;
+    (0..n)
+        .map(|i| 10.0 * 300f64.powf(i as f64 / (n - 1) as f64))
+        .collect()
+}
+
+/// Runs `tyre plot`.
+pub fn run(args: &PlotArgs) -> Result<(), Failure> {
+    let format = Format::from_path(&args.out).map_err(Failure::Usage)?;
+    let tyre = super::load_tyre(&args.tyre)?;
+    let reading = Reading::from(args.tyre.reading);
+    let rolling = RollingTyre::new(&tyre, reading);
+    let method = SteadyMethod::from(args.point.method);
+    let size = args.size.map(|s| (s.width, s.height));
+    let name = tyre.name().to_string();
+    match args.kind {
+        PlotKind::LateralForce => {
+            let fig = lateral_force(args, &rolling, method, &name)?;
+            write(&fig, args, format, size)
+        }
+        PlotKind::Load => {
+            let fig = load_sweep(args, &rolling, method, &name)?;
+            write(&fig, args, format, size)
+        }
+        PlotKind::TreadShape => {
+            let state = single_state(args, &rolling, method)?;
+            let fig = tread_shape(&state, rolling.tread_radius, &title(&name, &state));
+            write(&fig, args, format, size)
+        }
+        PlotKind::ContactTopView => {
+            let state = single_state(args, &rolling, method)?;
+            let fig = top_view(&state, rolling.tread_radius, &title(&name, &state));
+            write(&fig, args, format, size)
+        }
+    }
+}
+
+fn write<F: Figure>(
+    fig: &F,
+    args: &PlotArgs,
+    format: Format,
+    size: Option<(u32, u32)>,
+) -> Result<(), Failure> {
+    plot::render(fig, &args.out, format, size).map_err(|e| {
+        Failure::Other(anyhow::anyhow!(
+            "cannot draw the picture {}: {e}",
+            args.out.display()
+        ))
+    })
+}
+
+fn method_text(m: SteadyMethod) -> &'static str {
+    match m {
+        SteadyMethod::Exact => "exact, problem E",
+        SteadyMethod::ClosedForm => "closed form",
+    }
+}
+
+/// `tyre: NAME — P = …, ε = …, c = …` for one state.
+fn title(name: &str, s: &SteadyState) -> String {
+    let op = &s.operating_point;
+    let mut t = format!(
+        "{name}: P = {} N, ε = {}°, c = {} m/s",
+        num(op.load, 4),
+        num(op.slip_angle.to_degrees(), 4),
+        num(op.speed, 4)
+    );
+    if op.longitudinal_force != 0.0 {
+        t.push_str(&format!(", F₁ = {} N", num(op.longitudinal_force, 4)));
+    }
+    if let Some(r) = op.path_radius {
+        t.push_str(&format!(", circle R = {} m", num(r, 4)));
+    }
+    if !s.warnings.is_empty() {
+        t.push_str(" (outside linear validity)");
+    }
+    t
+}
+
+fn point(args: &PlotArgs, load: f64, slip_angle_deg: f64) -> Result<OperatingPoint, Failure> {
+    super::steady::operating_point(load, slip_angle_deg, args.speed, &args.point)
+}
+
+fn single_state(
+    args: &PlotArgs,
+    rolling: &RollingTyre,
+    method: SteadyMethod,
+) -> Result<SteadyState, Failure> {
+    if args.loads.is_some() || args.slip_range_deg.is_some() {
+        return Err(Failure::Usage(
+            "this plot shows one steady state: give --load and --slip-angle-deg, not --loads or --slip-range-deg".into(),
+        ));
+    }
+    let p = point(
+        args,
+        args.load.unwrap_or(DEFAULT_LOAD),
+        args.slip_angle_deg.unwrap_or(DEFAULT_SHAPE_SLIP_DEG),
+    )?;
+    Ok(steady::solve(rolling, &p, method)?)
+}
+
+fn lateral_force(
+    args: &PlotArgs,
+    rolling: &RollingTyre,
+    method: SteadyMethod,
+    name: &str,
+) -> Result<LateralForce, Failure> {
+    if args.slip_angle_deg.is_some() {
+        return Err(Failure::Usage(
+            "lateral-force sweeps the slip angle: give --slip-range-deg START:STOP:STEP instead of --slip-angle-deg".into(),
+        ));
+    }
+    if args.point.path_radius.is_some() {
+        return Err(Failure::Usage(
+            "lateral-force is drawn for straight rolling: --path-radius does not apply".into(),
+        ));
+    }
+    let loads = match (&args.loads, args.load) {
+        (Some(_), Some(_)) => {
+            return Err(Failure::Usage(
+                "give either --load or --loads, not both".into(),
+            ))
+        }
+        (Some(l), None) => l.clone(),
+        (None, Some(p)) => vec![p],
+        (None, None) => DEFAULT_CURVE_LOADS.to_vec(),
+    };
+    if loads.is_empty() {
+        return Err(Failure::Usage("--loads needs at least one load (N)".into()));
+    }
+    let eps = match args.slip_range_deg {
+        None => {
+            let (a, b, s) = DEFAULT_SLIP_RANGE_DEG;
+            Sweepable::Range {
+                start: a,
+                stop: b,
+                step: s,
+            }
+            .values()
+        }
+        Some(r @ Sweepable::Range { .. }) => r.values(),
+        Some(Sweepable::Fixed(x)) => {
+            return Err(Failure::Usage(format!(
+                "--slip-range-deg {x} is a single value: give START:STOP:STEP"
+            )))
+        }
+    };
+    if eps.len() < 2 || eps.len() > 100_000 {
+        return Err(Failure::Usage(format!(
+            "--slip-range-deg gives {} slip angles: a plot needs from 2 to 100000",
+            eps.len()
+        )));
+    }
+    let d = rolling.derived();
+    let (cy, sigma) = (d.lateral_stiffness, d.relaxation_length);
+    let mut curves = Vec::new();
+    for &p in &loads {
+        // The string uses the model's own contact half-length a at this load (ε = 0).
+        let reference = steady::solve(rolling, &point(args, p, 0.0)?, method)?;
+        let a = 0.5 * reference.contact_length;
+        let cf = 2.0 * cy * (sigma + a).powi(2);
+        let cm = 2.0 * cy * a * (sigma * sigma + sigma * a + a * a / 3.0);
+        let mut c = LoadCurve {
+            load: p,
+            slip_angle_deg: eps.clone(),
+            f2: Vec::with_capacity(eps.len()),
+            m3: Vec::with_capacity(eps.len()),
+            string_f2: Vec::with_capacity(eps.len()),
+            string_m3: Vec::with_capacity(eps.len()),
+            outside_validity: !reference.warnings.is_empty(),
+        };
+        for &e in &eps {
+            let s = steady::solve(rolling, &point(args, p, e)?, method)?;
+            c.outside_validity |= !s.warnings.is_empty();
+            c.f2.push(s.loads.f2);
+            c.m3.push(s.loads.m3);
+            c.string_f2.push(cf * e.to_radians());
+            c.string_m3.push(-cm * e.to_radians());
+        }
+        curves.push(c);
+    }
+    Ok(LateralForce {
+        title: format!(
+            "{name}: lateral force and aligning moment, c = {} m/s",
+            num(args.speed, 4)
+        ),
+        method: method_text(method).to_string(),
+        curves,
+    })
+}
+
+fn load_sweep(
+    args: &PlotArgs,
+    rolling: &RollingTyre,
+    method: SteadyMethod,
+    name: &str,
+) -> Result<LoadSweep, Failure> {
+    if args.load.is_some() || args.slip_range_deg.is_some() {
+        return Err(Failure::Usage(
+            "the load plot sweeps the load: give --loads P1,P2,... (not --load or --slip-range-deg)"
+                .into(),
+        ));
+    }
+    let mut loads = args.loads.clone().unwrap_or_else(default_load_axis);
+    if loads.len() < 2 {
+        return Err(Failure::Usage(
+            "the load plot needs at least two loads in --loads".into(),
+        ));
+    }
+    loads.sort_by(f64::total_cmp);
+    loads.dedup();
+    let eps = args.slip_angle_deg.unwrap_or(0.0);
+    let r = rolling.tread_radius;
+    let mut points = Vec::with_capacity(loads.len());
+    for &p in &loads {
+        let s = steady::solve(rolling, &point(args, p, eps)?, method)?;
+        let lo = steady::solve(rolling, &point(args, p * (1.0 - LOAD_STEP), eps)?, method)?;
+        let hi = steady::solve(rolling, &point(args, p * (1.0 + LOAD_STEP), eps)?, method)?;
+        let k = 2.0 * LOAD_STEP * p / (r * (hi.d2 - lo.d2));
+        points.push(LoadPoint {
+            load: p,
+            contact_length_mm: s.contact_length * 1e3,
+            deflection_mm: r * s.d2 * 1e3,
+            vertical_stiffness_n_per_mm: k * 1e-3,
+            within_validity: s.warnings.is_empty(),
+        });
+    }
+    Ok(LoadSweep {
+        title: format!(
+            "{name}: contact and vertical stiffness against load, ε = {}°",
+            num(eps, 4)
+        ),
+        points,
+    })
+}
+
+/// α wrapped to (−π, π], samples sorted by it.
+fn wrapped_order(state: &SteadyState) -> Vec<(f64, usize)> {
+    use std::f64::consts::{PI, TAU};
+    let mut order: Vec<(f64, usize)> = state
+        .shape
+        .alpha
+        .iter()
+        .enumerate()
+        .map(|(i, &a)| {
+            let w = a - TAU * ((a + PI) / TAU).floor();
+            (if w <= -PI { w + TAU } else { w }, i)
+        })
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    order
+}
+
+fn tread_shape(state: &SteadyState, r: f64, title: &str) -> TreadShapePlot {
+    let sh = &state.shape;
+    let order = wrapped_order(state);
+    let mm = |v: &[f64]| -> Vec<f64> { order.iter().map(|&(_, i)| r * v[i] * 1e3).collect() };
+    TreadShapePlot {
+        title: title.to_string(),
+        alpha_deg: order.iter().map(|&(a, _)| a.to_degrees()).collect(),
+        radial_mm: mm(&sh.radial),
+        circumferential_mm: mm(&sh.circumferential),
+        lateral_mm: mm(&sh.lateral),
+        contact_deg: (state.alpha1.to_degrees(), state.alpha2.to_degrees()),
+    }
+}
+
+fn top_view(state: &SteadyState, r: f64, title: &str) -> TopView {
+    let sh = &state.shape;
+    let mut v = TopView {
+        title: title.to_string(),
+        x_mm: Vec::new(),
+        y_mm: Vec::new(),
+        in_contact: Vec::new(),
+        slip_angle_deg: state.operating_point.slip_angle.to_degrees(),
+        radius_mm: r * 1e3,
+    };
+    for (a, i) in wrapped_order(state) {
+        if a.cos() <= 0.0 {
+            continue; // upper half of the wheel: not part of the picture
+        }
+        let (u, vv, w) = (sh.radial[i], sh.circumferential[i], sh.lateral[i]);
+        v.x_mm
+            .push((-r * a.sin() * (1.0 + u) - r * vv * a.cos()) * 1e3);
+        v.y_mm.push(r * w * 1e3);
+        v.in_contact.push(sh.in_contact[i]);
+    }
+    v
+}

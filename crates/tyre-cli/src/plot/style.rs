@@ -1,0 +1,233 @@
+//! What every plot shares: the embedded font, colours, text sizes, and a builder for one
+//! panel (a cartesian chart with labelled axes and a light grid).
+
+use std::ops::Range;
+use std::sync::OnceLock;
+
+use plotters::coord::ranged1d::{AsRangedCoord, Ranged, ValueFormatter};
+use plotters::coord::types::RangedCoordf64;
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::PlotError;
+
+/// The embedded font: DejaVu Sans (licence in `assets/DejaVuSans-LICENSE.txt`).
+static FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+
+/// The font family every text of the plots uses (registered by [`register_fonts`]).
+pub const FONT: &str = "sans-serif";
+
+/// Registers the embedded font under [`FONT`] (once per process). Without it, `plotters`'
+/// `ab_glyph` text backend has no font at all and every text fails to draw.
+pub fn register_fonts() -> Result<(), PlotError> {
+    static DONE: OnceLock<Result<(), String>> = OnceLock::new();
+    DONE.get_or_init(|| {
+        plotters::style::register_font(FONT, FontStyle::Normal, FONT_BYTES)
+            .map_err(|_| "the embedded font assets/DejaVuSans.ttf is not a valid font".to_string())
+    })
+    .clone()
+    .map_err(PlotError)
+}
+
+/// Background of every picture.
+pub const BACKGROUND: RGBColor = WHITE;
+/// Text and axes.
+pub const INK: RGBColor = RGBColor(30, 30, 30);
+/// Light grid lines.
+pub const GRID: RGBColor = RGBColor(225, 225, 225);
+/// Shading of the contact arc.
+pub const CONTACT_SHADE: RGBColor = RGBColor(255, 200, 120);
+/// Shading of the region outside the linear theory's validity.
+pub const INVALID_SHADE: RGBColor = RGBColor(200, 200, 200);
+
+/// Series colours (colour-blind-friendly, after Okabe & Ito).
+pub const PALETTE: [RGBColor; 6] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+];
+
+/// The `i`-th series colour (cycling).
+pub fn colour(i: usize) -> RGBColor {
+    PALETTE[i % PALETTE.len()]
+}
+
+/// Text sizes, px.
+pub const TITLE_SIZE: f64 = 22.0;
+/// Axis descriptions.
+pub const DESC_SIZE: f64 = 17.0;
+/// Tick labels and legends.
+pub const LABEL_SIZE: f64 = 14.0;
+
+/// Width of data lines, px.
+pub const LINE_WIDTH: u32 = 2;
+/// Dash and gap of dashed lines, px.
+pub const DASH: (i32, i32) = (8, 5);
+
+/// A text style of `size` px in [`INK`].
+pub fn text(size: f64) -> TextStyle<'static> {
+    (FONT, size).into_font().color(&INK)
+}
+
+/// Puts a title line on top of `area` and returns the rest.
+pub fn titled<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    title: &str,
+) -> Result<DrawingArea<DB, Shift>, PlotError> {
+    Ok(area.titled(title, text(TITLE_SIZE))?)
+}
+
+/// Writes `note` centred in a strip at the bottom of `area` and returns the rest.
+pub fn with_footer<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    note: &str,
+) -> Result<DrawingArea<DB, Shift>, PlotError> {
+    let h = area.dim_in_pixel().1;
+    let (main, foot) = area.split_vertically(h.saturating_sub(28));
+    let (w, fh) = foot.dim_in_pixel();
+    foot.draw(&Text::new(
+        note.to_string(),
+        (w as i32 / 2, fh as i32 / 2),
+        text(LABEL_SIZE).pos(Pos::new(HPos::Center, VPos::Center)),
+    ))?;
+    Ok(main)
+}
+
+/// A chart builder with the margins and label areas of every panel.
+pub fn builder<'a, 'b, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+) -> ChartBuilder<'a, 'b, DB> {
+    let mut b = ChartBuilder::on(area);
+    b.margin(12)
+        .margin_right(24)
+        .x_label_area_size(48)
+        .y_label_area_size(78);
+    b
+}
+
+/// A tick label: `v` with four significant digits, `0` for round-off against `span`.
+pub fn tick(v: f64, span: f64) -> String {
+    if v.abs() <= 1e-9 * span.abs() {
+        "0".into()
+    } else {
+        crate::output::num(v, 4)
+    }
+}
+
+/// One panel: a chart over `x` × `y` on `area` with an optional caption, axis descriptions
+/// `x_desc` / `y_desc` (with units) and a light grid.
+pub fn panel<'a, DB, X>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: Option<&str>,
+    x: X,
+    y: Range<f64>,
+    x_desc: &str,
+    y_desc: &str,
+) -> Result<ChartContext<'a, DB, Cartesian2d<X::CoordDescType, RangedCoordf64>>, PlotError>
+where
+    DB: DrawingBackend,
+    X: AsRangedCoord<Value = f64>,
+    X::CoordDescType: Ranged<ValueType = f64> + ValueFormatter<f64>,
+{
+    let mut builder = builder(area);
+    if let Some(c) = caption {
+        builder.caption(c, text(DESC_SIZE));
+    }
+    let mut chart = builder.build_cartesian_2d(x, y)?;
+    let xr = chart.x_range();
+    let yr = chart.y_range();
+    let (xs, ys) = (xr.end - xr.start, yr.end - yr.start);
+    let fx = move |v: &f64| tick(*v, xs);
+    let fy = move |v: &f64| tick(*v, ys);
+    chart
+        .configure_mesh()
+        .light_line_style(TRANSPARENT)
+        .bold_line_style(GRID)
+        .axis_style(INK)
+        .label_style(text(LABEL_SIZE))
+        .axis_desc_style(text(DESC_SIZE))
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .draw()?;
+    Ok(chart)
+}
+
+/// Draws the legend of `chart` (the labelled series) at `position`.
+pub fn legend<'a, DB, CT>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), PlotError>
+where
+    DB: DrawingBackend + 'a,
+    CT: CoordTranslate,
+{
+    chart
+        .configure_series_labels()
+        .position(position)
+        .background_style(BACKGROUND.mix(0.9))
+        .border_style(INK)
+        .label_font(text(LABEL_SIZE))
+        .draw()?;
+    Ok(())
+}
+
+/// A solid legend sample in `c`.
+pub fn solid_key(c: RGBColor) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], c.stroke_width(LINE_WIDTH))
+}
+
+/// A dashed legend sample in `c` (two dashes).
+pub fn dashed_key(
+    c: RGBColor,
+) -> impl Fn((i32, i32)) -> DashedPathElement<std::vec::IntoIter<(i32, i32)>, i32> {
+    move |(x, y)| {
+        DashedPathElement::new(
+            vec![(x, y), (x + 24, y)],
+            DASH.0,
+            DASH.1,
+            c.stroke_width(LINE_WIDTH),
+        )
+    }
+}
+
+/// A filled-box legend sample in `c` at opacity `alpha`.
+pub fn box_key(c: RGBColor, alpha: f64) -> impl Fn((i32, i32)) -> Rectangle<(i32, i32)> {
+    move |(x, y)| Rectangle::new([(x, y - 6), (x + 24, y + 6)], c.mix(alpha).filled())
+}
+
+/// Dashed line through `points` in `c`.
+pub fn dashed<I>(points: I, c: RGBColor) -> DashedLineSeries<I::IntoIter, i32>
+where
+    I: IntoIterator,
+    I::IntoIter: Clone,
+{
+    DashedLineSeries::new(points, DASH.0, DASH.1, c.stroke_width(LINE_WIDTH))
+}
+
+/// `[min, max]` of the finite values of all `series`, widened by `pad` of the span on each
+/// side (and to a unit span around a constant); `(-1, 1)` when there is no finite value.
+pub fn span<'a>(series: impl IntoIterator<Item = &'a [f64]>, pad: f64) -> Range<f64> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for s in series {
+        for &v in s.iter().filter(|v| v.is_finite()) {
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+    }
+    if !lo.is_finite() {
+        return -1.0..1.0;
+    }
+    let w = hi - lo;
+    if w <= 1e-12 * lo.abs().max(hi.abs()).max(1e-300) {
+        let d = if lo == 0.0 { 1.0 } else { 0.5 * lo.abs() };
+        return lo - d..hi + d;
+    }
+    lo - pad * w..hi + pad * w
+}

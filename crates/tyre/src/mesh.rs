@@ -1,0 +1,679 @@
+//! The deformed sidewall surface `R(φ, ψ)` of a steady state as a triangle mesh (physics only;
+//! the file formats live in the command-line crate).
+//!
+//! Every point is (1.1), [`point_from_displacement`], with the second-order sidewall
+//! displacement [`Sidewall::displacement`] driven by the tread fields `U, V, W` of
+//! [`SteadyState::shape`] at that point's `α`.
+//!
+//! ## Frame
+//! Ground-fixed, right-handed, metres, **origin on the ground plane directly under the wheel
+//! centre**: `x` along the wheel's heading (forward, the side `α < 0`), `y` along the axle (the
+//! side `ψ > 0`), `z` up. It is the disc frame `Cxyz` of (1.1) at `t = 0` (`θ = 0`, so
+//! `φ = α + π/2`, D3.1) shifted up by the height of the centre `X3 = r(1 − d2)`; the `x` axis is
+//! the wheel plane's heading, not the velocity of the centre (they differ by the slip angle ε).
+//! At true scale (`scale = 1`) the tread points in the contact arc are on the ground, `z = 0`.
+//! The model's contact is a line (the tread), so the sidewall beside it is not held by the
+//! ground: in the contact it dips slightly below `z = 0` next to the tread line (by about 7% of
+//! the deflection `r d2` for the passenger preset), since the fibre slope `f'` has a kink at
+//! `ψ = 0`.
+//!
+//! ## Scale
+//! Real displacements are small, so the mesh can exaggerate them: with `scale = K` every
+//! point is `undeformed + K · (deformed − undeformed)`, where both are in the frame above (the
+//! wheel centre stays at its true height `r(1 − d2)`). `z` is then the exaggerated height
+//! above the true ground. A contact point whose undeformed position is at height `z0 ≤ 0`
+//! (the undeformed tyre on the same axle dips `r d2` into the ground) is drawn at
+//! `(1 − K) z0`: the contact edges stay near the ground and the flattened patch appears
+//! pushed in, up to `(K − 1) r d2` at its middle. [`SurfaceMesh::displacement_magnitude`]
+//! is always the true displacement.
+//!
+//! ## Layout
+//! `n_phi` columns of constant `α` (uniform, `α_i = −π + 2π i / n_phi`, so an even `n_phi` has
+//! a column at the bottom `α = 0`), `n_psi` rows of constant `ψ` (uniform from the bead `−ψ0`
+//! to the bead `+ψ0`; `n_psi` is odd so that a row lies exactly on the tread line `ψ = 0`,
+//! where the fibres kink). Point `(i, j)` (column `i`, row `j`) has index `i · n_psi + j`.
+//! The surface is closed around the circumference (column `n_phi − 1` joins column 0) and open
+//! at the beads (the rim is not part of it). Triangles are wound counter-clockwise seen from
+//! outside the tube, so `(p1 − p0) × (p2 − p0)` points along the outward normal `η1`.
+
+use crate::geometry::TorusGeometry;
+use crate::sidewall::{point_from_displacement, Sidewall, SidewallDisplacement, TreadDisplacement};
+use crate::steady::{SteadyState, TreadShape};
+
+use std::f64::consts::{PI, TAU};
+
+/// Default number of columns around the circumference (1° apart).
+pub const DEFAULT_N_PHI: usize = 360;
+/// Default number of rows across the sidewall, bead to bead (odd).
+pub const DEFAULT_N_PSI: usize = 41;
+/// Largest number of points of one mesh.
+pub const MAX_POINTS: usize = 20_000_000;
+
+/// Why a mesh could not be built.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum MeshError {
+    /// An input is outside its valid range.
+    #[error("{field} = {value} is not valid: {range}")]
+    InvalidInput {
+        /// Name of the input (`scale`, `n_phi`, `n_psi`).
+        field: &'static str,
+        /// Value given.
+        value: f64,
+        /// Valid range.
+        range: &'static str,
+    },
+    /// The steady state's tread shape cannot be interpolated.
+    #[error("the steady state's tread shape is not usable: {reason}")]
+    InvalidShape {
+        /// What is wrong.
+        reason: String,
+    },
+}
+
+/// The deformed sidewall surface of a steady state (see the module docs for frame and layout).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurfaceMesh {
+    /// Deformed positions at the requested scale, m, ground frame (z up, ground `z = 0`).
+    pub positions: Vec<[f64; 3]>,
+    /// Undeformed positions (the inflated torus section on the same axle), m, same frame.
+    pub undeformed: Vec<[f64; 3]>,
+    /// `|deformed − undeformed|` at true scale, m.
+    pub displacement_magnitude: Vec<f64>,
+    /// Whether the point's column (its `α`) lies in the contact arc `[α1, α2]`.
+    pub in_contact: Vec<bool>,
+    /// Triangles (indices into the point arrays), wound so their normals point out of the tube.
+    pub triangles: Vec<[u32; 3]>,
+    /// Number of columns (around the circumference).
+    pub n_phi: usize,
+    /// Number of rows (across the sidewall, bead to bead).
+    pub n_psi: usize,
+    /// `α` of each column, rad (`φ = α + π/2`).
+    pub alpha: Vec<f64>,
+    /// `ψ` of each row, rad, from `−ψ0` to `ψ0`; row `n_psi / 2` is exactly 0.
+    pub psi: Vec<f64>,
+    /// The displacement scale factor used for [`SurfaceMesh::positions`].
+    pub scale: f64,
+    /// Height of the wheel centre above the ground, `r(1 − d2)`, m.
+    pub centre_height: f64,
+}
+
+impl SurfaceMesh {
+    /// Index of point `(i_phi, j_psi)`.
+    pub fn index(&self, i_phi: usize, j_psi: usize) -> usize {
+        i_phi * self.n_psi + j_psi
+    }
+
+    /// The row index of the tread line `ψ = 0`.
+    pub fn tread_row(&self) -> usize {
+        self.n_psi / 2
+    }
+
+    /// Unit vertex normals of the surface through `points` (the mesh's own
+    /// [`SurfaceMesh::positions`] or [`SurfaceMesh::undeformed`]): the area-weighted mean of the
+    /// adjacent triangles' normals, pointing out of the tube.
+    pub fn vertex_normals(&self, points: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        let mut normals = vec![[0.0; 3]; points.len()];
+        for t in &self.triangles {
+            let [p0, p1, p2] = t.map(|k| points[k as usize]);
+            let n = cross(sub(p1, p0), sub(p2, p0));
+            for &k in t {
+                for c in 0..3 {
+                    normals[k as usize][c] += n[c];
+                }
+            }
+        }
+        normals
+            .into_iter()
+            .map(|n| {
+                let len = dot(n, n).sqrt();
+                if len > 0.0 {
+                    n.map(|c| c / len)
+                } else {
+                    n
+                }
+            })
+            .collect()
+    }
+
+    /// Volume enclosed by the surface through `points` and the rim (the cylinder joining the
+    /// two bead circles), m³, by the divergence theorem: `Σ p0 · (p1 × p2) / 6` over the
+    /// triangles of the closed surface. Positive when the triangles are wound outward.
+    pub fn enclosed_volume(&self, points: &[[f64; 3]]) -> f64 {
+        let tet = |a: usize, b: usize, c: usize| dot(points[a], cross(points[b], points[c])) / 6.0;
+        let sidewall: f64 = self
+            .triangles
+            .iter()
+            .map(|t| tet(t[0] as usize, t[1] as usize, t[2] as usize))
+            .sum();
+        // The rim continues the meridian from the bead at +ψ0 (row n_psi − 1) back to −ψ0.
+        let (top, bottom) = (self.n_psi - 1, 0);
+        let rim: f64 = (0..self.n_phi)
+            .map(|i| {
+                let next = (i + 1) % self.n_phi;
+                let (a, b) = (self.index(i, top), self.index(next, top));
+                let (c, d) = (self.index(next, bottom), self.index(i, bottom));
+                tet(a, b, c) + tet(a, c, d)
+            })
+            .sum();
+        sidewall + rim
+    }
+
+    /// Smallest and largest coordinates of `points`, `([x, y, z], [x, y, z])`.
+    pub fn bounds(points: &[[f64; 3]]) -> ([f64; 3], [f64; 3]) {
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for p in points {
+            for c in 0..3 {
+                lo[c] = lo[c].min(p[c]);
+                hi[c] = hi[c].max(p[c]);
+            }
+        }
+        (lo, hi)
+    }
+}
+
+fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+/// Periodic interpolation of the tread fields of a [`TreadShape`].
+///
+/// Linear in `α` between neighbouring samples, but of the tread point's position in the wheel
+/// plane rather than of `U, V` themselves: `H = (1 + U) cos α − V sin α` (height below the
+/// centre / r) and `L = (1 + U) sin α + V cos α` (D3.3), then `1 + U = H cos α + L sin α`,
+/// `V = −H sin α + L cos α`; `W` directly. In the contact `H = 1 − d2` and `L` is linear in α
+/// (D3.3), and the contact edges are samples of the shape, so the interpolated contact is
+/// exactly flat and on the ground.
+#[derive(Debug, Clone)]
+pub struct TreadInterpolator {
+    alpha: Vec<f64>,
+    h: Vec<f64>,
+    l: Vec<f64>,
+    w: Vec<f64>,
+}
+
+impl TreadInterpolator {
+    /// Checks `shape` (equal lengths, at least two samples, α non-decreasing over at most one
+    /// revolution, finite values) and prepares the interpolation.
+    pub fn new(shape: &TreadShape) -> Result<Self, MeshError> {
+        let n = shape.alpha.len();
+        let bad = |reason: String| Err(MeshError::InvalidShape { reason });
+        if n < 2 {
+            return bad(format!("{n} samples, at least 2 needed"));
+        }
+        if [
+            shape.radial.len(),
+            shape.circumferential.len(),
+            shape.lateral.len(),
+        ]
+        .iter()
+        .any(|&m| m != n)
+        {
+            return bad("the α, U, V, W arrays have different lengths".into());
+        }
+        let finite = shape
+            .alpha
+            .iter()
+            .chain(&shape.radial)
+            .chain(&shape.circumferential)
+            .chain(&shape.lateral)
+            .all(|x| x.is_finite());
+        if !finite {
+            return bad("a sample is not finite".into());
+        }
+        if shape.alpha.windows(2).any(|w| w[1] < w[0]) {
+            return bad("α is not increasing".into());
+        }
+        let span = shape.alpha[n - 1] - shape.alpha[0];
+        if span > TAU * (1.0 + 1e-12) || span <= 0.0 {
+            return bad(format!("α spans {span} rad, expected one revolution"));
+        }
+        let (mut h, mut l) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for k in 0..n {
+            let (s, c) = shape.alpha[k].sin_cos();
+            let (a, v) = (1.0 + shape.radial[k], shape.circumferential[k]);
+            h.push(a * c - v * s);
+            l.push(a * s + v * c);
+        }
+        Ok(Self {
+            alpha: shape.alpha.clone(),
+            h,
+            l,
+            w: shape.lateral.clone(),
+        })
+    }
+
+    /// `U, V, W` at `alpha` (any real; periodic with period 2π).
+    pub fn at(&self, alpha: f64) -> TreadDisplacement {
+        let n = self.alpha.len();
+        let start = self.alpha[0];
+        let x = start + (alpha - start).rem_euclid(TAU);
+        // Interval [k, k + 1]; past the last sample, wrap to the first one plus 2π.
+        let k = self.alpha.partition_point(|&a| a <= x).saturating_sub(1);
+        let (k1, a0, a1) = if k + 1 < n {
+            (k + 1, self.alpha[k], self.alpha[k + 1])
+        } else {
+            (0, self.alpha[k], start + TAU)
+        };
+        let t = if a1 > a0 {
+            ((x - a0) / (a1 - a0)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let lerp = |f: &[f64]| f[k] + t * (f[k1] - f[k]);
+        let (h, l, w) = (lerp(&self.h), lerp(&self.l), lerp(&self.w));
+        let (s, c) = x.sin_cos();
+        TreadDisplacement {
+            radial: h * c + l * s - 1.0,
+            circumferential: -h * s + l * c,
+            lateral: w,
+        }
+    }
+}
+
+/// Whether `alpha` lies in the contact arc `[alpha1, alpha2]` (modulo 2π).
+fn in_arc(alpha: f64, alpha1: f64, alpha2: f64) -> bool {
+    let x = alpha1 + (alpha - alpha1).rem_euclid(TAU);
+    x <= alpha2 + 1e-12
+}
+
+/// Builds the deformed sidewall surface of `state` for the tyre of `geometry` with the
+/// kinematics `sidewall` (whose reading of (1.12) decides the second-order terms), with
+/// `n_phi ≥ 3` columns around the circumference, an odd `n_psi ≥ 3` rows across the sidewall,
+/// and the displacements multiplied by `scale` (finite, > 0) in
+/// [`SurfaceMesh::positions`]. See the module docs for the frame.
+pub fn deformed_sidewall(
+    geometry: &TorusGeometry,
+    sidewall: &Sidewall,
+    state: &SteadyState,
+    n_phi: usize,
+    n_psi: usize,
+    scale: f64,
+) -> Result<SurfaceMesh, MeshError> {
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err(MeshError::InvalidInput {
+            field: "scale",
+            value: scale,
+            range: "finite, > 0",
+        });
+    }
+    if n_phi < 3 {
+        return Err(MeshError::InvalidInput {
+            field: "n_phi",
+            value: n_phi as f64,
+            range: "at least 3",
+        });
+    }
+    if n_psi < 3 || n_psi % 2 == 0 {
+        return Err(MeshError::InvalidInput {
+            field: "n_psi",
+            value: n_psi as f64,
+            range: "odd (a row on the tread line ψ = 0), at least 3",
+        });
+    }
+    if n_phi.saturating_mul(n_psi) > MAX_POINTS {
+        return Err(MeshError::InvalidInput {
+            field: "n_phi × n_psi",
+            value: n_phi as f64 * n_psi as f64,
+            range: "at most 20000000 points",
+        });
+    }
+    let tread = TreadInterpolator::new(&state.shape)?;
+    let r = geometry.tread_radius();
+    let centre_height = r * (1.0 - state.d2);
+    let psi0 = sidewall.bead_half_angle();
+    let half = (n_psi / 2) as f64;
+    let psi: Vec<f64> = (0..n_psi)
+        .map(|j| {
+            // Exactly −ψ0, 0 and ψ0 at the ends and the middle.
+            let k = j as f64 - half;
+            psi0 * k / half
+        })
+        .collect();
+    let alpha: Vec<f64> = (0..n_phi)
+        .map(|i| PI * (2.0 * i as f64 - n_phi as f64) / n_phi as f64)
+        .collect();
+    let lift = |p: [f64; 3]| [p[0], p[1], p[2] + centre_height];
+
+    let n = n_phi * n_psi;
+    let mut positions = Vec::with_capacity(n);
+    let mut undeformed = Vec::with_capacity(n);
+    let mut magnitude = Vec::with_capacity(n);
+    let mut in_contact = Vec::with_capacity(n);
+    for &al in &alpha {
+        let phi = al + 0.5 * PI;
+        let t = tread.at(al);
+        let contact = in_arc(al, state.alpha1, state.alpha2);
+        for &ps in &psi {
+            let p0 = lift(point_from_displacement(
+                geometry,
+                phi,
+                ps,
+                SidewallDisplacement::default(),
+            ));
+            let p1 = lift(point_from_displacement(
+                geometry,
+                phi,
+                ps,
+                sidewall.displacement(ps, t),
+            ));
+            let d = sub(p1, p0);
+            positions.push([
+                p0[0] + scale * d[0],
+                p0[1] + scale * d[1],
+                p0[2] + scale * d[2],
+            ]);
+            undeformed.push(p0);
+            magnitude.push(dot(d, d).sqrt());
+            in_contact.push(contact);
+        }
+    }
+
+    let mut triangles = Vec::with_capacity(2 * n_phi * (n_psi - 1));
+    let idx = |i: usize, j: usize| (i * n_psi + j) as u32;
+    for i in 0..n_phi {
+        let next = (i + 1) % n_phi;
+        for j in 0..n_psi - 1 {
+            // ∂R/∂φ × ∂R/∂ψ points along η1 (out of the tube).
+            triangles.push([idx(i, j), idx(next, j), idx(next, j + 1)]);
+            triangles.push([idx(i, j), idx(next, j + 1), idx(i, j + 1)]);
+        }
+    }
+
+    Ok(SurfaceMesh {
+        positions,
+        undeformed,
+        displacement_magnitude: magnitude,
+        in_contact,
+        triangles,
+        n_phi,
+        n_psi,
+        alpha,
+        psi,
+        scale,
+        centre_height,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::steady::{solve, OperatingPoint, RollingTyre, SteadyMethod};
+    use crate::{Reading, Tyre};
+
+    struct Case {
+        tyre: Tyre,
+        sidewall: Sidewall,
+        state: SteadyState,
+    }
+
+    fn case(point: OperatingPoint) -> Case {
+        let tyre = Tyre::preset("passenger").unwrap();
+        let sidewall = Sidewall::new(tyre.geometry(), Reading::Consistent);
+        let rolling = RollingTyre::new(&tyre, Reading::Consistent);
+        let state = solve(&rolling, &point, SteadyMethod::Exact).unwrap();
+        Case {
+            tyre,
+            sidewall,
+            state,
+        }
+    }
+
+    fn straight() -> Case {
+        case(OperatingPoint::straight(300.0, 2f64.to_radians()))
+    }
+
+    fn mesh(c: &Case, n_phi: usize, n_psi: usize, scale: f64) -> SurfaceMesh {
+        deformed_sidewall(
+            c.tyre.geometry(),
+            &c.sidewall,
+            &c.state,
+            n_phi,
+            n_psi,
+            scale,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn counts_and_layout() {
+        let c = straight();
+        let m = mesh(&c, 120, 21, 1.0);
+        assert_eq!(m.positions.len(), 120 * 21);
+        assert_eq!(m.undeformed.len(), 120 * 21);
+        assert_eq!(m.displacement_magnitude.len(), 120 * 21);
+        assert_eq!(m.in_contact.len(), 120 * 21);
+        assert_eq!(m.triangles.len(), 2 * 120 * 20);
+        assert!(m
+            .triangles
+            .iter()
+            .flatten()
+            .all(|&k| (k as usize) < m.positions.len()));
+        // Every interior edge is shared by exactly two triangles, in opposite directions
+        // (consistently oriented); the bead circles are the only boundary.
+        let mut edges = std::collections::HashMap::new();
+        for t in &m.triangles {
+            for e in 0..3 {
+                *edges.entry((t[e], t[(e + 1) % 3])).or_insert(0) += 1;
+            }
+        }
+        let mut boundary = 0;
+        for (&(a, b), &count) in &edges {
+            assert_eq!(count, 1, "edge {a}→{b} used twice in one direction");
+            if !edges.contains_key(&(b, a)) {
+                boundary += 1;
+            }
+        }
+        assert_eq!(boundary, 2 * 120);
+        assert_eq!(m.psi[m.tread_row()], 0.0);
+        let psi0 = c.tyre.geometry().bead_half_angle();
+        assert_eq!(m.psi[0], -psi0);
+        assert_eq!(m.psi[20], psi0);
+        assert_eq!(m.alpha[60], 0.0);
+    }
+
+    #[test]
+    fn rejects_bad_inputs_naming_the_field() {
+        let c = straight();
+        let g = c.tyre.geometry();
+        for (n_phi, n_psi, scale, field) in [
+            (36, 21, 0.0, "scale"),
+            (36, 21, -1.0, "scale"),
+            (36, 21, f64::NAN, "scale"),
+            (36, 21, f64::INFINITY, "scale"),
+            (2, 21, 1.0, "n_phi"),
+            (36, 20, 1.0, "n_psi"),
+            (36, 1, 1.0, "n_psi"),
+        ] {
+            let e = deformed_sidewall(g, &c.sidewall, &c.state, n_phi, n_psi, scale).unwrap_err();
+            assert!(
+                matches!(e, MeshError::InvalidInput { field: f, .. } if f == field),
+                "{e}"
+            );
+            assert!(e.to_string().starts_with(field), "{e}");
+        }
+    }
+
+    #[test]
+    fn undeformed_mesh_is_the_torus_section() {
+        let c = straight();
+        let g = c.tyre.geometry();
+        let (a, b) = (g.torus_radius(), g.tube_radius());
+        let m = mesh(&c, 90, 31, 3.0);
+        for i in 0..m.n_phi {
+            for j in 0..m.n_psi {
+                let p = m.undeformed[m.index(i, j)];
+                let (x, y, z) = (p[0], p[1], p[2] - m.centre_height);
+                let rho = x.hypot(z);
+                assert!(((rho - a).hypot(y) - b).abs() < 1e-12);
+                assert!(((y).atan2(rho - a) - m.psi[j]).abs() < 1e-12);
+                // φ = α + π/2: the point's direction in the wheel plane is e_x(φ).
+                let phi = m.alpha[i] + 0.5 * PI;
+                assert!((x - rho * phi.cos()).abs() < 1e-12);
+                assert!((z + rho * phi.sin()).abs() < 1e-12);
+            }
+        }
+        // The bottom of the undeformed tread line dips r d2 into the ground.
+        let bottom = m.undeformed[m.index(45, m.tread_row())];
+        assert!((bottom[2] + g.tread_radius() * c.state.d2).abs() < 1e-12);
+    }
+
+    #[test]
+    fn outward_orientation_and_volume() {
+        let c = straight();
+        let g = c.tyre.geometry();
+        let m = mesh(&c, 360, 61, 1.0);
+        let v0 = m.enclosed_volume(&m.undeformed);
+        let exact = g.enclosed_volume();
+        assert!(v0 > 0.0);
+        assert!((v0 / exact - 1.0).abs() < 2e-3, "{v0} vs {exact}");
+        let v = m.enclosed_volume(&m.positions);
+        assert!(v > 0.0);
+        assert!((v / v0 - 1.0).abs() < 0.05, "{v} vs {v0}");
+        // Vertex normals of the undeformed surface are η1.
+        let normals = m.vertex_normals(&m.undeformed);
+        for i in [0, 100, 200] {
+            for j in [1, 30, 59] {
+                let k = m.index(i, j);
+                let phi = m.alpha[i] + 0.5 * PI;
+                let (sp, cp) = m.psi[j].sin_cos();
+                let eta1 = [cp * phi.cos(), sp, -cp * phi.sin()];
+                assert!(dot(normals[k], eta1) > 0.999, "{:?} {eta1:?}", normals[k]);
+            }
+        }
+    }
+
+    #[test]
+    fn contact_lies_on_the_ground() {
+        let c = straight();
+        let r = c.tyre.geometry().tread_radius();
+        let m = mesh(&c, 720, 41, 1.0);
+        let row = m.tread_row();
+        let mut contact_columns = 0;
+        for i in 0..m.n_phi {
+            let k = m.index(i, row);
+            if m.in_contact[k] {
+                contact_columns += 1;
+                assert!(m.positions[k][2].abs() < 1e-9 * r, "{}", m.positions[k][2]);
+                assert!(m.alpha[i] >= c.state.alpha1 && m.alpha[i] <= c.state.alpha2);
+            } else {
+                assert!(m.positions[k][2] > 0.0);
+            }
+        }
+        let expected = (c.state.alpha2 - c.state.alpha1) / (TAU / 720.0);
+        assert!((contact_columns as f64 - expected).abs() <= 1.0);
+        // The model's contact is a line: the sidewall next to the tread line is not held by
+        // the ground and dips slightly below it in the contact (about 0.3 mm, 7% of the
+        // deflection r d2, here), because the fibre slope f' has a kink at ψ = 0 (f''(0±) ≠ 0).
+        let (lo, _) = SurfaceMesh::bounds(&m.positions);
+        let deflection = r * c.state.d2;
+        assert!(
+            lo[2] < 0.0 && lo[2] > -0.1 * deflection,
+            "{} vs {deflection}",
+            lo[2]
+        );
+        let lowest = (0..m.positions.len())
+            .min_by(|&p, &q| m.positions[p][2].total_cmp(&m.positions[q][2]))
+            .unwrap();
+        assert!(m.in_contact[lowest]);
+        // At scale K the contact points are at (1 − K) z0.
+        let k5 = mesh(&c, 720, 41, 5.0);
+        for i in 0..m.n_phi {
+            let k = m.index(i, row);
+            if m.in_contact[k] {
+                let z0 = m.undeformed[k][2];
+                assert!((k5.positions[k][2] + 4.0 * z0).abs() < 1e-9 * r);
+            }
+        }
+    }
+
+    #[test]
+    fn contact_lies_on_the_ground_on_a_circle() {
+        let mut point = OperatingPoint::straight(500.0, 0.0);
+        point.path_radius = Some(20.0);
+        let c = case(point);
+        let r = c.tyre.geometry().tread_radius();
+        let m = mesh(&c, 360, 21, 1.0);
+        let row = m.tread_row();
+        let mut found = 0;
+        for i in 0..m.n_phi {
+            let k = m.index(i, row);
+            if m.in_contact[k] {
+                found += 1;
+                assert!(m.positions[k][2].abs() < 1e-9 * r, "{}", m.positions[k][2]);
+            }
+        }
+        assert!(found > 3);
+    }
+
+    #[test]
+    fn scale_multiplies_the_displacement() {
+        let c = straight();
+        let m1 = mesh(&c, 60, 11, 1.0);
+        let m7 = mesh(&c, 60, 11, 7.0);
+        assert_eq!(m1.undeformed, m7.undeformed);
+        assert_eq!(m1.displacement_magnitude, m7.displacement_magnitude);
+        for k in 0..m1.positions.len() {
+            for d in 0..3 {
+                let expect = m1.undeformed[k][d] + 7.0 * (m1.positions[k][d] - m1.undeformed[k][d]);
+                assert!((m7.positions[k][d] - expect).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn displacement_magnitude_range() {
+        let c = straight();
+        let g = c.tyre.geometry();
+        let r = g.tread_radius();
+        let m = mesh(&c, 360, 41, 1.0);
+        // Beads do not move.
+        for i in 0..m.n_phi {
+            for j in [0, m.n_psi - 1] {
+                assert!(m.displacement_magnitude[m.index(i, j)] < 1e-12);
+            }
+        }
+        // The largest displacement is at least the centre's deflection r d2 (the bottom of the
+        // tread is pushed up by it) and small against the tube radius.
+        let max = m.displacement_magnitude.iter().cloned().fold(0.0, f64::max);
+        let bottom = m.displacement_magnitude[m.index(180, m.tread_row())];
+        assert!(bottom >= r * c.state.d2 * (1.0 - 1e-9), "{bottom}");
+        assert!(max >= bottom && max < 0.5 * g.tube_radius(), "{max}");
+        // True-scale magnitude equals the distance between the two meshes at scale 1.
+        for k in (0..m.positions.len()).step_by(97) {
+            let d = sub(m.positions[k], m.undeformed[k]);
+            assert!((dot(d, d).sqrt() - m.displacement_magnitude[k]).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn interpolation_reproduces_the_samples() {
+        let c = straight();
+        let interp = TreadInterpolator::new(&c.state.shape).unwrap();
+        let s = &c.state.shape;
+        for k in (0..s.alpha.len()).step_by(7) {
+            let t = interp.at(s.alpha[k] + TAU);
+            assert!((t.radial - s.radial[k]).abs() < 1e-12);
+            assert!((t.circumferential - s.circumferential[k]).abs() < 1e-12);
+            assert!((t.lateral - s.lateral[k]).abs() < 1e-12);
+        }
+        let bad = TreadShape::default();
+        assert!(matches!(
+            TreadInterpolator::new(&bad),
+            Err(MeshError::InvalidShape { .. })
+        ));
+    }
+}

@@ -31,244 +31,17 @@
 //! themselves (with a floor of 1e-8 of the natural scale for quantities that vanish, e.g. `d1` at
 //! `F1 = 0`).
 
-use std::f64::consts::{PI, TAU};
+mod common_steady;
+
+use std::f64::consts::TAU;
 
 use tyre::steady::{
     solve, Direction, LateralClosure, OperatingPoint, RollingTyre, SteadyMethod, SteadyState,
 };
-use tyre::{Reading, Tyre};
+
+use common_steady::{integrate, rel, rolling, Linear, Shooting, ShootingSolution};
 
 const TOL: f64 = 1e-8;
-
-fn rolling(name: &str) -> RollingTyre {
-    RollingTyre::new(&Tyre::preset(name).unwrap(), Reading::Consistent)
-}
-
-// ---------------------------------------------------------------------------------------------
-// Small dense linear algebra and RK4.
-
-/// Solves `a x = b` (row-major `n × n`) by Gaussian elimination with partial pivoting, after
-/// scaling every row to unit maximum.
-fn solve_dense(mut a: Vec<f64>, mut b: Vec<f64>) -> Vec<f64> {
-    let n = b.len();
-    for i in 0..n {
-        let s = a[i * n..(i + 1) * n]
-            .iter()
-            .fold(0.0_f64, |m, x| m.max(x.abs()));
-        assert!(s > 0.0, "empty row {i}");
-        for x in &mut a[i * n..(i + 1) * n] {
-            *x /= s;
-        }
-        b[i] /= s;
-    }
-    for col in 0..n {
-        let piv = (col..n)
-            .max_by(|&i, &j| a[i * n + col].abs().total_cmp(&a[j * n + col].abs()))
-            .unwrap();
-        assert!(a[piv * n + col].abs() > 1e-300, "singular system");
-        if piv != col {
-            for k in 0..n {
-                a.swap(piv * n + k, col * n + k);
-            }
-            b.swap(piv, col);
-        }
-        for row in col + 1..n {
-            let f = a[row * n + col] / a[col * n + col];
-            if f == 0.0 {
-                continue;
-            }
-            for k in col..n {
-                a[row * n + k] -= f * a[col * n + k];
-            }
-            b[row] -= f * b[col];
-        }
-    }
-    let mut x = vec![0.0; n];
-    for row in (0..n).rev() {
-        let mut s = b[row];
-        for k in row + 1..n {
-            s -= a[row * n + k] * x[k];
-        }
-        x[row] = s / a[row * n + row];
-    }
-    x
-}
-
-/// The companion system `y' = A y` of `y^(m) = Σ_i c_i y^(i)`.
-#[derive(Clone)]
-struct Companion {
-    c: Vec<f64>,
-    /// RK4 step, rad.
-    h: f64,
-}
-
-impl Companion {
-    /// `rate`: a bound on the growth rates (per rad); RK4 steps satisfy `h·rate ≤ 1e-3`.
-    fn new(c: Vec<f64>, rate: f64, step_scale: f64) -> Self {
-        Self {
-            c,
-            h: 1e-3 * step_scale / rate,
-        }
-    }
-
-    fn dim(&self) -> usize {
-        self.c.len()
-    }
-
-    fn rhs(&self, y: &[f64]) -> Vec<f64> {
-        let m = self.dim();
-        let mut d: Vec<f64> = y[1..].to_vec();
-        d.push((0..m).map(|i| self.c[i] * y[i]).sum());
-        d
-    }
-
-    /// Integrates `y` over `len` (≥ 0) with RK4 steps of at most `h`.
-    fn propagate(&self, y: &[f64], len: f64) -> Vec<f64> {
-        let steps = (len / self.h).ceil().max(1.0) as usize;
-        let h = len / steps as f64;
-        let mut y = y.to_vec();
-        let axpy = |y: &[f64], k: &[f64], s: f64| -> Vec<f64> {
-            y.iter().zip(k).map(|(a, b)| a + s * b).collect()
-        };
-        for _ in 0..steps {
-            let k1 = self.rhs(&y);
-            let k2 = self.rhs(&axpy(&y, &k1, 0.5 * h));
-            let k3 = self.rhs(&axpy(&y, &k2, 0.5 * h));
-            let k4 = self.rhs(&axpy(&y, &k3, h));
-            for i in 0..y.len() {
-                y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-            }
-        }
-        y
-    }
-
-    /// Transition matrix over `len`, column j = propagate(e_j), row-major.
-    fn transition(&self, len: f64) -> Vec<f64> {
-        let m = self.dim();
-        let mut phi = vec![0.0; m * m];
-        for j in 0..m {
-            let mut e = vec![0.0; m];
-            e[j] = 1.0;
-            let col = self.propagate(&e, len);
-            for i in 0..m {
-                phi[i * m + j] = col[i];
-            }
-        }
-        phi
-    }
-}
-
-/// Multiple-shooting discretisation of the free arc `[a, b]`: `M` segments, node values are
-/// unknowns `0..m(M+1)`, then `extra` further unknowns. Returns the system with the continuity
-/// rows filled; the caller adds the `m + extra` boundary rows.
-struct Shooting {
-    sys: Companion,
-    a: f64,
-    b: f64,
-    segments: usize,
-    extra: usize,
-    rows: Vec<Vec<f64>>,
-    rhs: Vec<f64>,
-}
-
-impl Shooting {
-    fn new(sys: Companion, a: f64, b: f64, extra: usize, growth_rate: f64) -> Self {
-        let m = sys.dim();
-        let segments = (((b - a) * growth_rate / 1.2).ceil() as usize).max(8);
-        let seg = (b - a) / segments as f64;
-        let phi = sys.transition(seg);
-        let n = m * (segments + 1) + extra;
-        let mut rows = Vec::new();
-        let mut rhs = Vec::new();
-        for j in 0..segments {
-            for i in 0..m {
-                let mut row = vec![0.0; n];
-                row[m * (j + 1) + i] = 1.0;
-                for k in 0..m {
-                    row[m * j + k] = -phi[i * m + k];
-                }
-                rows.push(row);
-                rhs.push(0.0);
-            }
-        }
-        Self {
-            sys,
-            a,
-            b,
-            segments,
-            extra,
-            rows,
-            rhs,
-        }
-    }
-
-    fn unknowns(&self) -> usize {
-        self.sys.dim() * (self.segments + 1) + self.extra
-    }
-
-    /// Index of component `i` of the node at `a` (`left = true`) or `b`.
-    fn node(&self, left: bool, i: usize) -> usize {
-        if left {
-            i
-        } else {
-            self.sys.dim() * self.segments + i
-        }
-    }
-
-    fn param(&self, p: usize) -> usize {
-        self.sys.dim() * (self.segments + 1) + p
-    }
-
-    fn push(&mut self, row: Vec<f64>, rhs: f64) {
-        self.rows.push(row);
-        self.rhs.push(rhs);
-    }
-
-    fn zero_row(&self) -> Vec<f64> {
-        vec![0.0; self.unknowns()]
-    }
-
-    fn solve(self) -> ShootingSolution {
-        let n = self.unknowns();
-        assert_eq!(self.rows.len(), n, "square system");
-        let a: Vec<f64> = self.rows.into_iter().flatten().collect();
-        let x = solve_dense(a, self.rhs);
-        ShootingSolution {
-            sys: self.sys,
-            a: self.a,
-            b: self.b,
-            segments: self.segments,
-            x,
-        }
-    }
-}
-
-struct ShootingSolution {
-    sys: Companion,
-    a: f64,
-    b: f64,
-    segments: usize,
-    x: Vec<f64>,
-}
-
-impl ShootingSolution {
-    fn param(&self, p: usize) -> f64 {
-        self.x[self.sys.dim() * (self.segments + 1) + p]
-    }
-
-    fn node(&self, j: usize) -> &[f64] {
-        let m = self.sys.dim();
-        &self.x[m * j..m * (j + 1)]
-    }
-
-    /// `y(α)` for α on the arc, integrated from the nearest node to the left.
-    fn at(&self, alpha: f64) -> Vec<f64> {
-        let seg = (self.b - self.a) / self.segments as f64;
-        let j = (((alpha - self.a) / seg).floor().max(0.0) as usize).min(self.segments - 1);
-        let x0 = self.a + j as f64 * seg;
-        self.sys.propagate(self.node(j), (alpha - x0).max(0.0))
-    }
-}
 
 // ---------------------------------------------------------------------------------------------
 // Problem E as a BVP.
@@ -300,37 +73,6 @@ struct BvpState {
     lateral: ShootingSolution,
 }
 
-/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n).
-fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-16 {
-                    break;
-                }
-            }
-            (x, 2.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
-}
-
-fn integrate(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    let gl = gauss_legendre(24);
-    let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
-    gl.iter().map(|&(x, w)| w * f(m + h * x)).sum::<f64>() * h
-}
-
 /// Solves the free-arc BVP for the edges, slip angle, speed, closure and direction of `st`.
 /// `step_scale` scales the RK4 step (1 = nominal, 2 = doubled for the error estimate).
 fn bvp(tyre: &RollingTyre, st: &SteadyState, step_scale: f64) -> BvpState {
@@ -351,7 +93,7 @@ fn bvp(tyre: &RollingTyre, st: &SteadyState, step_scale: f64) -> BvpState {
 
     // --- in plane: y = (V, V', V'', V'''), V'''' = −c4 V'' − c0 V; extra unknowns
     //     d1, d2, ν11, ν12, ν31, ν32.
-    let sys = Companion::new(vec![-c0, 0.0, -c4, 0.0], rate_v, step_scale);
+    let sys = Linear::companion(vec![-c0, 0.0, -c4, 0.0], rate_v, step_scale);
     let mut sh = Shooting::new(sys, arc_a, arc_b, 6, rate_v);
     let (id1, id2) = (sh.param(0), sh.param(1));
     for (k, (ak, left, sg)) in [(a1, false, 1.0), (a2, true, -1.0)].into_iter().enumerate() {
@@ -437,7 +179,7 @@ fn bvp(tyre: &RollingTyre, st: &SteadyState, step_scale: f64) -> BvpState {
     }
 
     // --- lateral: y = (W, W'), W'' = −(n3/n0) W; extra unknowns d3, ν21, ν22.
-    let sys = Companion::new(vec![-n.n3 / n.n0, 0.0], rate_w, step_scale);
+    let sys = Linear::companion(vec![-n.n3 / n.n0, 0.0], rate_w, step_scale);
     let mut sh = Shooting::new(sys, arc_a, arc_b, 3, rate_w);
     let id3 = sh.param(0);
     for (k, (ak, left, sg)) in [(a1, false, 1.0), (a2, true, -1.0)].into_iter().enumerate() {
@@ -498,10 +240,6 @@ struct Report {
     constants: f64,
     reactions: f64,
     forces: f64,
-}
-
-fn rel(a: f64, b: f64, floor: f64) -> f64 {
-    (a - b).abs() / b.abs().max(floor)
 }
 
 fn compare(tyre: &RollingTyre, st: &SteadyState, b: &BvpState) -> Report {

@@ -36,19 +36,18 @@
 //! symmetry); the RK4 discretisation error is shown to be < 1e-10 by step doubling. The others
 //! are stated at each test from the size of the neglected terms.
 
+mod common_steady;
+
 use std::f64::consts::{PI, TAU};
 
 use tyre::steady::{
     characteristics, solve, Direction, LateralClosure, OperatingPoint, RollingTyre, SteadyMethod,
     SteadyState,
 };
-use tyre::{Reading, Tyre};
+
+use common_steady::{integrate, rel, rolling, Linear, Shooting, ShootingSolution};
 
 const TOL: f64 = 1e-8;
-
-fn rolling(name: &str) -> RollingTyre {
-    RollingTyre::new(&Tyre::preset(name).unwrap(), Reading::Consistent)
-}
 
 fn circle(load: f64, f1: f64, radius: f64, speed: f64) -> OperatingPoint {
     OperatingPoint {
@@ -63,269 +62,12 @@ fn exact(tyre: &RollingTyre, p: &OperatingPoint) -> SteadyState {
     solve(tyre, p, SteadyMethod::Exact).expect("exact solve")
 }
 
-fn rel(a: f64, b: f64, floor: f64) -> f64 {
-    (a - b).abs() / b.abs().max(floor)
-}
-
 /// `F2 − mRω²`, N: the lateral force less the wheel's centripetal force.
 fn turn_force(tyre: &RollingTyre, st: &SteadyState) -> f64 {
     let op = &st.operating_point;
     let radius = op.path_radius.unwrap();
     let omega = op.speed / radius;
     st.loads.f2 - tyre.wheel_mass * radius * omega * omega
-}
-
-// ---------------------------------------------------------------------------------------------
-// Dense linear algebra, RK4 for `y' = A y` with a general constant `A`, multiple shooting.
-
-/// Solves `a x = b` (row-major `n × n`) by Gaussian elimination with partial pivoting, after
-/// scaling every row to unit maximum.
-fn solve_dense(mut a: Vec<f64>, mut b: Vec<f64>) -> Vec<f64> {
-    let n = b.len();
-    for i in 0..n {
-        let s = a[i * n..(i + 1) * n]
-            .iter()
-            .fold(0.0_f64, |m, x| m.max(x.abs()));
-        assert!(s > 0.0, "empty row {i}");
-        for x in &mut a[i * n..(i + 1) * n] {
-            *x /= s;
-        }
-        b[i] /= s;
-    }
-    for col in 0..n {
-        let piv = (col..n)
-            .max_by(|&i, &j| a[i * n + col].abs().total_cmp(&a[j * n + col].abs()))
-            .unwrap();
-        assert!(a[piv * n + col].abs() > 1e-300, "singular system");
-        if piv != col {
-            for k in 0..n {
-                a.swap(piv * n + k, col * n + k);
-            }
-            b.swap(piv, col);
-        }
-        for row in col + 1..n {
-            let f = a[row * n + col] / a[col * n + col];
-            if f == 0.0 {
-                continue;
-            }
-            for k in col..n {
-                a[row * n + k] -= f * a[col * n + k];
-            }
-            b[row] -= f * b[col];
-        }
-    }
-    let mut x = vec![0.0; n];
-    for row in (0..n).rev() {
-        let mut s = b[row];
-        for k in row + 1..n {
-            s -= a[row * n + k] * x[k];
-        }
-        x[row] = s / a[row * n + row];
-    }
-    x
-}
-
-/// `y' = A y`, `A` row-major `m × m` (the ODE's coefficients only).
-#[derive(Clone)]
-struct Linear {
-    a: Vec<f64>,
-    m: usize,
-    /// RK4 step, rad.
-    h: f64,
-}
-
-impl Linear {
-    /// `rate`: a bound on the growth rates (per rad); RK4 steps satisfy `h·rate ≤ 1e-3·scale`.
-    fn new(a: Vec<f64>, m: usize, rate: f64, step_scale: f64) -> Self {
-        assert_eq!(a.len(), m * m);
-        Self {
-            a,
-            m,
-            h: 1e-3 * step_scale / rate,
-        }
-    }
-
-    fn rhs(&self, y: &[f64]) -> Vec<f64> {
-        (0..self.m)
-            .map(|i| (0..self.m).map(|k| self.a[i * self.m + k] * y[k]).sum())
-            .collect()
-    }
-
-    /// Integrates `y` over `len ≥ 0` with RK4 steps of at most `h`.
-    fn propagate(&self, y: &[f64], len: f64) -> Vec<f64> {
-        let steps = (len / self.h).ceil().max(1.0) as usize;
-        let h = len / steps as f64;
-        let mut y = y.to_vec();
-        let axpy = |y: &[f64], k: &[f64], s: f64| -> Vec<f64> {
-            y.iter().zip(k).map(|(a, b)| a + s * b).collect()
-        };
-        for _ in 0..steps {
-            let k1 = self.rhs(&y);
-            let k2 = self.rhs(&axpy(&y, &k1, 0.5 * h));
-            let k3 = self.rhs(&axpy(&y, &k2, 0.5 * h));
-            let k4 = self.rhs(&axpy(&y, &k3, h));
-            for i in 0..y.len() {
-                y[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-            }
-        }
-        y
-    }
-
-    /// Transition matrix over `len` (column j = propagate(e_j)), row-major.
-    fn transition(&self, len: f64) -> Vec<f64> {
-        let m = self.m;
-        let mut phi = vec![0.0; m * m];
-        for j in 0..m {
-            let mut e = vec![0.0; m];
-            e[j] = 1.0;
-            let col = self.propagate(&e, len);
-            for i in 0..m {
-                phi[i * m + j] = col[i];
-            }
-        }
-        phi
-    }
-}
-
-/// Multiple shooting on `[a, b]`: `M` equal segments over which the fastest mode grows by at
-/// most `e^{1.2}`; the node values are the unknowns `0..m(M+1)`, followed by `extra` parameters.
-/// `new` fills the `mM` continuity rows; the caller adds `m + extra` boundary rows.
-struct Shooting {
-    sys: Linear,
-    a: f64,
-    b: f64,
-    segments: usize,
-    extra: usize,
-    rows: Vec<Vec<f64>>,
-    rhs: Vec<f64>,
-}
-
-impl Shooting {
-    fn new(sys: Linear, a: f64, b: f64, extra: usize, growth_rate: f64) -> Self {
-        let m = sys.m;
-        let segments = (((b - a) * growth_rate / 1.2).ceil() as usize).max(8);
-        let phi = sys.transition((b - a) / segments as f64);
-        let n = m * (segments + 1) + extra;
-        let mut rows = Vec::new();
-        let mut rhs = Vec::new();
-        for j in 0..segments {
-            for i in 0..m {
-                let mut row = vec![0.0; n];
-                row[m * (j + 1) + i] = 1.0;
-                for k in 0..m {
-                    row[m * j + k] = -phi[i * m + k];
-                }
-                rows.push(row);
-                rhs.push(0.0);
-            }
-        }
-        Self {
-            sys,
-            a,
-            b,
-            segments,
-            extra,
-            rows,
-            rhs,
-        }
-    }
-
-    fn unknowns(&self) -> usize {
-        self.sys.m * (self.segments + 1) + self.extra
-    }
-
-    /// Index of component `i` at `a` (`left`) or at `b`.
-    fn node(&self, left: bool, i: usize) -> usize {
-        if left {
-            i
-        } else {
-            self.sys.m * self.segments + i
-        }
-    }
-
-    fn param(&self, p: usize) -> usize {
-        self.sys.m * (self.segments + 1) + p
-    }
-
-    fn zero_row(&self) -> Vec<f64> {
-        vec![0.0; self.unknowns()]
-    }
-
-    fn push(&mut self, row: Vec<f64>, rhs: f64) {
-        self.rows.push(row);
-        self.rhs.push(rhs);
-    }
-
-    fn solve(self) -> ShootingSolution {
-        let n = self.unknowns();
-        assert_eq!(self.rows.len(), n, "square system");
-        let a: Vec<f64> = self.rows.into_iter().flatten().collect();
-        let x = solve_dense(a, self.rhs);
-        ShootingSolution {
-            sys: self.sys,
-            a: self.a,
-            b: self.b,
-            segments: self.segments,
-            x,
-        }
-    }
-}
-
-struct ShootingSolution {
-    sys: Linear,
-    a: f64,
-    b: f64,
-    segments: usize,
-    x: Vec<f64>,
-}
-
-impl ShootingSolution {
-    fn param(&self, p: usize) -> f64 {
-        self.x[self.sys.m * (self.segments + 1) + p]
-    }
-
-    fn node(&self, j: usize) -> &[f64] {
-        &self.x[self.sys.m * j..self.sys.m * (j + 1)]
-    }
-
-    /// `y(α)` on the arc, integrated from the nearest node to the left.
-    fn at(&self, alpha: f64) -> Vec<f64> {
-        let seg = (self.b - self.a) / self.segments as f64;
-        let j = (((alpha - self.a) / seg).floor().max(0.0) as usize).min(self.segments - 1);
-        let x0 = self.a + j as f64 * seg;
-        self.sys.propagate(self.node(j), (alpha - x0).max(0.0))
-    }
-}
-
-/// Gauss–Legendre nodes and weights on [−1, 1] (Newton on P_n).
-fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-16 {
-                    break;
-                }
-            }
-            (x, 2.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
-}
-
-fn integrate(f: impl Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    let gl = gauss_legendre(24);
-    let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
-    gl.iter().map(|&(x, w)| w * f(m + h * x)).sum::<f64>() * h
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -392,14 +134,8 @@ fn bvp(tyre: &RollingTyre, st: &SteadyState, step_scale: f64) -> BvpState {
     let rate_w = (n.n3 / n.n0).abs().sqrt().max(1.0);
 
     // --- in plane, y = (V, V', V'', V'''); extra unknowns p, d2, ν11, ν12, ν31, ν32.
-    #[rustfmt::skip]
-    let a_v = vec![
-        0.0, 1.0, 0.0, 0.0,
-        0.0, 0.0, 1.0, 0.0,
-        0.0, 0.0, 0.0, 1.0,
-        -c0, 0.0, -c4, 0.0,
-    ];
-    let sys = Linear::new(a_v, 4, rate_v, step_scale);
+    //     V'''' = −c4 V'' − c0 V (the companion system).
+    let sys = Linear::companion(vec![-c0, 0.0, -c4, 0.0], rate_v, step_scale);
     let mut sh = Shooting::new(sys, arc_a, arc_b, 6, rate_v);
     let (ip, id2) = (sh.param(0), sh.param(1));
     // Edge 1 (leading in forward rolling): σ = +1, free point 2π + α1 (node b); edge 2:

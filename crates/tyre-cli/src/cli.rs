@@ -43,6 +43,9 @@ pub enum Command {
     /// Pictures (SVG or PNG): F2 and M3 against slip angle, contact and stiffness against
     /// load, the tread shape around the wheel, the top view of the contact.
     Plot(PlotArgs),
+    /// One self-contained HTML page: parameters, coefficients, characteristics, the plots, the
+    /// errata summary and an interactive 3D view of the deformed tyre.
+    Report(ReportArgs),
 }
 
 /// Which tyre, and which reading of (1.12): shared by every command that needs a tyre.
@@ -476,6 +479,18 @@ pub fn parse_resolution(s: &str) -> Result<(usize, usize), String> {
             "`{s}` is not NPHI,NPSI (two whole numbers separated by `,`)"
         )),
     }
+}
+
+/// Options of `tyre report`.
+#[derive(Debug, Args, Clone)]
+pub struct ReportArgs {
+    /// The tyre.
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+
+    /// The page to write (one self-contained HTML file; no network access needed to view it).
+    #[arg(long, value_name = "FILE.html")]
+    pub html: PathBuf,
 }
 
 /// Options of `tyre presets`.

@@ -9,6 +9,7 @@ mod commands;
 mod export;
 mod output;
 mod plot;
+mod report;
 
 use std::process::ExitCode;
 
@@ -62,6 +63,7 @@ fn run(cli: cli::Cli) -> Result<(), Failure> {
         Some(cli::Command::Characteristics(args)) => commands::characteristics::run(&args),
         Some(cli::Command::Shape(args)) => commands::shape::run(&args),
         Some(cli::Command::Plot(args)) => commands::plot::run(&args),
+        Some(cli::Command::Report(args)) => commands::report::run(&args),
     }
 }
 

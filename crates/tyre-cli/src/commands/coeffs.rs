@@ -21,19 +21,30 @@ const SIG: usize = 6;
 /// Notice printed (and put into `warnings`) for `--reading printed`.
 pub const PRINTED_NOTICE: &str = "--reading printed is NOT the default: it takes (1.12) exactly as printed in the paper, which lacks the fibre-curvature constant and the fibre-length condition, so the half-fibres stretch at second order and n1, n2, n3 come out negative (an unstable potential). For comparison only; the default is --reading consistent (derivation D1.5, erratum E1.3).";
 
-/// Everything the command reports about one tyre.
-struct Report {
-    tyre: Tyre,
-    reading: Reading,
-    coefficients: Coefficients,
-    dimensionless: Coefficients,
-    derived: Derived,
-    warnings: Vec<String>,
+/// Everything the command reports about one tyre (also the coefficient section of
+/// `tyre report`).
+pub struct Report {
+    /// The tyre.
+    pub tyre: Tyre,
+    /// The reading of (1.12).
+    pub reading: Reading,
+    /// n0..n12, N·m.
+    pub coefficients: Coefficients,
+    /// n_k / (p b³).
+    pub dimensionless: Coefficients,
+    /// Derived quantities.
+    pub derived: Derived,
+    /// Warnings (override, printed reading, instability, undefined relaxation length).
+    pub warnings: Vec<String>,
 }
 
 fn report(args: &CoeffsArgs) -> Result<Report, Failure> {
     let tyre = super::load_tyre(&args.tyre)?;
-    let reading = Reading::from(args.tyre.reading);
+    Ok(compute(tyre, Reading::from(args.tyre.reading)))
+}
+
+/// The coefficients, derived quantities and warnings of `tyre` under `reading`.
+pub fn compute(tyre: Tyre, reading: Reading) -> Report {
     let coefficients = tyre.coefficients(reading);
     let g = tyre.geometry();
     let dimensionless = coefficients.scaled(1.0 / (tyre.pressure() * g.tube_radius().powi(3)));
@@ -68,14 +79,14 @@ fn report(args: &CoeffsArgs) -> Result<Report, Failure> {
                 .to_string(),
         );
     }
-    Ok(Report {
+    Report {
         tyre,
         reading,
         coefficients,
         dimensionless,
         derived,
         warnings,
-    })
+    }
 }
 
 /// Runs `tyre coeffs` (and the default command). The table ends with the steady-rolling
@@ -315,7 +326,8 @@ fn table(r: &Report) -> String {
     out
 }
 
-fn weakest(s: &tyre::Stability) -> (&'static str, u32, f64) {
+/// The weakest mode: kind (`in-plane` or `lateral`), m, and its energy, N·m.
+pub fn weakest(s: &tyre::Stability) -> (&'static str, u32, f64) {
     if s.in_plane_min <= s.lateral_min {
         ("in-plane", s.in_plane_min_mode, s.in_plane_min)
     } else {
@@ -326,8 +338,9 @@ fn weakest(s: &tyre::Stability) -> (&'static str, u32, f64) {
 // ---------------------------------------------------------------------------------------------
 // JSON (docs/cli-json.md)
 
+/// The JSON object of `tyre coeffs --json` (docs/cli-json.md).
 #[derive(Serialize)]
-struct Json<'a> {
+pub struct Json<'a> {
     tyre: &'a Tyre,
     reading: &'static str,
     coefficients_source: &'static str,
@@ -377,7 +390,8 @@ struct StabilityJson {
     weakest_mode: u32,
 }
 
-fn json(r: &Report) -> Json<'_> {
+/// The JSON object of `tyre coeffs --json` for `r`.
+pub fn json(r: &Report) -> Json<'_> {
     let d = &r.derived;
     let s = &d.stability;
     let (weakest_kind, weakest_mode, _) = weakest(s);

@@ -4,6 +4,7 @@ pub mod characteristics;
 pub mod coeffs;
 pub mod plot;
 pub mod presets;
+pub mod report;
 pub mod shape;
 pub mod steady;
 pub mod sweep;

@@ -10,7 +10,7 @@ use crate::plot::contact_top_view::TopView;
 use crate::plot::lateral_force::{LateralForce, LoadCurve};
 use crate::plot::load::{LoadPoint, LoadSweep};
 use crate::plot::tread_shape::TreadShapePlot;
-use crate::plot::{self, Figure, Format};
+use crate::plot::{self, Format};
 use crate::Failure;
 
 /// Loads of the lateral-force curves when `--loads` is not given, N.
@@ -32,44 +32,78 @@ pub fn default_load_axis() -> Vec<f64> {
         .collect()
 }
 
+/// One picture of `tyre plot`, computed and ready to draw.
+pub enum Picture {
+    /// `lateral-force`.
+    LateralForce(LateralForce),
+    /// `load`.
+    Load(LoadSweep),
+    /// `tread-shape`.
+    TreadShape(TreadShapePlot),
+    /// `contact-top-view`.
+    ContactTopView(TopView),
+}
+
+impl Picture {
+    /// Draws the picture into `path` as `format`, `size` pixels (default: its own).
+    pub fn render(
+        &self,
+        path: &std::path::Path,
+        format: Format,
+        size: Option<(u32, u32)>,
+    ) -> Result<(), plot::PlotError> {
+        match self {
+            Picture::LateralForce(f) => plot::render(f, path, format, size),
+            Picture::Load(f) => plot::render(f, path, format, size),
+            Picture::TreadShape(f) => plot::render(f, path, format, size),
+            Picture::ContactTopView(f) => plot::render(f, path, format, size),
+        }
+    }
+
+    /// Draws the picture as an SVG string, `size` pixels (default: its own).
+    pub fn to_svg(&self, size: Option<(u32, u32)>) -> Result<String, plot::PlotError> {
+        match self {
+            Picture::LateralForce(f) => plot::render_svg(f, size),
+            Picture::Load(f) => plot::render_svg(f, size),
+            Picture::TreadShape(f) => plot::render_svg(f, size),
+            Picture::ContactTopView(f) => plot::render_svg(f, size),
+        }
+    }
+}
+
+/// Computes the picture `args.kind` of the tyre `rolling` (named `name`) from the other
+/// inputs of `args` (`args.out` and `args.size` are not used).
+pub fn picture(args: &PlotArgs, rolling: &RollingTyre, name: &str) -> Result<Picture, Failure> {
+    let method = SteadyMethod::from(args.point.method);
+    Ok(match args.kind {
+        PlotKind::LateralForce => {
+            Picture::LateralForce(lateral_force(args, rolling, method, name)?)
+        }
+        PlotKind::Load => Picture::Load(load_sweep(args, rolling, method, name)?),
+        PlotKind::TreadShape => {
+            let state = single_state(args, rolling, method)?;
+            Picture::TreadShape(tread_shape(
+                &state,
+                rolling.tread_radius,
+                &title(name, &state),
+            ))
+        }
+        PlotKind::ContactTopView => {
+            let state = single_state(args, rolling, method)?;
+            Picture::ContactTopView(top_view(&state, rolling.tread_radius, &title(name, &state)))
+        }
+    })
+}
+
 /// Runs `tyre plot`.
 pub fn run(args: &PlotArgs) -> Result<(), Failure> {
     let format = Format::from_path(&args.out).map_err(Failure::Usage)?;
     let tyre = super::load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
-    let method = SteadyMethod::from(args.point.method);
     let size = args.size.map(|s| (s.width, s.height));
-    let name = tyre.name().to_string();
-    match args.kind {
-        PlotKind::LateralForce => {
-            let fig = lateral_force(args, &rolling, method, &name)?;
-            write(&fig, args, format, size)
-        }
-        PlotKind::Load => {
-            let fig = load_sweep(args, &rolling, method, &name)?;
-            write(&fig, args, format, size)
-        }
-        PlotKind::TreadShape => {
-            let state = single_state(args, &rolling, method)?;
-            let fig = tread_shape(&state, rolling.tread_radius, &title(&name, &state));
-            write(&fig, args, format, size)
-        }
-        PlotKind::ContactTopView => {
-            let state = single_state(args, &rolling, method)?;
-            let fig = top_view(&state, rolling.tread_radius, &title(&name, &state));
-            write(&fig, args, format, size)
-        }
-    }
-}
-
-fn write<F: Figure>(
-    fig: &F,
-    args: &PlotArgs,
-    format: Format,
-    size: Option<(u32, u32)>,
-) -> Result<(), Failure> {
-    plot::render(fig, &args.out, format, size).map_err(|e| {
+    let picture = picture(args, &rolling, tyre.name())?;
+    picture.render(&args.out, format, size).map_err(|e| {
         Failure::Other(anyhow::anyhow!(
             "cannot draw the picture {}: {e}",
             args.out.display()

@@ -94,6 +94,19 @@ pub fn render<F: Figure>(
     }
 }
 
+/// Draws `figure` as SVG into a string, `size` pixels (default: the figure's own): the same
+/// picture [`render`] writes to a `.svg` file.
+pub fn render_svg<F: Figure>(figure: &F, size: Option<(u32, u32)>) -> Result<String, PlotError> {
+    style::register_fonts()?;
+    let size = size.unwrap_or_else(|| figure.default_size());
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        draw_on(figure, &root)?;
+    }
+    Ok(svg)
+}
+
 fn draw_on<F: Figure, DB: DrawingBackend>(
     figure: &F,
     root: &DrawingArea<DB, Shift>,

@@ -1,0 +1,244 @@
+//! `tyre report`: one self-contained HTML page about one tyre (issue "A report page"): the
+//! parameters, coefficients and derived quantities (as `tyre coeffs`), the characteristics
+//! against load (as `tyre characteristics`), the four steady-rolling plots of `tyre plot`
+//! (inline SVG), the errata summary and a 3D view of the deformed tyre at the default operating
+//! point (the GLB of `tyre shape`, drawn by the vendored three.js). See [`crate::report`].
+
+use std::io::Write;
+
+use tyre::mesh;
+use tyre::steady::{self, RollingTyre, SteadyMethod};
+use tyre::{Reading, Sidewall};
+
+use crate::cli::{
+    ClosureArg, DirectionArg, MethodArg, PlotArgs, PlotKind, PointArgs, ReportArgs, TyreArgs,
+    DEFAULT_SHAPE_SCALE,
+};
+use crate::export::glb;
+use crate::output::num;
+use crate::report::{self, errata, Model, Page, Plot};
+use crate::Failure;
+
+/// Load of the 3D view, N (the default operating point of `tyre plot tread-shape`).
+pub const VIEW_LOAD: f64 = super::plot::DEFAULT_LOAD;
+/// Slip angle of the 3D view, degrees.
+pub const VIEW_SLIP_DEG: f64 = super::plot::DEFAULT_SHAPE_SLIP_DEG;
+/// Mesh of the 3D view (NPHI, NPSI): coarser than `tyre shape`'s default, to keep the page
+/// small.
+pub const VIEW_RESOLUTION: (usize, usize) = (180, 21);
+
+/// The defaults of `tyre steady` for the rest of the operating point.
+fn default_point() -> PointArgs {
+    PointArgs {
+        longitudinal_force: 0.0,
+        path_radius: None,
+        direction: DirectionArg::Forward,
+        closure: ClosureArg::LeadingEdge,
+        lateral_force: None,
+        method: MethodArg::Exact,
+    }
+}
+
+/// `tyre plot KIND` with its defaults.
+fn plot_args(kind: PlotKind, tyre: &TyreArgs) -> PlotArgs {
+    PlotArgs {
+        kind,
+        tyre: tyre.clone(),
+        load: None,
+        slip_angle_deg: None,
+        speed: 10.0,
+        point: default_point(),
+        loads: None,
+        slip_range_deg: None,
+        out: "report.svg".into(),
+        size: None,
+    }
+}
+
+fn message(e: Failure) -> String {
+    match e {
+        Failure::User(e) => e.to_string(),
+        Failure::Usage(m) => m,
+        Failure::Steady(e) => e.to_string(),
+        Failure::Other(e) => format!("{e:#}"),
+    }
+}
+
+/// The four pictures, each with its caption.
+fn plots(args: &ReportArgs, rolling: &RollingTyre, name: &str) -> Vec<Plot> {
+    let (a, b, s) = super::plot::DEFAULT_SLIP_RANGE_DEG;
+    let loads: Vec<String> = super::plot::DEFAULT_CURVE_LOADS
+        .iter()
+        .map(|p| num(*p, 4))
+        .collect();
+    let shape_point = format!(
+        "P = {} N, ε = {}°, c = 10 m/s",
+        num(VIEW_LOAD, 4),
+        num(VIEW_SLIP_DEG, 4)
+    );
+    [
+        (
+            PlotKind::LateralForce,
+            "plot-lateral-force",
+            "Lateral force and aligning moment against slip angle",
+            format!(
+                "F2 and M3 against ε from {a}° to {b}° (step {s}°) at P = {} N (exact, problem E), \
+                 solid; the stretched-string model of the same tyre dashed \
+                 (`tyre plot lateral-force`).",
+                loads.join(", ")
+            ),
+        ),
+        (
+            PlotKind::Load,
+            "plot-load",
+            "Contact length, deflection and vertical stiffness against load",
+            "40 loads from 10 to 3000 N (log-spaced), ε = 0; loads outside the linear validity \
+             shaded (`tyre plot load`)."
+                .to_string(),
+        ),
+        (
+            PlotKind::TreadShape,
+            "plot-tread-shape",
+            "Tread shape around the circumference",
+            format!(
+                "U, V, W (mm) against α at {shape_point}; the contact arc shaded \
+                 (`tyre plot tread-shape`)."
+            ),
+        ),
+        (
+            PlotKind::ContactTopView,
+            "plot-contact-top-view",
+            "Top view of the contact line",
+            format!(
+                "Lateral deflection of the tread ahead of, in and behind the contact at \
+                 {shape_point} (`tyre plot contact-top-view`)."
+            ),
+        ),
+    ]
+    .into_iter()
+    .map(|(kind, id, heading, caption)| {
+        let svg = super::plot::picture(&plot_args(kind, &args.tyre), rolling, name)
+            .map_err(message)
+            .and_then(|p| p.to_svg(None).map_err(|e| e.to_string()));
+        Plot {
+            id,
+            heading,
+            caption,
+            svg,
+        }
+    })
+    .collect()
+}
+
+/// The deformed tyre at the default operating point, as GLB.
+fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<Model, String> {
+    let point = super::steady::operating_point(VIEW_LOAD, VIEW_SLIP_DEG, 10.0, &default_point())
+        .map_err(message)?;
+    let state = steady::solve(rolling, &point, SteadyMethod::Exact).map_err(|e| e.to_string())?;
+    let sidewall = Sidewall::new(tyre.geometry(), reading);
+    let (n_phi, n_psi) = VIEW_RESOLUTION;
+    let surface = mesh::deformed_sidewall(
+        tyre.geometry(),
+        &sidewall,
+        &state,
+        n_phi,
+        n_psi,
+        DEFAULT_SHAPE_SCALE,
+    )
+    .map_err(|e| e.to_string())?;
+    let glb = glb::encode(&surface).map_err(|e| format!("{e:#}"))?;
+    let r = tyre.geometry().tread_radius();
+    Ok(Model {
+        glb,
+        description: format!(
+            "Default operating point: straight rolling at P = {} N, ε = {}°, c = 10 m/s, F1 = 0 \
+             (exact solution, as `tyre shape --load {} --slip-angle-deg {}`). Displacements drawn \
+             {}× enlarged (true scale in the colours: dark blue = 0 to yellow = the largest, {} mm); \
+             the contact arc (α1 = {}° to α2 = {}°, deflection r·d2 = {} mm) is tinted red, the \
+             undeformed tyre is grey and transparent. Mesh {n_phi} × {n_psi} points, {} triangles.",
+            num(VIEW_LOAD, 4),
+            num(VIEW_SLIP_DEG, 4),
+            num(VIEW_LOAD, 4),
+            num(VIEW_SLIP_DEG, 4),
+            num(DEFAULT_SHAPE_SCALE, 4),
+            num(
+                surface
+                    .displacement_magnitude
+                    .iter()
+                    .copied()
+                    .fold(0.0, f64::max)
+                    * 1e3,
+                4
+            ),
+            num(state.alpha1.to_degrees(), 4),
+            num(state.alpha2.to_degrees(), 4),
+            num(r * state.d2 * 1e3, 4),
+            surface.triangles.len()
+        ),
+        warnings: state
+            .warnings
+            .iter()
+            .map(super::steady::warning_line)
+            .collect(),
+    })
+}
+
+/// Runs `tyre report`.
+pub fn run(args: &ReportArgs) -> Result<(), Failure> {
+    let tyre = super::load_tyre(&args.tyre)?;
+    let reading = Reading::from(args.tyre.reading);
+    let rolling = RollingTyre::new(&tyre, reading);
+    let characteristics = super::characteristics::DEFAULT_LOADS
+        .iter()
+        .map(|&p| super::characteristics::row(&rolling, p))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(|e| e.to_string());
+    let name = tyre.name().to_string();
+    let plots = plots(args, &rolling, &name);
+    let model = model(&tyre, reading, &rolling);
+    let coeffs = super::coeffs::compute(tyre, reading);
+    let coeffs_json = serde_json::to_string_pretty(&super::coeffs::json(&coeffs))?;
+    let page = Page {
+        coeffs: &coeffs,
+        coeffs_json,
+        characteristics,
+        plots,
+        model,
+        errata: errata::parse(errata::ERRATA_MD),
+    };
+    let html = report::html(&page);
+    std::fs::write(&args.html, &html).map_err(|e| {
+        Failure::Other(
+            anyhow::Error::new(e).context(format!("cannot write {}", args.html.display())),
+        )
+    })?;
+
+    let mut out = std::io::stdout().lock();
+    writeln!(
+        out,
+        "wrote {} ({} kB): tyre {}, {} plots, 3D view {}, {} errata",
+        args.html.display(),
+        html.len().div_ceil(1024),
+        coeffs.tyre.name(),
+        page.plots.iter().filter(|p| p.svg.is_ok()).count(),
+        match &page.model {
+            Ok(_) => format!(
+                "at P = {} N, ε = {}°",
+                num(VIEW_LOAD, 4),
+                num(VIEW_SLIP_DEG, 4)
+            ),
+            Err(e) => format!("not available ({e})"),
+        },
+        page.errata.len()
+    )?;
+    for p in page.plots.iter().filter(|p| p.svg.is_err()) {
+        if let Err(e) = &p.svg {
+            writeln!(out, "warning: plot {} not available: {e}", p.id)?;
+        }
+    }
+    if let Err(e) = &page.characteristics {
+        writeln!(out, "warning: characteristics not available: {e}")?;
+    }
+    out.flush()?;
+    Ok(())
+}

@@ -1,0 +1,610 @@
+//! The HTML page of `tyre report`: one self-contained file (styles, pictures, model and viewer
+//! inlined; no network access needed to view it). The data are gathered by
+//! `commands::report`; this module only writes HTML.
+//!
+//! Numbers in the tables carry their full value (SI units, as in the JSON outputs) in a
+//! `data-value` attribute and a `data-key` naming the quantity, so that a reader of the page
+//! (and the tests) can check them against `tyre coeffs --json` and
+//! `tyre characteristics --json`.
+
+pub mod errata;
+pub mod viewer;
+
+use std::fmt::Write as _;
+
+use base64::Engine as _;
+use tyre::Reading;
+
+use crate::commands::characteristics::{Row, VALIDITY_SLIP_ANGLE_DEG};
+use crate::commands::coeffs;
+use crate::output::{complex, num};
+
+/// Significant digits shown.
+const SIG: usize = 6;
+
+/// Styles of the page.
+const CSS: &str = include_str!("page.css");
+
+/// One picture of the page.
+pub struct Plot {
+    /// Element id (`plot-lateral-force`, …).
+    pub id: &'static str,
+    /// Heading.
+    pub heading: &'static str,
+    /// What it shows and how it was computed.
+    pub caption: String,
+    /// The SVG, or why it is missing.
+    pub svg: Result<String, String>,
+}
+
+/// The 3D model of the page.
+pub struct Model {
+    /// The binary glTF of `tyre shape`.
+    pub glb: Vec<u8>,
+    /// The operating point and mesh, in words.
+    pub description: String,
+    /// Validity warnings of the steady state shown.
+    pub warnings: Vec<String>,
+}
+
+/// Everything on the page.
+pub struct Page<'a> {
+    /// Parameters, coefficients, derived quantities, warnings.
+    pub coeffs: &'a coeffs::Report,
+    /// The JSON of `tyre coeffs --json` for the same tyre (embedded verbatim).
+    pub coeffs_json: String,
+    /// Characteristics against load, or why they are missing.
+    pub characteristics: Result<Vec<Row>, String>,
+    /// The pictures.
+    pub plots: Vec<Plot>,
+    /// The deformed tyre, or why it is missing.
+    pub model: Result<Model, String>,
+    /// The errata summary.
+    pub errata: Vec<errata::Erratum>,
+}
+
+/// HTML-escapes text (also fine inside double-quoted attributes).
+pub fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
+/// HTML-escapes text and turns Markdown code spans (`` `x` ``) into `<code>x</code>`.
+pub fn esc_code(s: &str) -> String {
+    let mut out = String::new();
+    for (i, part) in esc(s).split('`').enumerate() {
+        if i % 2 == 1 {
+            out.push_str("<code>");
+            out.push_str(part);
+            out.push_str("</code>");
+        } else {
+            out.push_str(part);
+        }
+    }
+    out
+}
+
+/// A numeric cell: shown with [`SIG`] digits (times `shown` for display units), full SI value
+/// in `data-value`.
+fn cell(key: &str, value: f64, shown: f64) -> String {
+    let data = if value.is_finite() {
+        format!("{value}")
+    } else {
+        "null".into()
+    };
+    format!(
+        "<td class=\"num\" data-key=\"{}\" data-value=\"{data}\">{}</td>",
+        esc(key),
+        esc(&num(value * shown, SIG))
+    )
+}
+
+/// A parameter row: label, symbol, value cell, unit.
+fn param(out: &mut String, label: &str, symbol: &str, key: &str, value: f64, unit: &str) {
+    let _ = writeln!(
+        out,
+        "<tr><td>{}</td><td>{}</td>{}<td>{}</td></tr>",
+        esc(label),
+        esc(symbol),
+        cell(key, value, 1.0),
+        esc(unit)
+    );
+}
+
+/// The whole page.
+pub fn html(page: &Page<'_>) -> String {
+    let r = page.coeffs;
+    let t = &r.tyre;
+    let mut o = String::with_capacity(2 << 20);
+    let _ = write!(
+        o,
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n\
+         <meta name=\"generator\" content=\"tyre {}\">\n<title>tyre report: {}</title>\n\
+         <style>\n{CSS}</style>\n</head>\n<body>\n",
+        env!("CARGO_PKG_VERSION"),
+        esc(t.name())
+    );
+    header(&mut o, page);
+    validity(&mut o, page);
+    view3d(&mut o, page);
+    parameters(&mut o, r);
+    coefficients(&mut o, page);
+    characteristics(&mut o, page);
+    plots(&mut o, page);
+    errata_section(&mut o, page);
+    let _ = writeln!(
+        o,
+        "<footer><p>Written by <code>tyre report</code> (tyre {}). The 3D view uses three.js \
+         {} (MIT licence), inlined in this page:</p><pre>{}</pre></footer>",
+        env!("CARGO_PKG_VERSION"),
+        viewer::THREE_VERSION,
+        esc(viewer::THREE_LICENSE.trim())
+    );
+    o.push_str(&viewer::scripts());
+    o.push_str("</body>\n</html>\n");
+    o
+}
+
+fn header(o: &mut String, page: &Page<'_>) {
+    let r = page.coeffs;
+    let t = &r.tyre;
+    let _ = writeln!(o, "<header>\n<h1>tyre report: {}</h1>", esc(t.name()));
+    if !t.description().is_empty() {
+        let _ = writeln!(o, "<p class=\"meta\">{}</p>", esc(t.description()));
+    }
+    if !t.source().is_empty() {
+        let _ = writeln!(o, "<p class=\"meta\">source: {}</p>", esc(t.source()));
+    }
+    let origin = if t.coefficients_override().is_some() {
+        "[coefficients] override from the tyre file".to_string()
+    } else {
+        format!(
+            "closed form (1.13), reading of (1.12): {}{}",
+            r.reading.name(),
+            if r.reading == Reading::Consistent {
+                " (default)"
+            } else {
+                " (NOT the default; for comparison only)"
+            }
+        )
+    };
+    let _ = writeln!(
+        o,
+        "<p class=\"meta\">coefficients: {}</p>\n<nav><a href=\"#validity\">validity</a>\
+         <a href=\"#view3d\">3D view</a><a href=\"#parameters\">parameters</a>\
+         <a href=\"#coefficients\">coefficients</a><a href=\"#characteristics\">characteristics</a>\
+         <a href=\"#plots\">plots</a><a href=\"#errata\">errata</a></nav>\n</header>",
+        esc(&origin)
+    );
+    for w in &r.warnings {
+        let _ = writeln!(o, "<p class=\"note warn\">warning: {}</p>", esc(w));
+    }
+}
+
+fn validity(o: &mut String, page: &Page<'_>) {
+    let _ = writeln!(
+        o,
+        "<section id=\"validity\" class=\"note\">\n<h2>Validity of the linear theory</h2>\n\
+         <p>The model is linearised: displacements small compared with the tyre, no slip in the \
+         contact, no hysteresis, no bending stiffness of the sidewall. Its expansion parameter is \
+         <code>(n1 + n12) d2 / |n0|</code>, which must stay well below 1 \
+         (<a href=\"docs/derivation-steady.md\">docs/derivation-steady.md</a>, D3.15); it grows \
+         with the deflection d2 and so limits the theory to <b>small loads</b>. For the built-in \
+         passenger tyre it is already about 1 at 300 N.</p>"
+    );
+    match &page.characteristics {
+        Ok(rows) => {
+            let outside: Vec<String> = rows
+                .iter()
+                .filter(|r| !r.warnings.is_empty())
+                .map(|r| format!("{} N", num(r.characteristics.load, SIG)))
+                .collect();
+            let _ = writeln!(
+                o,
+                "<p id=\"validity-summary\">Of the {} loads of the characteristics table, {} \
+                 {} outside the linear validity (warnings of the exact steady state at ε = {}°){}</p>",
+                rows.len(),
+                outside.len(),
+                if outside.len() == 1 { "is" } else { "are" },
+                VALIDITY_SLIP_ANGLE_DEG,
+                if outside.is_empty() {
+                    ".".to_string()
+                } else {
+                    format!(": {}; they are shaded in the table.", outside.join(", "))
+                }
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(o, "<p>Characteristics not available: {}</p>", esc(e));
+        }
+    }
+    o.push_str("</section>\n");
+}
+
+fn view3d(o: &mut String, page: &Page<'_>) {
+    o.push_str("<section id=\"view3d\">\n<h2>The deformed tyre in 3D</h2>\n");
+    match &page.model {
+        Ok(m) => {
+            let _ = writeln!(
+                o,
+                "<p>{} Drag to rotate, scroll to zoom, right-drag to pan.</p>",
+                esc_code(&m.description)
+            );
+            for w in &m.warnings {
+                let _ = writeln!(o, "<p class=\"warn\">warning: {}</p>", esc(w));
+            }
+            o.push_str("<div id=\"viewer\"><canvas id=\"viewer-canvas\"></canvas></div>\n");
+            o.push_str("<div id=\"status\" class=\"status\">loading the 3D view…</div>\n");
+            let b64 = base64::engine::general_purpose::STANDARD.encode(&m.glb);
+            let _ = writeln!(
+                o,
+                "<script type=\"application/octet-stream\" id=\"tyre-glb\" data-encoding=\"base64\" \
+                 data-bytes=\"{}\">{b64}</script>",
+                m.glb.len()
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(
+                o,
+                "<p>The 3D view is not available: {}</p>\n<div id=\"viewer\"><canvas id=\"viewer-canvas\" \
+                 data-reason=\"{}\"></canvas></div>\n<div id=\"status\" class=\"status\">loading…</div>",
+                esc(e),
+                esc(e)
+            );
+        }
+    }
+    o.push_str("</section>\n");
+}
+
+fn parameters(o: &mut String, r: &coeffs::Report) {
+    let t = &r.tyre;
+    let g = t.geometry();
+    let m = t.mass();
+    o.push_str("<section id=\"parameters\">\n<h2>Tyre parameters</h2>\n<div class=\"cols\">\n");
+    o.push_str("<table id=\"geometry\">\n<tr><th colspan=\"4\">Geometry and pressure</th></tr>\n");
+    param(
+        o,
+        "torus radius",
+        "a",
+        "torus_radius_m",
+        g.torus_radius(),
+        "m",
+    );
+    param(o, "tube radius", "b", "tube_radius_m", g.tube_radius(), "m");
+    param(
+        o,
+        "tread radius",
+        "r = a + b",
+        "tread_radius_m",
+        g.tread_radius(),
+        "m",
+    );
+    param(
+        o,
+        "bead half-angle",
+        "ψ0",
+        "bead_half_angle_deg",
+        g.bead_half_angle().to_degrees(),
+        "deg",
+    );
+    param(
+        o,
+        "aspect ratio",
+        "a/b",
+        "aspect_ratio",
+        g.aspect_ratio(),
+        "1",
+    );
+    param(
+        o,
+        "inflation pressure",
+        "p",
+        "pressure_pa",
+        t.pressure(),
+        "Pa (gauge)",
+    );
+    param(
+        o,
+        "section height",
+        "r − (a + b cos ψ0)",
+        "section_height_m",
+        g.section_height(),
+        "m",
+    );
+    param(
+        o,
+        "section width",
+        "",
+        "section_width_m",
+        g.section_width(),
+        "m",
+    );
+    param(
+        o,
+        "bead radius",
+        "a + b cos ψ0",
+        "bead_radius_m",
+        g.bead_radius(),
+        "m",
+    );
+    param(
+        o,
+        "rim width",
+        "2 b sin ψ0",
+        "rim_width_m",
+        2.0 * g.bead_half_width(),
+        "m",
+    );
+    param(
+        o,
+        "enclosed volume",
+        "V0",
+        "enclosed_volume_m3",
+        g.enclosed_volume(),
+        "m³",
+    );
+    o.push_str("</table>\n<table id=\"masses\">\n<tr><th colspan=\"4\">Masses</th></tr>\n");
+    param(
+        o,
+        "tread density",
+        "ρ",
+        "tread_density",
+        m.tread_density,
+        "kg/m",
+    );
+    param(o, "wheel mass", "m", "wheel_mass", m.wheel_mass, "kg");
+    param(
+        o,
+        "inertia about the axle",
+        "J2",
+        "inertia_axle",
+        m.inertia_axle,
+        "kg·m²",
+    );
+    param(
+        o,
+        "inertia about the vertical",
+        "J1",
+        "inertia_vertical",
+        m.inertia_vertical,
+        "kg·m²",
+    );
+    o.push_str("</table>\n</div>\n</section>\n");
+}
+
+fn coefficients(o: &mut String, page: &Page<'_>) {
+    let r = page.coeffs;
+    o.push_str("<section id=\"coefficients\">\n<h2>Coefficients and derived quantities</h2>\n");
+    o.push_str("<div class=\"cols\">\n<table id=\"coefficient-table\">\n<tr><th colspan=\"3\">Coefficients of (1.13)</th></tr>\n<tr><th></th><th>N·m</th><th>n<sub>k</sub>/(p b³)</th></tr>\n");
+    let c = r.coefficients.to_array();
+    let d = r.dimensionless.to_array();
+    for (i, name) in ["n0", "n1", "n2", "n3", "n12"].into_iter().enumerate() {
+        let _ = writeln!(
+            o,
+            "<tr><td>{name}</td>{}{}</tr>",
+            cell(name, c[i], 1.0),
+            cell(&format!("{name}_dimensionless"), d[i], 1.0)
+        );
+    }
+    o.push_str(
+        "</table>\n<table id=\"derived\">\n<tr><th colspan=\"4\">Derived quantities</th></tr>\n",
+    );
+    let dv = &r.derived;
+    for (label, sym, key, value, unit) in [
+        (
+            "tread tension",
+            "T0 = −n0/r",
+            "tread_tension_n",
+            dv.tread_tension,
+            "N",
+        ),
+        (
+            "lateral foundation stiffness",
+            "c_y = n3/r³",
+            "lateral_stiffness_n_per_m2",
+            dv.lateral_stiffness,
+            "N/m²",
+        ),
+        (
+            "circumferential foundation stiffness",
+            "c_x = n2/r³",
+            "circumferential_stiffness_n_per_m2",
+            dv.circumferential_stiffness,
+            "N/m²",
+        ),
+        (
+            "radial foundation stiffness",
+            "c_r = n1/r³",
+            "radial_stiffness_n_per_m2",
+            dv.radial_stiffness,
+            "N/m²",
+        ),
+        (
+            "relaxation length",
+            "σ = r √(−n0/n3)",
+            "relaxation_length_m",
+            dv.relaxation_length,
+            "m",
+        ),
+        (
+            "lateral free-arc root",
+            "γ = √(−n3/n0)",
+            "gamma",
+            dv.gamma,
+            "1",
+        ),
+        (
+            "in-plane free-arc parameter",
+            "n̄ = 1 + (n1/2 + n12)/n0",
+            "n_bar",
+            dv.n_bar,
+            "1",
+        ),
+    ] {
+        param(o, label, sym, key, value, unit);
+    }
+    for (k, z) in dv.in_plane_roots.iter().enumerate() {
+        let _ = writeln!(
+            o,
+            "<tr><td>{}</td><td>D{}</td><td class=\"num\" data-key=\"in_plane_root_{k}\" data-re=\"{}\" data-im=\"{}\">{}</td><td>1</td></tr>",
+            if k == 0 { "in-plane free-arc roots" } else { "" },
+            k + 1,
+            z.re + 0.0,
+            z.im + 0.0,
+            esc(&complex(*z, SIG))
+        );
+    }
+    o.push_str("</table>\n</div>\n");
+    let s = &dv.stability;
+    let (kind, mode, energy) = coeffs::weakest(s);
+    let _ = writeln!(
+        o,
+        "<p id=\"stability\">Stability of the complete second-order potential: <b>{}</b> \
+         (weakest mode: {kind} m = {mode}, κ = {} N·m; min κ_v = {} N·m at m = {}, min κ_w = {} N·m at m = {}).</p>",
+        if s.is_stable() { "stable" } else { "UNSTABLE" },
+        esc(&num(energy, SIG)),
+        esc(&num(s.in_plane_min, SIG)),
+        s.in_plane_min_mode,
+        esc(&num(s.lateral_min, SIG)),
+        s.lateral_min_mode
+    );
+    let _ = writeln!(
+        o,
+        "<p class=\"meta\">The same numbers as <code>tyre coeffs --json</code>:</p>\n\
+         <script type=\"application/json\" id=\"coeffs-json\">{}</script>",
+        page.coeffs_json.replace("</", "<\\/")
+    );
+    o.push_str("</section>\n");
+}
+
+fn characteristics(o: &mut String, page: &Page<'_>) {
+    o.push_str(
+        "<section id=\"characteristics\">\n<h2>Steady-rolling characteristics against load</h2>\n",
+    );
+    match &page.characteristics {
+        Ok(rows) => {
+            let _ = writeln!(
+                o,
+                "<p>Straight rolling, F1 = 0, forward; derivatives at ε = 0 \
+                 (<code>tyre::steady::characteristics</code>, as <code>tyre characteristics</code>). \
+                 C_Fα = ∂F2/∂ε, C_Mα = −∂M3/∂ε, trail = C_Mα/C_Fα, k_z = ∂P/∂(r·d2). The last column \
+                 flags loads outside the linear validity (exact state at ε = {VALIDITY_SLIP_ANGLE_DEG}°).</p>"
+            );
+            o.push_str("<table id=\"characteristics-table\">\n<tr><th>P (N)</th><th>C_Fα (N/rad)</th><th>C_Fα (N/deg)</th><th>C_Mα (N·m/rad)</th><th>trail (mm)</th><th>σ_relax (mm)</th><th>contact (mm)</th><th>k_z (N/mm)</th><th>r·d2 (mm)</th><th>linear validity</th></tr>\n");
+            for r in rows {
+                let c = &r.characteristics;
+                let _ = write!(
+                    o,
+                    "<tr class=\"{}\" data-load=\"{}\">",
+                    if r.warnings.is_empty() {
+                        "ok"
+                    } else {
+                        "outside"
+                    },
+                    c.load
+                );
+                for (key, value, shown) in [
+                    ("load_n", c.load, 1.0),
+                    ("cornering_stiffness_n_per_rad", c.cornering_stiffness, 1.0),
+                    (
+                        "cornering_stiffness_n_per_deg",
+                        c.cornering_stiffness.to_radians(),
+                        1.0,
+                    ),
+                    ("aligning_stiffness_n_m_per_rad", c.aligning_stiffness, 1.0),
+                    ("pneumatic_trail_m", c.pneumatic_trail, 1e3),
+                    ("relaxation_length_m", c.relaxation_length, 1e3),
+                    ("contact_length_m", c.contact_length, 1e3),
+                    ("vertical_stiffness_n_per_m", c.vertical_stiffness, 1e-3),
+                    ("deflection_m", c.deflection, 1e3),
+                ] {
+                    o.push_str(&cell(key, value, shown));
+                }
+                let flag = if r.warnings.is_empty() {
+                    "ok".to_string()
+                } else {
+                    let short: Vec<_> = r
+                        .warnings
+                        .iter()
+                        .map(crate::commands::steady::warning_short)
+                        .collect();
+                    format!("OUTSIDE: {}", short.join("; "))
+                };
+                let _ = writeln!(
+                    o,
+                    "<td data-key=\"within_validity\" data-value=\"{}\">{}</td></tr>",
+                    r.warnings.is_empty(),
+                    esc(&flag)
+                );
+            }
+            o.push_str("</table>\n");
+        }
+        Err(e) => {
+            let _ = writeln!(o, "<p>Not available: {}</p>", esc(e));
+        }
+    }
+    o.push_str("</section>\n");
+}
+
+fn plots(o: &mut String, page: &Page<'_>) {
+    o.push_str("<section id=\"plots\">\n<h2>Plots</h2>\n");
+    for p in &page.plots {
+        let _ = writeln!(
+            o,
+            "<figure class=\"plot\" id=\"{}\">\n<h3>{}</h3>",
+            p.id,
+            esc(p.heading)
+        );
+        match &p.svg {
+            Ok(svg) => {
+                // Drop an XML declaration, if any: inline SVG starts at the element.
+                let start = svg.find("<svg").unwrap_or(0);
+                o.push_str(svg[start..].trim_end());
+                o.push('\n');
+            }
+            Err(e) => {
+                let _ = writeln!(o, "<p>Not available: {}</p>", esc(e));
+            }
+        }
+        let _ = writeln!(
+            o,
+            "<figcaption>{}</figcaption>\n</figure>",
+            esc_code(&p.caption)
+        );
+    }
+    o.push_str("</section>\n");
+}
+
+fn errata_section(o: &mut String, page: &Page<'_>) {
+    let _ = writeln!(
+        o,
+        "<section id=\"errata\">\n<h2>Errata to the paper</h2>\n<p>The model corrects the paper \
+         where it is wrong; the full table, with what is printed, our reading and how each was \
+         verified, is <a id=\"errata-link\" href=\"{0}\">{0}</a> in the repository. Summary ({1} \
+         entries):</p>\n<ul class=\"errata\">",
+        errata::ERRATA_PATH,
+        page.errata.len()
+    );
+    for e in &page.errata {
+        let _ = writeln!(
+            o,
+            "<li data-id=\"{}\"><b>{}</b> {}: {}</li>",
+            esc(&e.id),
+            esc(&e.id),
+            esc(&e.place),
+            esc(&e.summary)
+        );
+    }
+    o.push_str("</ul>\n</section>\n");
+}

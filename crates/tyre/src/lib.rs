@@ -32,6 +32,7 @@
 //! ```
 
 pub mod derived;
+pub mod dynamics;
 pub mod geometry;
 pub mod mesh;
 pub mod params;

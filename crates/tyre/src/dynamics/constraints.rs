@@ -1,0 +1,250 @@
+//! The link constraints of D5.6 and their O(N) solves: `c_k = |R_{k+1} − R_k|² − ℓ0²` on the
+//! closed ring of `N` nodes (all nodes have the same mass `m`).
+//!
+//! Convention: link `k` joins nodes `k` and `k + 1 (mod N)`, `Δ_k = R_{k+1} − R_k`, and
+//! `(Jᵀλ)_i = 2λ_{i−1}Δ_{i−1} − 2λ_iΔ_i` is the constraint force direction on node `i`.
+
+pub(crate) type V3 = [f64; 3];
+
+#[inline]
+pub(crate) fn sub(a: V3, b: V3) -> V3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+#[inline]
+pub(crate) fn dot(a: V3, b: V3) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// Scratch space of the cyclic tridiagonal solves (no allocation per step).
+#[derive(Debug, Clone)]
+pub(crate) struct Workspace {
+    sub: Vec<f64>,
+    diag: Vec<f64>,
+    sup: Vec<f64>,
+    rhs: Vec<f64>,
+    x: Vec<f64>,
+    z: Vec<f64>,
+    cp: Vec<f64>,
+    lambda: Vec<f64>,
+    /// Links of the trial configuration.
+    trial: Vec<V3>,
+}
+
+impl Workspace {
+    pub(crate) fn new(n: usize) -> Self {
+        Self {
+            sub: vec![0.0; n],
+            diag: vec![0.0; n],
+            sup: vec![0.0; n],
+            rhs: vec![0.0; n],
+            x: vec![0.0; n],
+            z: vec![0.0; n],
+            cp: vec![0.0; n],
+            lambda: vec![0.0; n],
+            trial: vec![[0.0; 3]; n],
+        }
+    }
+
+    /// The last multipliers found (`λ` of the position solve or `η` of the velocity solve).
+    pub(crate) fn multipliers(&self) -> &[f64] {
+        &self.lambda
+    }
+}
+
+/// Solves the cyclic tridiagonal system with `sub[i]` at `(i, i−1)`, `diag[i]`, `sup[i]` at
+/// `(i, i+1)` (indices mod n) by the Thomas algorithm with the Sherman–Morrison corner
+/// correction. Overwrites `x`; `z`, `cp` are scratch.
+fn solve_cyclic(
+    sub: &[f64],
+    diag: &[f64],
+    sup: &[f64],
+    rhs: &[f64],
+    x: &mut [f64],
+    z: &mut [f64],
+    cp: &mut [f64],
+) {
+    let n = diag.len();
+    let alpha = sup[n - 1]; // (n−1, 0)
+    let beta = sub[0]; // (0, n−1)
+    let gamma = -diag[0];
+    // Modified diagonal: b0 − γ, b_{n−1} − αβ/γ. Forward sweep for both right-hand sides
+    // (rhs, and u = (γ, 0, …, 0, α)).
+    let bb = |i: usize| {
+        if i == 0 {
+            diag[0] - gamma
+        } else if i == n - 1 {
+            diag[n - 1] - alpha * beta / gamma
+        } else {
+            diag[i]
+        }
+    };
+    let mut denom = bb(0);
+    cp[0] = sup[0] / denom;
+    x[0] = rhs[0] / denom;
+    z[0] = gamma / denom;
+    for i in 1..n {
+        denom = bb(i) - sub[i] * cp[i - 1];
+        cp[i] = if i + 1 < n { sup[i] / denom } else { 0.0 };
+        let ui = if i == n - 1 { alpha } else { 0.0 };
+        x[i] = (rhs[i] - sub[i] * x[i - 1]) / denom;
+        z[i] = (ui - sub[i] * z[i - 1]) / denom;
+    }
+    for i in (0..n - 1).rev() {
+        x[i] -= cp[i] * x[i + 1];
+        z[i] -= cp[i] * z[i + 1];
+    }
+    let fact = (x[0] + beta * x[n - 1] / gamma) / (1.0 + z[0] + beta * z[n - 1] / gamma);
+    for i in 0..n {
+        x[i] -= fact * z[i];
+    }
+}
+
+/// Fills `links[k] = R_{k+1} − R_k`.
+pub(crate) fn links(pos: &[V3], links: &mut [V3]) {
+    let n = pos.len();
+    for k in 0..n {
+        links[k] = sub(pos[(k + 1) % n], pos[k]);
+    }
+}
+
+/// `max_k |c_k| / ℓ0²`.
+pub(crate) fn residual(pos: &[V3], l0sq: f64) -> f64 {
+    let n = pos.len();
+    (0..n)
+        .map(|k| {
+            let d = sub(pos[(k + 1) % n], pos[k]);
+            (dot(d, d) - l0sq).abs()
+        })
+        .fold(0.0, f64::max)
+        / l0sq
+}
+
+/// Position projection (SHAKE/RATTLE first stage): finds `λ` with
+/// `c(R̃ − M⁻¹J(q_old)ᵀλ) = 0` by Newton's method, the Jacobian being cyclic tridiagonal.
+/// `pos` holds `R̃` on entry and the projected positions on exit; `old` are the links `Δ_k` of
+/// the configuration whose constraint gradients are used. Returns `(iterations, residual)`; the multipliers are in
+/// `ws.multipliers()` (units kg·m⁻²·m² = kg: `λ = (Δt²/2) μ`).
+pub(crate) fn project_positions(
+    pos: &mut [V3],
+    old: &[V3],
+    inv_mass: f64,
+    l0sq: f64,
+    ws: &mut Workspace,
+    tol: f64,
+    max_iter: usize,
+) -> (usize, f64) {
+    let n = pos.len();
+    ws.lambda.iter_mut().for_each(|l| *l = 0.0);
+    let mut iterations = 0;
+    let mut previous = f64::INFINITY;
+    // Links of the current iterate; pos is updated in place by the accumulated correction.
+    loop {
+        links(pos, &mut ws.trial);
+        let mut worst = 0.0_f64;
+        for k in 0..n {
+            let d = ws.trial[k];
+            let c = dot(d, d) - l0sq;
+            worst = worst.max(c.abs());
+            ws.rhs[k] = -c;
+        }
+        let res = worst / l0sq;
+        // Converged, or stagnated at round-off (no more progress below 1e-11).
+        if res < tol || iterations >= max_iter || (res < 1e-11 && res > 0.25 * previous) {
+            return (iterations, res);
+        }
+        previous = res;
+        // dc_k/dλ_j = 2Δ'_k · dΔ'_k/dλ_j, dΔ'_k/dλ_k = −4 D_k/m, dΔ'_k/dλ_{k±1} = 2 D_{k±1}/m.
+        for k in 0..n {
+            let d = ws.trial[k];
+            let km = (k + n - 1) % n;
+            let kp = (k + 1) % n;
+            ws.diag[k] = -8.0 * inv_mass * dot(d, old[k]);
+            ws.sub[k] = 4.0 * inv_mass * dot(d, old[km]);
+            ws.sup[k] = 4.0 * inv_mass * dot(d, old[kp]);
+        }
+        solve_cyclic(
+            &ws.sub, &ws.diag, &ws.sup, &ws.rhs, &mut ws.x, &mut ws.z, &mut ws.cp,
+        );
+        // Apply the increment δλ = x: R_i −= (2/m)(δλ_{i−1}D_{i−1} − δλ_iD_i).
+        for i in 0..n {
+            let im = (i + n - 1) % n;
+            let a = 2.0 * inv_mass * ws.x[im];
+            let b = 2.0 * inv_mass * ws.x[i];
+            for c in 0..3 {
+                pos[i][c] -= a * old[im][c] - b * old[i][c];
+            }
+            ws.lambda[i] += ws.x[i];
+        }
+        iterations += 1;
+    }
+}
+
+/// Velocity projection (RATTLE second stage): `v ← v − M⁻¹J(q)ᵀη` with `J(q)v = 0`, where
+/// `links` are the links `Δ_k` of `q`. Linear: one symmetric cyclic tridiagonal solve. The
+/// multipliers `η` (kg, `η = (Δt/2)μ` in a RATTLE step) are in `ws.multipliers()`.
+pub(crate) fn project_velocities(vel: &mut [V3], links: &[V3], inv_mass: f64, ws: &mut Workspace) {
+    let n = vel.len();
+    for k in 0..n {
+        let kp = (k + 1) % n;
+        let km = (k + n - 1) % n;
+        let d = links[k];
+        ws.rhs[k] = 2.0 * dot(d, sub(vel[kp], vel[k]));
+        ws.diag[k] = 8.0 * inv_mass * dot(d, d);
+        ws.sub[k] = -4.0 * inv_mass * dot(d, links[km]);
+        ws.sup[k] = -4.0 * inv_mass * dot(d, links[kp]);
+    }
+    solve_cyclic(
+        &ws.sub, &ws.diag, &ws.sup, &ws.rhs, &mut ws.x, &mut ws.z, &mut ws.cp,
+    );
+    for i in 0..n {
+        let im = (i + n - 1) % n;
+        let a = 2.0 * inv_mass * ws.x[im];
+        let b = 2.0 * inv_mass * ws.x[i];
+        for c in 0..3 {
+            vel[i][c] -= a * links[im][c] - b * links[i][c];
+        }
+        ws.lambda[i] = ws.x[i];
+    }
+}
+
+/// Solves `J M⁻¹ Jᵀ μ = rhs` (the symmetric cyclic tridiagonal matrix of the links `links`);
+/// the result is in `ws.multipliers()`.
+pub(crate) fn solve_link_system(links: &[V3], inv_mass: f64, rhs: &[f64], ws: &mut Workspace) {
+    let n = links.len();
+    for k in 0..n {
+        let kp = (k + 1) % n;
+        let km = (k + n - 1) % n;
+        let d = links[k];
+        ws.rhs[k] = rhs[k];
+        ws.diag[k] = 8.0 * inv_mass * dot(d, d);
+        ws.sub[k] = -4.0 * inv_mass * dot(d, links[km]);
+        ws.sup[k] = -4.0 * inv_mass * dot(d, links[kp]);
+    }
+    solve_cyclic(
+        &ws.sub, &ws.diag, &ws.sup, &ws.rhs, &mut ws.x, &mut ws.z, &mut ws.cp,
+    );
+    ws.lambda.copy_from_slice(&ws.x);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cyclic_solver_matches_dense_product() {
+        let n = 9;
+        let sub: Vec<f64> = (0..n).map(|i| 0.3 + 0.01 * i as f64).collect();
+        let sup: Vec<f64> = (0..n).map(|i| -0.2 + 0.02 * i as f64).collect();
+        let diag: Vec<f64> = (0..n).map(|i| 2.0 + 0.1 * i as f64).collect();
+        let xs: Vec<f64> = (0..n).map(|i| (i as f64).sin() + 0.5).collect();
+        let rhs: Vec<f64> = (0..n)
+            .map(|i| sub[i] * xs[(i + n - 1) % n] + diag[i] * xs[i] + sup[i] * xs[(i + 1) % n])
+            .collect();
+        let (mut x, mut z, mut cp) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        solve_cyclic(&sub, &diag, &sup, &rhs, &mut x, &mut z, &mut cp);
+        for i in 0..n {
+            assert!((x[i] - xs[i]).abs() < 1e-13, "{i}: {} vs {}", x[i], xs[i]);
+        }
+    }
+}

@@ -1,0 +1,769 @@
+//! The semi-discrete free ring (D5.1–D5.6): nodes, disc, potential, energy, spin-up.
+
+use std::f64::consts::{PI, TAU};
+
+use super::constraints::{self, dot, sub, Workspace, V3};
+use super::{DiscLoads, DynamicsError};
+use crate::derived::stability;
+use crate::steady::RollingTyre;
+use crate::stiffness::Coefficients;
+use crate::MassProperties;
+
+/// Rigid-body coordinates of the disc and their rates (D5.1). Inertial axes: `l1, l2` horizontal,
+/// `l3` vertical up; at `β = 0` the axle is along `l2`.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct DiscState {
+    /// `X = (X1, X2, X3)`, m: position of the wheel centre.
+    pub position: [f64; 3],
+    /// `Ẋ`, m/s.
+    pub velocity: [f64; 3],
+    /// `β`, rad: yaw about the vertical `l3`.
+    pub yaw: f64,
+    /// `β̇`, rad/s.
+    pub yaw_rate: f64,
+    /// `θ`, rad: spin angle about the axle.
+    pub spin: f64,
+    /// `θ̇`, rad/s (`Ω = c/r` in forward rolling at speed c).
+    pub spin_rate: f64,
+}
+
+/// Tread displacement field and its rates at the nodes, relative to the disc (D5.1):
+/// dimensionless `u` (radial), `v` (circumferential), `w` (lateral), and their time derivatives
+/// (1/s) taken in the disc frame.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TreadField {
+    /// `u_j`.
+    pub u: Vec<f64>,
+    /// `v_j`.
+    pub v: Vec<f64>,
+    /// `w_j`.
+    pub w: Vec<f64>,
+    /// `u̇_j`, 1/s.
+    pub u_dot: Vec<f64>,
+    /// `v̇_j`, 1/s.
+    pub v_dot: Vec<f64>,
+    /// `ẇ_j`, 1/s.
+    pub w_dot: Vec<f64>,
+}
+
+impl TreadField {
+    /// The undeformed tread at rest relative to the disc, `n` nodes.
+    pub fn zeros(n: usize) -> Self {
+        Self {
+            u: vec![0.0; n],
+            v: vec![0.0; n],
+            w: vec![0.0; n],
+            u_dot: vec![0.0; n],
+            v_dot: vec![0.0; n],
+            w_dot: vec![0.0; n],
+        }
+    }
+}
+
+/// The relative tread displacements of a state, sampled at the material node angles.
+#[derive(Debug, Clone, PartialEq, Default, serde::Serialize)]
+pub struct TreadSamples {
+    /// Material angle `φ_j = j h`, rad.
+    pub phi: Vec<f64>,
+    /// `u_j` (radial / r).
+    pub u: Vec<f64>,
+    /// `v_j` (circumferential / r).
+    pub v: Vec<f64>,
+    /// `w_j` (lateral / r).
+    pub w: Vec<f64>,
+}
+
+/// The state of the free wheel: node positions and velocities (inertial, m and m/s), the disc
+/// coordinates, and the time (s).
+#[derive(Debug, Clone, PartialEq)]
+pub struct State {
+    pub(crate) time: f64,
+    pub(crate) pos: Vec<V3>,
+    pub(crate) vel: Vec<V3>,
+    pub(crate) disc: DiscState,
+    /// Accelerations of the unconstrained forces at `pos` (nodes), valid when `accel_valid`.
+    pub(crate) accel: Vec<V3>,
+    /// `[Ẍ1, Ẍ2, Ẍ3, β̈, θ̈]` of the applied and sidewall forces.
+    pub(crate) disc_accel: [f64; 5],
+    pub(crate) accel_valid: bool,
+}
+
+impl State {
+    /// Time, s.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+    /// Number of tread nodes.
+    pub fn nodes(&self) -> usize {
+        self.pos.len()
+    }
+    /// Inertial node positions `R_j`, m.
+    pub fn positions(&self) -> &[[f64; 3]] {
+        &self.pos
+    }
+    /// Inertial node velocities `Ṙ_j`, m/s.
+    pub fn velocities(&self) -> &[[f64; 3]] {
+        &self.vel
+    }
+    /// The disc's coordinates and rates.
+    pub fn disc(&self) -> DiscState {
+        self.disc
+    }
+    /// Mutable node positions, m (for probes and tests: the link constraints are *not*
+    /// re-imposed, so a step from a violated state starts with a projection onto them).
+    pub fn positions_mut(&mut self) -> &mut [[f64; 3]] {
+        self.accel_valid = false;
+        &mut self.pos
+    }
+    /// Replaces the disc coordinates and rates.
+    pub fn set_disc(&mut self, disc: DiscState) {
+        self.accel_valid = false;
+        self.disc = disc;
+    }
+}
+
+/// The semi-discrete ring model of one tyre with `N` nodes (D5.1–D5.6), free mode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RingModel {
+    n: usize,
+    h: f64,
+    radius: f64,
+    rho: f64,
+    coefficients: Coefficients,
+    cos: Vec<f64>,
+    sin: Vec<f64>,
+    m_node: f64,
+    l0sq: f64,
+    disc_mass: f64,
+    disc_j1: f64,
+    disc_j2: f64,
+    loads: DiscLoads,
+}
+
+fn finite_positive(
+    field: &'static str,
+    value: f64,
+    unit: &'static str,
+) -> Result<(), DynamicsError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(DynamicsError::InvalidInput {
+            field,
+            value,
+            unit,
+            range: "finite, > 0",
+        })
+    }
+}
+
+/// `Q = Γ3(β)Γ2(θ)` (rows).
+fn rotation(yaw: f64, spin: f64) -> [V3; 3] {
+    let (sb, cb) = yaw.sin_cos();
+    let (st, ct) = spin.sin_cos();
+    [
+        [cb * ct, -sb, cb * st],
+        [sb * ct, cb, sb * st],
+        [-st, 0.0, ct],
+    ]
+}
+
+#[inline]
+fn mul(q: &[V3; 3], y: V3) -> V3 {
+    [dot(q[0], y), dot(q[1], y), dot(q[2], y)]
+}
+
+#[inline]
+fn mul_t(q: &[V3; 3], d: V3) -> V3 {
+    [
+        q[0][0] * d[0] + q[1][0] * d[1] + q[2][0] * d[2],
+        q[0][1] * d[0] + q[1][1] * d[1] + q[2][1] * d[2],
+        q[0][2] * d[0] + q[1][2] * d[1] + q[2][2] * d[2],
+    ]
+}
+
+#[inline]
+fn cross(a: V3, b: V3) -> V3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+impl RingModel {
+    /// The model of `tyre` (coefficients of (1.13) and tread radius) with the masses `mass`
+    /// (`ρ`, `m`, `J1`, `J2` of the whole wheel, D5.2) and `nodes` tread nodes (even, ≥ 8), with
+    /// no applied loads.
+    ///
+    /// Errors: [`DynamicsError::InvalidNodes`]; [`DynamicsError::InvalidInput`] for a
+    /// non-finite or non-positive radius or mass property; [`DynamicsError::InconsistentTyre`]
+    /// when `tyre` and `mass` disagree on `ρ` or `m`; [`DynamicsError::NonPositiveDiscProperty`]
+    /// when `m ≤ 2πρr`, `J1 ≤ πρr³` or `J2 ≤ 2πρr³`; [`DynamicsError::UnsuitableTyre`] unless
+    /// `n0 < 0` (a tensioned ring) and the complete potential D1.11 is positive definite.
+    pub fn new(
+        tyre: &RollingTyre,
+        mass: &MassProperties,
+        nodes: usize,
+    ) -> Result<Self, DynamicsError> {
+        if nodes < 8 || nodes % 2 != 0 {
+            return Err(DynamicsError::InvalidNodes { nodes });
+        }
+        let r = tyre.tread_radius;
+        finite_positive("tread_radius", r, "m")?;
+        finite_positive("mass.tread_density", mass.tread_density, "kg/m")?;
+        finite_positive("mass.wheel_mass", mass.wheel_mass, "kg")?;
+        finite_positive("mass.inertia_vertical", mass.inertia_vertical, "kg m^2")?;
+        finite_positive("mass.inertia_axle", mass.inertia_axle, "kg m^2")?;
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(b.abs());
+        if !close(tyre.tread_density, mass.tread_density) {
+            return Err(DynamicsError::InconsistentTyre {
+                field: "tread_density",
+                rolling: tyre.tread_density,
+                mass: mass.tread_density,
+            });
+        }
+        if !close(tyre.wheel_mass, mass.wheel_mass) {
+            return Err(DynamicsError::InconsistentTyre {
+                field: "wheel_mass",
+                rolling: tyre.wheel_mass,
+                mass: mass.wheel_mass,
+            });
+        }
+        let n = tyre.coefficients;
+        if !n.to_array().iter().all(|c| c.is_finite()) {
+            return Err(DynamicsError::UnsuitableTyre {
+                reason: format!("non-finite coefficients {:?}", n.to_array()),
+            });
+        }
+        if n.n0 >= 0.0 {
+            return Err(DynamicsError::UnsuitableTyre {
+                reason: format!(
+                    "n0 = {} N·m: the tread is not in tension (need n0 < 0)",
+                    n.n0
+                ),
+            });
+        }
+        let st = stability(&n);
+        if !st.is_stable() {
+            return Err(DynamicsError::UnsuitableTyre {
+                reason: format!(
+                    "the complete second-order potential (D1.11) is not positive definite: κ_v({}) = {} N·m, κ_w({}) = {} N·m",
+                    st.in_plane_min_mode, st.in_plane_min, st.lateral_min_mode, st.lateral_min
+                ),
+            });
+        }
+        let rho = mass.tread_density;
+        let rr3 = rho * r.powi(3);
+        let parts = [
+            ("mass.wheel_mass", mass.wheel_mass, TAU * rho * r, "kg"),
+            (
+                "mass.inertia_vertical",
+                mass.inertia_vertical,
+                PI * rr3,
+                "kg m^2",
+            ),
+            ("mass.inertia_axle", mass.inertia_axle, TAU * rr3, "kg m^2"),
+        ];
+        for (field, total, tread, unit) in parts {
+            if total <= tread {
+                return Err(DynamicsError::NonPositiveDiscProperty {
+                    field,
+                    total,
+                    tread,
+                    unit,
+                });
+            }
+        }
+        let h = TAU / nodes as f64;
+        let (sin, cos): (Vec<f64>, Vec<f64>) = (0..nodes).map(|j| (h * j as f64).sin_cos()).unzip();
+        let l0 = 2.0 * r * (0.5 * h).sin();
+        Ok(Self {
+            n: nodes,
+            h,
+            radius: r,
+            rho,
+            coefficients: n,
+            cos,
+            sin,
+            m_node: rho * r * h,
+            l0sq: l0 * l0,
+            disc_mass: parts[0].1 - parts[0].2,
+            disc_j1: parts[1].1 - parts[1].2,
+            disc_j2: parts[2].1 - parts[2].2,
+            loads: DiscLoads::default(),
+        })
+    }
+
+    /// The same model with constant loads applied to the disc (free mode, D5.23), the paper's
+    /// signs (2.8): `F1` (N) along the heading, `F2` (N) along the axle, `P` (N) downwards,
+    /// `M2` (N·m) about the axle, `M3` (N·m) about the vertical. The force direction turns with
+    /// the yaw β: `F = (F1 cos β − F2 sin β, F1 sin β + F2 cos β, −P)`.
+    pub fn with_loads(mut self, loads: DiscLoads) -> Result<Self, DynamicsError> {
+        for (field, value, unit) in [
+            ("loads.f1", loads.f1, "N"),
+            ("loads.f2", loads.f2, "N"),
+            ("loads.p", loads.p, "N"),
+            ("loads.m2", loads.m2, "N m"),
+            ("loads.m3", loads.m3, "N m"),
+        ] {
+            if !value.is_finite() {
+                return Err(DynamicsError::InvalidInput {
+                    field,
+                    value,
+                    unit,
+                    range: "finite",
+                });
+            }
+        }
+        self.loads = loads;
+        Ok(self)
+    }
+
+    /// Number of nodes `N`.
+    pub fn nodes(&self) -> usize {
+        self.n
+    }
+    /// Node spacing `h = 2π/N`, rad.
+    pub fn spacing(&self) -> f64 {
+        self.h
+    }
+    /// Tread radius `r`, m.
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+    /// Lumped node mass `m_j = ρ r h`, kg (D5.3).
+    pub fn node_mass(&self) -> f64 {
+        self.m_node
+    }
+    /// Link length `ℓ0 = 2r sin(h/2)`, m (D5.6).
+    pub fn link_length(&self) -> f64 {
+        self.l0sq.sqrt()
+    }
+    /// Disc mass `m_d = m − 2πρr`, kg, and inertias `J1d = J1 − πρr³`, `J2d = J2 − 2πρr³`,
+    /// kg·m² (D5.2).
+    pub fn disc_mass_properties(&self) -> (f64, f64, f64) {
+        (self.disc_mass, self.disc_j1, self.disc_j2)
+    }
+    /// The coefficients of (1.13), N·m.
+    pub fn coefficients(&self) -> Coefficients {
+        self.coefficients
+    }
+    /// The applied loads.
+    pub fn loads(&self) -> DiscLoads {
+        self.loads
+    }
+
+    /// Estimate of the highest frequency of the discrete model at tread speed `speed` (m/s),
+    /// rad/s (D5.20): the string CFL mode at the grid scale, `2√((T0 + ρc²)/ρ)/(rh)`, combined
+    /// with the foundation, `ω_max² ≈ 4(T0 + ρc²)/(ρr²h²) + (n1 + n2 + n3 + 2|n12|)/(ρr³)`
+    /// (within 1 % of, and above, the script's eigenvalues: 852 vs 851.6 at N = 32 at rest,
+    /// 3744 vs 3710.6 at N = 128 at 20 m/s).
+    pub fn omega_max(&self, speed: f64) -> f64 {
+        let n = &self.coefficients;
+        let r = self.radius;
+        let tension = -n.n0 / r + self.rho * speed * speed;
+        let string = 4.0 * tension / (self.rho * r * r * self.h * self.h);
+        let foundation =
+            (n.n1.abs() + n.n2.abs() + n.n3.abs() + 2.0 * n.n12.abs()) / (self.rho * r.powi(3));
+        (string + foundation).sqrt()
+    }
+
+    /// The largest time step accepted by [`Rattle`](super::Rattle) at tread speed `speed` (m/s),
+    /// s: `2/(1.1 ω_max)`, the Verlet limit with a 10 % margin (D5.20). The recommended
+    /// production step is `0.8 · 2/ω_max`, about `0.88 dt_max`.
+    pub fn dt_max(&self, speed: f64) -> f64 {
+        2.0 / (1.1 * self.omega_max(speed))
+    }
+
+    /// Builds a state from the disc coordinates and a tread field relative to the disc (D5.1
+    /// inverted): `R_j = X + Q r[(1+u_j)e_x − v_j e_z + w_j e_y]`,
+    /// `Ṙ_j = Ẋ + ω × (R_j − X) + Q r[u̇_j e_x − v̇_j e_z + ẇ_j e_y]` with
+    /// `ω = β̇ l3 + θ̇ Γ3(β) e_y`, then projects the positions onto the link constraints (along
+    /// the constraint gradients) and the velocities onto their tangent space.
+    pub fn state_from_tread(
+        &self,
+        disc: DiscState,
+        field: &TreadField,
+    ) -> Result<State, DynamicsError> {
+        let n = self.n;
+        for (name, len) in [
+            ("u", field.u.len()),
+            ("v", field.v.len()),
+            ("w", field.w.len()),
+            ("u_dot", field.u_dot.len()),
+            ("v_dot", field.v_dot.len()),
+            ("w_dot", field.w_dot.len()),
+        ] {
+            if len != n {
+                return Err(DynamicsError::LengthMismatch {
+                    field: name,
+                    expected: n,
+                    got: len,
+                });
+            }
+        }
+        let disc_values = [
+            (
+                "disc.position",
+                disc.position.iter().copied().sum::<f64>(),
+                "m",
+            ),
+            (
+                "disc.velocity",
+                disc.velocity.iter().copied().sum::<f64>(),
+                "m/s",
+            ),
+            ("disc.yaw", disc.yaw, "rad"),
+            ("disc.yaw_rate", disc.yaw_rate, "rad/s"),
+            ("disc.spin", disc.spin, "rad"),
+            ("disc.spin_rate", disc.spin_rate, "rad/s"),
+        ];
+        for (name, value, unit) in disc_values {
+            if !value.is_finite() {
+                return Err(DynamicsError::InvalidInput {
+                    field: name,
+                    value,
+                    unit,
+                    range: "finite",
+                });
+            }
+        }
+        let all = [
+            &field.u,
+            &field.v,
+            &field.w,
+            &field.u_dot,
+            &field.v_dot,
+            &field.w_dot,
+        ];
+        if let Some(bad) = all.iter().flat_map(|f| f.iter()).find(|x| !x.is_finite()) {
+            return Err(DynamicsError::InvalidInput {
+                field: "tread field",
+                value: *bad,
+                unit: "1",
+                range: "finite",
+            });
+        }
+        let q = rotation(disc.yaw, disc.spin);
+        let (sb, cb) = disc.yaw.sin_cos();
+        let omega = [-disc.spin_rate * sb, disc.spin_rate * cb, disc.yaw_rate];
+        let r = self.radius;
+        let mut pos = vec![[0.0; 3]; n];
+        let mut vel = vec![[0.0; 3]; n];
+        for j in 0..n {
+            let (c, s) = (self.cos[j], self.sin[j]);
+            let ex = [c, 0.0, -s];
+            let ez = [s, 0.0, c];
+            let y = [
+                r * ((1.0 + field.u[j]) * ex[0] - field.v[j] * ez[0]),
+                r * field.w[j],
+                r * ((1.0 + field.u[j]) * ex[2] - field.v[j] * ez[2]),
+            ];
+            let yd = [
+                r * (field.u_dot[j] * ex[0] - field.v_dot[j] * ez[0]),
+                r * field.w_dot[j],
+                r * (field.u_dot[j] * ex[2] - field.v_dot[j] * ez[2]),
+            ];
+            let d = mul(&q, y);
+            let rot = cross(omega, d);
+            let rel = mul(&q, yd);
+            for k in 0..3 {
+                pos[j][k] = disc.position[k] + d[k];
+                vel[j][k] = disc.velocity[k] + rot[k] + rel[k];
+            }
+        }
+        let mut ws = Workspace::new(n);
+        let mut own = vec![[0.0; 3]; n];
+        constraints::links(&pos, &mut own);
+        let (iterations, residual) = constraints::project_positions(
+            &mut pos,
+            &own,
+            1.0 / self.m_node,
+            self.l0sq,
+            &mut ws,
+            self.newton_tol(),
+            50,
+        );
+        if residual > 1e-10 || !residual.is_finite() {
+            return Err(DynamicsError::ConstraintSolve {
+                time: 0.0,
+                residual,
+                iterations,
+            });
+        }
+        constraints::links(&pos, &mut own);
+        constraints::project_velocities(&mut vel, &own, 1.0 / self.m_node, &mut ws);
+        Ok(State {
+            time: 0.0,
+            pos,
+            vel,
+            disc,
+            accel: vec![[0.0; 3]; n],
+            disc_accel: [0.0; 5],
+            accel_valid: false,
+        })
+    }
+
+    /// Steady free spin at centre speed `speed` (m/s, `Ω = c/r`; negative spins backwards): the
+    /// undeformed tread and the disc rotating together at `θ̇ = Ω`, the disc centre at rest at
+    /// the origin, `β = θ = 0`. With no loads this is an exact equilibrium of the discrete model:
+    /// the links carry the tension `(T0 + ρc²)·h/(2 sin(h/2))` ([`RingModel::link_tensions`]),
+    /// which RATTLE finds by itself at every step.
+    pub fn spin_up(&self, speed: f64) -> Result<State, DynamicsError> {
+        if !speed.is_finite() {
+            return Err(DynamicsError::InvalidInput {
+                field: "speed",
+                value: speed,
+                unit: "m/s",
+                range: "finite",
+            });
+        }
+        let disc = DiscState {
+            spin_rate: speed / self.radius,
+            ..DiscState::default()
+        };
+        self.state_from_tread(disc, &TreadField::zeros(self.n))
+    }
+
+    /// Newton tolerance of the link solve: a few ulp of `r/ℓ0` (round-off of |Δ|² relative to
+    /// ℓ0² for coordinates of size r).
+    pub(crate) fn newton_tol(&self) -> f64 {
+        16.0 * f64::EPSILON * (self.radius * self.radius / self.l0sq).sqrt()
+    }
+
+    pub(crate) fn inv_node_mass(&self) -> f64 {
+        1.0 / self.m_node
+    }
+
+    pub(crate) fn l0sq(&self) -> f64 {
+        self.l0sq
+    }
+
+    /// The discrete potential (D5.4) and, if `grad` is given, `∂V/∂R_j` into it; returns `V`
+    /// (J) and `[∂V/∂X1, ∂V/∂X2, ∂V/∂X3, ∂V/∂β, ∂V/∂θ]`. `u, v, w` are scratch of length N.
+    pub(crate) fn potential(
+        &self,
+        pos: &[V3],
+        disc: &DiscState,
+        mut grad: Option<&mut [V3]>,
+        u: &mut [f64],
+        v: &mut [f64],
+        w: &mut [f64],
+    ) -> (f64, [f64; 5]) {
+        let n = self.n;
+        let r = self.radius;
+        let inv_r = 1.0 / r;
+        let h = self.h;
+        let c = &self.coefficients;
+        let q = rotation(disc.yaw, disc.spin);
+        for j in 0..n {
+            let y = mul_t(&q, sub(pos[j], disc.position));
+            let (cj, sj) = (self.cos[j], self.sin[j]);
+            u[j] = (y[0] * cj - y[2] * sj) * inv_r - 1.0;
+            v[j] = -(y[0] * sj + y[2] * cj) * inv_r;
+            w[j] = y[1] * inv_r;
+        }
+        let inv_2h = 0.5 / h;
+        let mut energy = 0.0;
+        let mut force_sum = [0.0; 3];
+        let mut torque = [0.0; 3];
+        for j in 0..n {
+            let jp = if j + 1 == n { 0 } else { j + 1 };
+            let jm = if j == 0 { n - 1 } else { j - 1 };
+            let du = (u[jp] - u[jm]) * inv_2h;
+            let dv = (v[jp] - v[jm]) * inv_2h;
+            let (uj, vj, wj) = (u[j], v[j], w[j]);
+            energy += c.n0 * uj
+                + 0.5 * (c.n1 * uj * uj + c.n2 * vj * vj + c.n3 * wj * wj)
+                + c.n12 * du * vj;
+            if let Some(g) = grad.as_deref_mut() {
+                let vu = h * (c.n0 + c.n1 * uj - c.n12 * dv);
+                let vv = h * (c.n2 * vj + c.n12 * du);
+                let vw = h * c.n3 * wj;
+                let (cj, sj) = (self.cos[j], self.sin[j]);
+                let gy = [
+                    (vu * cj - vv * sj) * inv_r,
+                    vw * inv_r,
+                    (-vu * sj - vv * cj) * inv_r,
+                ];
+                let gr = mul(&q, gy);
+                g[j] = gr;
+                for k in 0..3 {
+                    force_sum[k] += gr[k];
+                }
+                let y = [
+                    r * ((1.0 + uj) * cj - vj * sj),
+                    r * wj,
+                    r * (-(1.0 + uj) * sj - vj * cj),
+                ];
+                let t = cross(y, gy);
+                for k in 0..3 {
+                    torque[k] += t[k];
+                }
+            }
+        }
+        let (st, ct) = disc.spin.sin_cos();
+        let disc_grad = [
+            -force_sum[0],
+            -force_sum[1],
+            -force_sum[2],
+            st * torque[0] - ct * torque[2],
+            -torque[1],
+        ];
+        (h * energy, disc_grad)
+    }
+
+    /// The applied generalized forces `[F_X1, F_X2, F_X3, M3, M2]` at yaw `yaw`.
+    pub(crate) fn applied(&self, yaw: f64) -> [f64; 5] {
+        let l = &self.loads;
+        let (sb, cb) = yaw.sin_cos();
+        [
+            l.f1 * cb - l.f2 * sb,
+            l.f1 * sb + l.f2 * cb,
+            -l.p,
+            l.m3,
+            l.m2,
+        ]
+    }
+
+    /// Computes the accelerations of the unconstrained forces into the state's cache; returns V.
+    pub(crate) fn accelerations(
+        &self,
+        state: &mut State,
+        u: &mut [f64],
+        v: &mut [f64],
+        w: &mut [f64],
+    ) -> f64 {
+        let (energy, dg) = self.potential(&state.pos, &state.disc, Some(&mut state.accel), u, v, w);
+        let im = -1.0 / self.m_node;
+        for a in state.accel.iter_mut() {
+            for x in a.iter_mut() {
+                *x *= im;
+            }
+        }
+        let f = self.applied(state.disc.yaw);
+        let inertia = [
+            self.disc_mass,
+            self.disc_mass,
+            self.disc_mass,
+            self.disc_j1,
+            self.disc_j2,
+        ];
+        for k in 0..5 {
+            state.disc_accel[k] = (f[k] - dg[k]) / inertia[k];
+        }
+        state.accel_valid = true;
+        energy
+    }
+
+    fn check_nodes(&self, state: &State) -> Result<(), DynamicsError> {
+        if state.pos.len() == self.n {
+            Ok(())
+        } else {
+            Err(DynamicsError::LengthMismatch {
+                field: "state nodes",
+                expected: self.n,
+                got: state.pos.len(),
+            })
+        }
+    }
+
+    /// The discrete potential `V` of (D5.4), J (the pressure and sidewall energy `Π_p`).
+    pub fn potential_energy(&self, state: &State) -> f64 {
+        let n = state.pos.len();
+        let (mut u, mut v, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        if self.check_nodes(state).is_err() {
+            return f64::NAN;
+        }
+        self.potential(&state.pos, &state.disc, None, &mut u, &mut v, &mut w)
+            .0
+    }
+
+    /// `∂V/∂R_j` (N, one per node) and `[∂V/∂X1, ∂V/∂X2, ∂V/∂X3, ∂V/∂β, ∂V/∂θ]` (N, N·m) of the
+    /// potential (D5.4): the sidewall forces on the tread (reversed) and their resultants on the
+    /// disc. `None` if the state has the wrong number of nodes.
+    pub fn potential_gradient(&self, state: &State) -> Option<(Vec<[f64; 3]>, [f64; 5])> {
+        self.check_nodes(state).ok()?;
+        let n = self.n;
+        let (mut u, mut v, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let mut g = vec![[0.0; 3]; n];
+        let (_, dg) = self.potential(
+            &state.pos,
+            &state.disc,
+            Some(&mut g),
+            &mut u,
+            &mut v,
+            &mut w,
+        );
+        Some((g, dg))
+    }
+
+    /// Kinetic energy `T` of (D5.3), J.
+    pub fn kinetic_energy(&self, state: &State) -> f64 {
+        let d = &state.disc;
+        let nodes: f64 = state.vel.iter().map(|x| dot(*x, *x)).sum();
+        0.5 * (self.m_node * nodes
+            + self.disc_mass * dot(d.velocity, d.velocity)
+            + self.disc_j1 * d.yaw_rate * d.yaw_rate
+            + self.disc_j2 * d.spin_rate * d.spin_rate)
+    }
+
+    /// Total energy `T + V − F·X − M2 θ − M3 β`, J. Conserved by the exact motion with no
+    /// contact when `F1 = F2 = 0` or the yaw stays constant (the applied `F1, F2` turn with β
+    /// and then do non-potential work); `P`, `M2`, `M3` are always accounted for.
+    pub fn energy(&self, state: &State) -> f64 {
+        let d = &state.disc;
+        let f = self.applied(d.yaw);
+        let work = f[0] * d.position[0]
+            + f[1] * d.position[1]
+            + f[2] * d.position[2]
+            + f[3] * d.yaw
+            + f[4] * d.spin;
+        self.kinetic_energy(state) + self.potential_energy(state) - work
+    }
+
+    /// `max_k |c_k| / ℓ0²`, the relative violation of the link constraints (D5.6).
+    pub fn constraint_residual(&self, state: &State) -> f64 {
+        constraints::residual(&state.pos, self.l0sq)
+    }
+
+    /// The relative tread displacements `(u_j, v_j, w_j)` of (D5.1) at the nodes.
+    pub fn tread_displacements(&self, state: &State) -> TreadSamples {
+        let n = state.pos.len();
+        let (mut u, mut v, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        if self.check_nodes(state).is_ok() {
+            self.potential(&state.pos, &state.disc, None, &mut u, &mut v, &mut w);
+        }
+        TreadSamples {
+            phi: (0..n).map(|j| self.h * j as f64).collect(),
+            u,
+            v,
+            w,
+        }
+    }
+
+    /// The link tensions `T_k = 2μ_kℓ0` (N) of the exact motion at `state` (D5.6): the
+    /// multipliers of the index-1 form, `J M⁻¹ Jᵀ μ = J M⁻¹ F + 2|Δ̇_k|²`, one cyclic tridiagonal
+    /// solve. Link k joins nodes k and k+1. `None` if the state has the wrong number of nodes.
+    pub fn link_tensions(&self, state: &State) -> Option<Vec<f64>> {
+        self.check_nodes(state).ok()?;
+        let n = self.n;
+        let mut st = state.clone();
+        let (mut u, mut v, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        self.accelerations(&mut st, &mut u, &mut v, &mut w);
+        let mut l = vec![[0.0; 3]; n];
+        constraints::links(&st.pos, &mut l);
+        let rhs: Vec<f64> = (0..n)
+            .map(|k| {
+                let kp = (k + 1) % n;
+                let dd = sub(st.vel[kp], st.vel[k]);
+                2.0 * dot(l[k], sub(st.accel[kp], st.accel[k])) + 2.0 * dot(dd, dd)
+            })
+            .collect();
+        let mut ws = Workspace::new(n);
+        constraints::solve_link_system(&l, 1.0 / self.m_node, &rhs, &mut ws);
+        let l0 = self.link_length();
+        Some(ws.multipliers().iter().map(|mu| 2.0 * mu * l0).collect())
+    }
+}

@@ -120,13 +120,9 @@ pub struct PointArgs {
     pub method: MethodArg,
 }
 
-/// Options of `tyre steady`.
+/// The steady operating point shared by `tyre steady` and `tyre shape`.
 #[derive(Debug, Args, Clone)]
-pub struct SteadyArgs {
-    /// The tyre.
-    #[command(flatten)]
-    pub tyre: TyreArgs,
-
+pub struct SteadyPointArgs {
     /// Vertical load P on the disc, N (> 0).
     #[arg(long, value_name = "P", allow_negative_numbers = true)]
     pub load: f64,
@@ -153,6 +149,18 @@ pub struct SteadyArgs {
     /// The rest of the operating point.
     #[command(flatten)]
     pub point: PointArgs,
+}
+
+/// Options of `tyre steady`.
+#[derive(Debug, Args, Clone)]
+pub struct SteadyArgs {
+    /// The tyre.
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+
+    /// The operating point.
+    #[command(flatten)]
+    pub state: SteadyPointArgs,
 
     /// Print one JSON object instead of a table (keys in the README).
     #[arg(long)]
@@ -423,31 +431,9 @@ pub struct ShapeArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
 
-    /// Vertical load P on the disc, N (> 0).
-    #[arg(long, value_name = "P", allow_negative_numbers = true)]
-    pub load: f64,
-
-    /// Slip angle ε, degrees (straight rolling; default 0).
-    #[arg(
-        long = "slip-angle-deg",
-        value_name = "DEG",
-        default_value_t = 0.0,
-        allow_negative_numbers = true
-    )]
-    pub slip_angle_deg: f64,
-
-    /// Speed c of the wheel centre, m/s (≥ 0).
-    #[arg(
-        long,
-        value_name = "V",
-        default_value_t = 10.0,
-        allow_negative_numbers = true
-    )]
-    pub speed: f64,
-
-    /// The rest of the operating point (as in `tyre steady`).
+    /// The operating point (as in `tyre steady`).
     #[command(flatten)]
-    pub point: PointArgs,
+    pub state: SteadyPointArgs,
 
     /// Output file: FILE.vtu (VTK XML unstructured grid) or FILE.glb (binary glTF 2.0).
     #[arg(long, value_name = "FILE.vtu|FILE.glb")]

@@ -38,9 +38,8 @@ pub fn run(args: &ShapeArgs) -> Result<(), Failure> {
     }
     let tyre = super::load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
-    let point =
-        super::steady::operating_point(args.load, args.slip_angle_deg, args.speed, &args.point)?;
-    let method = SteadyMethod::from(args.point.method);
+    let point = super::steady::point_of(&args.state)?;
+    let method = SteadyMethod::from(args.state.point.method);
     let state = steady::solve(&RollingTyre::new(&tyre, reading), &point, method)?;
     let sidewall = Sidewall::new(tyre.geometry(), reading);
     let (n_phi, n_psi) = args.resolution;

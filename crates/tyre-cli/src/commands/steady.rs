@@ -69,12 +69,17 @@ pub fn operating_point(
     })
 }
 
+/// The operating point of `tyre steady` / `tyre shape` options.
+pub fn point_of(args: &crate::cli::SteadyPointArgs) -> Result<OperatingPoint, Failure> {
+    operating_point(args.load, args.slip_angle_deg, args.speed, &args.point)
+}
+
 /// Runs `tyre steady`.
 pub fn run(args: &SteadyArgs) -> Result<(), Failure> {
     let tyre = super::load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
-    let point = operating_point(args.load, args.slip_angle_deg, args.speed, &args.point)?;
-    let method = SteadyMethod::from(args.point.method);
+    let point = point_of(&args.state)?;
+    let method = SteadyMethod::from(args.state.point.method);
     let rolling = RollingTyre::new(&tyre, reading);
     let state = steady::solve(&rolling, &point, method)?;
     let mut out = std::io::stdout().lock();

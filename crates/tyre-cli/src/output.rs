@@ -97,6 +97,14 @@ impl Table {
     }
 }
 
+/// The extension of `path`, lower-cased (`None` when it has none or it is not UTF-8): how
+/// `--out` chooses the output format.
+pub fn lowercase_extension(path: &std::path::Path) -> Option<String> {
+    path.extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -22,10 +22,7 @@ impl Format {
     /// The format of `path` from its extension (case-insensitive), or a message naming the
     /// supported extensions.
     pub fn from_path(path: &Path) -> Result<Self, String> {
-        let ext = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
+        let ext = crate::output::lowercase_extension(path);
         match ext.as_deref() {
             Some("vtu") => Ok(Format::Vtu),
             Some("glb") => Ok(Format::Glb),

@@ -31,10 +31,7 @@ impl Format {
     /// The format named by `path`'s extension (case-insensitive), or a message saying which
     /// extensions are understood.
     pub fn from_path(path: &Path) -> Result<Self, String> {
-        let ext = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
+        let ext = crate::output::lowercase_extension(path);
         match ext.as_deref() {
             Some("svg") => Ok(Format::Svg),
             Some("png") => Ok(Format::Png),

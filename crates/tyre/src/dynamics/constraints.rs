@@ -55,7 +55,7 @@ impl Workspace {
 /// Solves the cyclic tridiagonal system with `sub[i]` at `(i, i−1)`, `diag[i]`, `sup[i]` at
 /// `(i, i+1)` (indices mod n) by the Thomas algorithm with the Sherman–Morrison corner
 /// correction. Overwrites `x`; `z`, `cp` are scratch.
-fn solve_cyclic(
+pub(crate) fn solve_cyclic(
     sub: &[f64],
     diag: &[f64],
     sup: &[f64],

@@ -21,8 +21,13 @@
 //!   constraints held to round-off. Stable for `Δt < 2/ω_max`, see [`RingModel::dt_max`].
 //!
 //! Free mode only: constant loads `F1, F2, P, M2, M3` ([`DiscLoads`], the paper's signs (2.8))
-//! applied to the disc, no gravity (the paper has none; `P` plays its role). Contact with the
-//! plane is a later step and is not part of this API.
+//! applied to the disc, no gravity (the paper has none; `P` plays its role).
+//!
+//! Rig mode with contact (first step, [`RigSim`]): straight rolling with the hub driven at
+//! constant velocity and height, free spin, nodes that stick where they land and are released
+//! by (D5.15b), started from the steady state (D5.24), with the optional
+//! steady-state-preserving damping of D5.24. Its agreement with the steady solver is not yet
+//! within the 0.5 % of check 1 (see `tests/dynamics_contact.rs`).
 //!
 //! Units: SI throughout (m, s, kg, N, N·m, rad); the tread displacements `u, v, w` are
 //! dimensionless (displacement / r), as in the paper.
@@ -48,11 +53,14 @@
 #![allow(clippy::needless_range_loop)]
 
 mod constraints;
+mod contact;
 mod integrator;
+mod rig;
 mod ring;
 
 pub use crate::steady::DiscLoads;
 pub use integrator::Rattle;
+pub use rig::{EventCounts, RigDrive, RigSample, RigSim, MAX_EVENTS};
 pub use ring::{DiscState, RingModel, State, TreadField, TreadSamples};
 
 /// Why a dynamics model, state or step was rejected.

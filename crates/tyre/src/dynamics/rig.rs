@@ -1,0 +1,735 @@
+//! Rig mode (D5.22), straight rolling with contact (D5.14–D5.17), started from the steady state
+//! (D5.24).
+//!
+//! The hub moves with the prescribed velocity `Ẋ = c(cos ε, sin ε, 0)` at the prescribed height
+//! `X3` (position control), `β = 0`; the spin θ is **free** under the model's applied `M2`
+//! (default 0: free rolling; a prescribed `θ̇` would wind the tread up, because the discrete
+//! contact line is laid with the chord `ℓ0`, not the arc `rh`). The plane is `x3 = 0`.
+//!
+//! One step is a RATTLE step (D5.18) in which stuck nodes have infinite mass. Events inside the
+//! step: a free node whose height crosses 0 (touchdown, D5.14) and a trailing-edge node whose
+//! release function `ν_z` of (D5.15b) crosses 0 (release). The earliest event's time is found by
+//! linear interpolation within the step, the step is redone up to it, the event is applied and
+//! the rest of the step follows (at most [`MAX_EVENTS`] events per step). A landing node is put
+//! at height 0 exactly and frozen; a released node starts at rest.
+//!
+//! Outputs (D5.17): the loads on the disc by the ring route, `F_applied = ∂V/∂X` (`Ẍ = 0`),
+//! `M3 = ∂V/∂β`, with the paper's signs; the ground route `Σf_j` for comparison; the sub-node
+//! contact edges (D5.16). The discrete steady motion is periodic with the node-passage period
+//! `ℓ0/c` ([`RigSim::passage_period`]): average over whole periods.
+
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+use super::constraints::{links, V3};
+use super::contact::{self, ContactSet, LinkSolver};
+use super::ring::{DiscState, RingModel, State, TreadField};
+use super::{DiscLoads, DynamicsError};
+use crate::steady::SteadyState;
+
+/// At most this many contact events are resolved inside one step.
+pub const MAX_EVENTS: usize = 6;
+
+/// Prescribed hub motion of the rig (straight path, position control).
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct RigDrive {
+    /// `c`, m/s: hub speed.
+    pub speed: f64,
+    /// `ε`, rad: slip angle, `Ẋ = c(cos ε, sin ε, 0)` at `β = 0`.
+    pub slip_angle: f64,
+    /// `X3`, m: hub height above the plane.
+    pub height: f64,
+}
+
+/// One output sample of the rig.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct RigSample {
+    /// Time, s.
+    pub time: f64,
+    /// Loads applied to the disc, ring route (D5.17), paper's signs (2.8).
+    pub loads: DiscLoads,
+    /// Sum of the ground reactions on the stuck nodes, N (inertial axes): the ground route.
+    pub ground_force: [f64; 3],
+    /// Moment of the ground reactions about the hub, vertical component, N·m.
+    pub ground_m3: f64,
+    /// Leading edge α1 (sub-node, D5.16), rad.
+    pub alpha1: f64,
+    /// Trailing edge α2 (sub-node, D5.16), rad.
+    pub alpha2: f64,
+    /// Number of stuck nodes.
+    pub stuck: usize,
+    /// Spin rate θ̇, rad/s.
+    pub spin_rate: f64,
+}
+
+impl RigSample {
+    fn accumulate(&mut self, s: &RigSample, k: f64) {
+        self.loads.f1 += k * s.loads.f1;
+        self.loads.f2 += k * s.loads.f2;
+        self.loads.p += k * s.loads.p;
+        self.loads.m2 += k * s.loads.m2;
+        self.loads.m3 += k * s.loads.m3;
+        for c in 0..3 {
+            self.ground_force[c] += k * s.ground_force[c];
+        }
+        self.ground_m3 += k * s.ground_m3;
+        self.alpha1 += k * s.alpha1;
+        self.alpha2 += k * s.alpha2;
+        self.stuck += s.stuck;
+        self.spin_rate += k * s.spin_rate;
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Event {
+    Touchdown(usize),
+    Release(usize),
+}
+
+/// Counters of the contact events.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
+pub struct EventCounts {
+    /// Touchdowns.
+    pub touchdowns: usize,
+    /// Releases.
+    pub releases: usize,
+    /// Steps whose events exceeded [`MAX_EVENTS`] (resolved at the end of the step).
+    pub overflows: usize,
+    /// Sum of the speeds `|Ṙ_j|` of the landing nodes, m/s (the velocity zeroed at touchdown).
+    pub touchdown_speed_sum: f64,
+    /// Largest landing speed, m/s.
+    pub touchdown_speed_max: f64,
+    /// Kinetic energy removed at touchdowns, J (D5.14: the capture is inelastic).
+    pub touchdown_loss: f64,
+}
+
+/// Rig-mode simulation of straight rolling with contact.
+#[derive(Debug, Clone)]
+pub struct RigSim<'m> {
+    model: &'m RingModel,
+    drive: RigDrive,
+    dt: f64,
+    state: State,
+    contact: ContactSet,
+    backup: State,
+    backup_contact: ContactSet,
+    backup_f: Vec<V3>,
+    w: Vec<f64>,
+    solver: LinkSolver,
+    old_links: Vec<V3>,
+    links: Vec<V3>,
+    f: Vec<V3>,
+    grad: Vec<V3>,
+    su: Vec<f64>,
+    sv: Vec<f64>,
+    sw: Vec<f64>,
+    sample: RigSample,
+    counts: EventCounts,
+    max_link_error: f64,
+    exclude_trailing: bool,
+    naive_release: bool,
+    /// Damping rate `c_E/(ρr)` of the steady-state-preserving damping (D5.24), 1/s.
+    damping_rate: f64,
+    damp: Vec<V3>,
+    /// `θ̈` of the damping's reaction on the disc, `−∂R/∂θ̇ / J2d`.
+    damp_spin: f64,
+}
+
+fn interp(alpha: &[f64], y: &[f64], a: f64) -> f64 {
+    let n = alpha.len();
+    let i = match alpha.partition_point(|x| *x <= a) {
+        0 => 0,
+        k if k >= n => n - 2,
+        k => k - 1,
+    };
+    let t = (a - alpha[i]) / (alpha[i + 1] - alpha[i]);
+    y[i] + t * (y[i + 1] - y[i])
+}
+
+fn wrap(a: f64) -> f64 {
+    let x = (a + PI).rem_euclid(TAU) - PI;
+    if x <= -PI {
+        x + TAU
+    } else {
+        x
+    }
+}
+
+impl<'m> RigSim<'m> {
+    /// Starts the rig at the steady state `steady` (straight rolling, forward, D5.24): hub at
+    /// `X3 = r(1 − d2)`, speed and slip angle of its operating point, tread `u, v, w` from its
+    /// shape at `α_j = φ_j − π/2` with rates `Ω(U', V', W')`, the nodes with `α_j ∈ [α1, α2]`
+    /// stuck at height 0, `θ̇ = c h/ℓ0` (the discrete rolling rate), time step `dt` (s).
+    pub fn from_steady(
+        model: &'m RingModel,
+        steady: &SteadyState,
+        dt: f64,
+    ) -> Result<Self, DynamicsError> {
+        let op = steady.operating_point;
+        let r = model.radius();
+        let drive = RigDrive {
+            speed: op.speed,
+            slip_angle: op.slip_angle,
+            height: r * (1.0 - steady.d2),
+        };
+        Self::new(model, drive, steady, dt)
+    }
+
+    /// As [`RigSim::from_steady`] with another prescribed drive (the tread still starts from
+    /// `steady`'s shape).
+    pub fn new(
+        model: &'m RingModel,
+        drive: RigDrive,
+        steady: &SteadyState,
+        dt: f64,
+    ) -> Result<Self, DynamicsError> {
+        if !(drive.speed.is_finite() && drive.speed >= 0.0) {
+            return Err(DynamicsError::InvalidInput {
+                field: "speed",
+                value: drive.speed,
+                unit: "m/s",
+                range: "finite, ≥ 0",
+            });
+        }
+        for (field, value, unit) in [("height", drive.height, "m"), ("dt", dt, "s")] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(DynamicsError::InvalidInput {
+                    field,
+                    value,
+                    unit,
+                    range: "finite, > 0",
+                });
+            }
+        }
+        if !drive.slip_angle.is_finite() || drive.slip_angle.abs() >= FRAC_PI_2 {
+            return Err(DynamicsError::InvalidInput {
+                field: "slip_angle",
+                value: drive.slip_angle,
+                unit: "rad",
+                range: "|ε| < π/2",
+            });
+        }
+        let dt_max = model.dt_max(drive.speed);
+        if dt > dt_max {
+            return Err(DynamicsError::TimeStepTooLarge {
+                dt,
+                dt_max,
+                nodes: model.nodes(),
+                speed: drive.speed,
+            });
+        }
+        let n = model.nodes();
+        let h = model.spacing();
+        let l0 = model.link_length();
+        let omega = drive.speed * h / l0;
+        let shape = &steady.shape;
+        let (a1, a2) = (steady.alpha1, steady.alpha2);
+        let mut field = TreadField::zeros(n);
+        let mut stuck = vec![false; n];
+        let da = 1e-3;
+        for j in 0..n {
+            let mut a = h * j as f64 - FRAC_PI_2;
+            a = a1 + (a - a1).rem_euclid(TAU);
+            let ys = [&shape.radial, &shape.circumferential, &shape.lateral];
+            let val = ys.map(|y| interp(&shape.alpha, y, a));
+            let der = ys.map(|y| {
+                (interp(&shape.alpha, y, a + da) - interp(&shape.alpha, y, a - da)) / (2.0 * da)
+            });
+            field.u[j] = val[0];
+            field.v[j] = val[1];
+            field.w[j] = val[2];
+            field.u_dot[j] = omega * der[0];
+            field.v_dot[j] = omega * der[1];
+            field.w_dot[j] = omega * der[2];
+            stuck[j] = a <= a2;
+        }
+        let (sb, cb) = drive.slip_angle.sin_cos();
+        let disc = DiscState {
+            position: [0.0, 0.0, drive.height],
+            velocity: [drive.speed * cb, drive.speed * sb, 0.0],
+            spin_rate: omega,
+            ..DiscState::default()
+        };
+        let mut state = model.state_from_tread(disc, &field)?;
+        let mut contact = ContactSet::new(n);
+        for j in 0..n {
+            if stuck[j] {
+                contact.stuck[j] = true;
+                state.pos[j][2] = 0.0;
+                state.vel[j] = [0.0; 3];
+                contact.anchor[j] = state.pos[j];
+            }
+        }
+        let mut sim = Self {
+            model,
+            drive,
+            dt,
+            backup: state.clone(),
+            backup_contact: contact.clone(),
+            backup_f: vec![[0.0; 3]; n],
+            state,
+            contact,
+            w: vec![0.0; n],
+            solver: LinkSolver::new(n),
+            old_links: vec![[0.0; 3]; n],
+            links: vec![[0.0; 3]; n],
+            f: vec![[0.0; 3]; n],
+            grad: vec![[0.0; 3]; n],
+            su: vec![0.0; n],
+            sv: vec![0.0; n],
+            sw: vec![0.0; n],
+            sample: RigSample::default(),
+            counts: EventCounts::default(),
+            max_link_error: 0.0,
+            exclude_trailing: true,
+            naive_release: false,
+            damping_rate: 0.0,
+            damp: vec![[0.0; 3]; n],
+            damp_spin: 0.0,
+        };
+        // Re-impose the links on the free nodes and the velocity constraints.
+        sim.contact.weights(model.inv_node_mass(), &mut sim.w);
+        links(&sim.state.pos, &mut sim.old_links);
+        let (iterations, residual) = sim.solver.project_positions(
+            &mut sim.state.pos,
+            &sim.old_links,
+            &sim.w,
+            model.l0sq(),
+            model.newton_tol(),
+            50,
+        );
+        if residual.is_nan() || residual >= 1e-10 {
+            return Err(DynamicsError::ConstraintSolve {
+                time: 0.0,
+                residual,
+                iterations,
+            });
+        }
+        sim.after_change();
+        sim.max_link_error = 0.0;
+        Ok(sim)
+    }
+
+    /// Release rule: `true` for the naive `f_z < 0` (half a node late, D5.15), `false` (the
+    /// default) for (D5.15b). With the naive rule the trailing-side nodes are guarded by the
+    /// gap like all others.
+    pub fn with_naive_release(mut self, naive: bool) -> Self {
+        self.naive_release = naive;
+        self.exclude_trailing = !naive;
+        self
+    }
+
+    /// Switches on the steady-state-preserving damping of D5.24 on the free nodes, with the
+    /// Rayleigh function `R = ½c_E Σ_j h|Ṙ_j − Ẋ − θ̇(DR)_j|²` (`(DR)_j` the central
+    /// difference in φ), which vanishes on steady rolling up to O(h²). `c_e` in N·s/(m·rad): the
+    /// force on a free node is `−c_E h(…)` and the damping rate `c_E/(ρr)`. Its reaction on the
+    /// spin, `−∂R/∂θ̇`, is applied to the disc (without it the spin–tread torsion mode is driven
+    /// unstable); its reaction on the prescribed hub, `−∂R/∂Ẋ`, is not included in the reported
+    /// loads. Off (0) by default; applied explicitly (the velocity at the start of each half kick).
+    pub fn with_damping(mut self, c_e: f64) -> Self {
+        self.damping_rate = c_e.max(0.0) / (self.model.node_mass() / self.model.spacing());
+        self
+    }
+
+    /// The time step, s.
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+    /// The prescribed drive.
+    pub fn drive(&self) -> RigDrive {
+        self.drive
+    }
+    /// The node-passage period `ℓ0/c`, s: the period of the discrete steady motion.
+    pub fn passage_period(&self) -> f64 {
+        self.model.link_length() / self.drive.speed
+    }
+    /// The current state.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+    /// Which nodes are stuck.
+    pub fn stuck(&self) -> &[bool] {
+        &self.contact.stuck
+    }
+    /// The latest output sample.
+    pub fn sample(&self) -> RigSample {
+        self.sample
+    }
+    /// Event counters since the start.
+    pub fn event_counts(&self) -> EventCounts {
+        self.counts
+    }
+    /// Largest relative length error `|c_k|/ℓ0²` of a link frozen between two stuck nodes
+    /// (from placing a landing node at height 0 exactly).
+    pub fn max_frozen_link_error(&self) -> f64 {
+        self.max_link_error
+    }
+    /// Ground anchors `R_j` of the stuck nodes, m (the positions where they landed; stale for
+    /// free nodes).
+    pub fn anchors(&self) -> &[[f64; 3]] {
+        &self.contact.anchor
+    }
+    /// Ground reactions on the nodes, N (zero on free nodes).
+    pub fn reactions(&self) -> &[[f64; 3]] {
+        &self.f
+    }
+
+    /// Re-projects the velocities, recomputes accelerations, reactions and the sample.
+    fn after_change(&mut self) {
+        let model = self.model;
+        self.contact.weights(model.inv_node_mass(), &mut self.w);
+        links(&self.state.pos, &mut self.links);
+        self.solver
+            .project_velocities(&mut self.state.vel, &self.links, &self.w);
+        self.refresh();
+    }
+
+    /// Accelerations, link multipliers, reactions, edges and loads at the current state.
+    fn refresh(&mut self) {
+        let model = self.model;
+        let st = &mut self.state;
+        model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
+        links(&st.pos, &mut self.links);
+        self.solver.link_multipliers(
+            &self.links,
+            &st.vel,
+            &st.accel,
+            &self.contact.stuck,
+            &self.w,
+        );
+        contact::reactions(
+            &self.links,
+            &self.solver.lambda,
+            &st.accel,
+            &self.contact.stuck,
+            model.node_mass(),
+            &mut self.f,
+        );
+        let (_, dg) = model.potential(
+            &st.pos,
+            &st.disc,
+            Some(&mut self.grad),
+            &mut self.su,
+            &mut self.sv,
+            &mut self.sw,
+        );
+        let mut gf = [0.0; 3];
+        let mut gm3 = 0.0;
+        let x = st.disc.position;
+        for j in 0..st.pos.len() {
+            if self.contact.stuck[j] {
+                for c in 0..3 {
+                    gf[c] += self.f[j][c];
+                }
+                let d = [st.pos[j][0] - x[0], st.pos[j][1] - x[1]];
+                gm3 += d[0] * self.f[j][1] - d[1] * self.f[j][0];
+            }
+        }
+        let (sb, cb) = st.disc.yaw.sin_cos();
+        let (time, spin_rate) = (st.time, st.disc.spin_rate);
+        let (a1, a2) = self.edges();
+        self.sample = RigSample {
+            time,
+            loads: DiscLoads {
+                f1: dg[0] * cb + dg[1] * sb,
+                f2: -dg[0] * sb + dg[1] * cb,
+                p: -dg[2],
+                m2: model.loads().m2,
+                m3: dg[3],
+            },
+            ground_force: gf,
+            ground_m3: gm3,
+            alpha1: a1,
+            alpha2: a2,
+            stuck: self.contact.count(),
+            spin_rate,
+        };
+    }
+
+    /// Sub-node edges (D5.16) of the longest stuck run (forward rolling).
+    fn edges(&self) -> (f64, f64) {
+        let n = self.model.nodes();
+        let h = self.model.spacing();
+        let stuck = &self.contact.stuck;
+        // Longest run: start j with j−1 free.
+        let mut best = (0usize, 0usize);
+        for j in 0..n {
+            if stuck[j] && !stuck[(j + n - 1) % n] {
+                let mut len = 0;
+                while len < n && stuck[(j + len) % n] {
+                    len += 1;
+                }
+                if len > best.1 {
+                    best = (j, len);
+                }
+            }
+        }
+        if best.1 == 0 || best.1 == n {
+            return (f64::NAN, f64::NAN);
+        }
+        let theta = self.state.disc.spin;
+        let alpha = |k: isize| {
+            let j = best.0 as isize;
+            wrap(theta + h * j as f64 - FRAC_PI_2) + h * (k - j) as f64
+        };
+        let idx = |k: isize| k.rem_euclid(n as isize) as usize;
+        let z = |k: isize| self.state.pos[idx(k)][2];
+        let first = best.0 as isize;
+        let last = first + best.1 as isize - 1;
+        let a1 = contact::sub_node_edge(
+            alpha(first - 1),
+            z(first - 1),
+            alpha(first - 2),
+            z(first - 2),
+        );
+        let a2 = contact::sub_node_edge(alpha(last + 1), z(last + 1), alpha(last + 2), z(last + 2));
+        (a1, a2)
+    }
+
+    /// The damping accelerations of the free nodes at the current state into `self.damp`.
+    fn compute_damping(&mut self) {
+        let n = self.model.nodes();
+        if self.damping_rate == 0.0 {
+            return;
+        }
+        let st = &self.state;
+        let g = self.damping_rate;
+        let k = st.disc.spin_rate / (2.0 * self.model.spacing());
+        let xd = st.disc.velocity;
+        let inv_2h = 0.5 / self.model.spacing();
+        let mut torque = 0.0;
+        for j in 0..n {
+            if self.contact.stuck[j] {
+                self.damp[j] = [0.0; 3];
+                continue;
+            }
+            let (jp, jm) = ((j + 1) % n, (j + n - 1) % n);
+            for c in 0..3 {
+                let dr = st.pos[jp][c] - st.pos[jm][c];
+                let rate = st.vel[j][c] - xd[c] - k * dr;
+                self.damp[j][c] = -g * rate;
+                // −∂R/∂θ̇ = c_E h Σ (DR)_j·rate_j = −m_j Σ (DR)_j·damp_j.
+                torque -= self.model.node_mass() * inv_2h * dr * self.damp[j][c];
+            }
+        }
+        self.damp_spin = torque / self.model.disc_mass_properties().2;
+    }
+
+    /// One trial RATTLE step of length `dt` with the current contact set.
+    fn trial(&mut self, dt: f64) -> Result<(), DynamicsError> {
+        let model = self.model;
+        let n = model.nodes();
+        let half = 0.5 * dt;
+        self.compute_damping();
+        let st = &mut self.state;
+        links(&st.pos, &mut self.old_links);
+        let damped = self.damping_rate > 0.0;
+        for j in 0..n {
+            if self.contact.stuck[j] {
+                continue;
+            }
+            for k in 0..3 {
+                let d = if damped { self.damp[j][k] } else { 0.0 };
+                st.vel[j][k] += half * (st.accel[j][k] + d);
+                st.pos[j][k] += dt * st.vel[j][k];
+            }
+        }
+        let t1 = st.time + dt;
+        let d = &mut st.disc;
+        let (sb, cb) = self.drive.slip_angle.sin_cos();
+        let c = self.drive.speed;
+        d.velocity = [c * cb, c * sb, 0.0];
+        d.position = [c * cb * t1, c * sb * t1, self.drive.height];
+        d.yaw = 0.0;
+        d.yaw_rate = 0.0;
+        d.spin_rate += half * (st.disc_accel[4] + self.damp_spin);
+        d.spin += dt * d.spin_rate;
+        self.contact.weights(model.inv_node_mass(), &mut self.w);
+        let (iterations, residual) = self.solver.project_positions(
+            &mut st.pos,
+            &self.old_links,
+            &self.w,
+            model.l0sq(),
+            model.newton_tol(),
+            50,
+        );
+        if residual.is_nan() || residual >= 1e-10 {
+            return Err(DynamicsError::ConstraintSolve {
+                time: st.time,
+                residual,
+                iterations,
+            });
+        }
+        let lam = &self.solver.lambda;
+        for i in 0..n {
+            if self.contact.stuck[i] {
+                continue;
+            }
+            let im = (i + n - 1) % n;
+            let s = 2.0 * self.w[i] / dt;
+            for k in 0..3 {
+                st.vel[i][k] -=
+                    s * (lam[im] * self.old_links[im][k] - lam[i] * self.old_links[i][k]);
+            }
+        }
+        let energy = model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
+        if !energy.is_finite() {
+            return Err(DynamicsError::NonFinite { time: st.time });
+        }
+        self.compute_damping();
+        let st = &mut self.state;
+        for j in 0..n {
+            if self.contact.stuck[j] {
+                continue;
+            }
+            for k in 0..3 {
+                let d = if damped { self.damp[j][k] } else { 0.0 };
+                st.vel[j][k] += half * (st.accel[j][k] + d);
+            }
+        }
+        st.disc.spin_rate += half * (st.disc_accel[4] + self.damp_spin);
+        links(&st.pos, &mut self.links);
+        self.solver
+            .project_velocities(&mut st.vel, &self.links, &self.w);
+        st.time = t1;
+        self.refresh();
+        Ok(())
+    }
+
+    fn save(&mut self) {
+        self.backup.clone_from(&self.state);
+        self.backup_contact.clone_from(&self.contact);
+        self.backup_f.copy_from_slice(&self.f);
+    }
+
+    fn restore(&mut self) {
+        self.state.clone_from(&self.backup);
+        self.contact.clone_from(&self.backup_contact);
+        self.f.copy_from_slice(&self.backup_f);
+    }
+
+    /// The earliest event of the trial step just taken (fraction of the step, event).
+    fn detect(&self) -> Option<(f64, Event)> {
+        let n = self.model.nodes();
+        let stuck = &self.backup_contact.stuck;
+        let mut best: Option<(f64, Event)> = None;
+        let mut consider = |s: f64, e: Event| {
+            if best.map_or(true, |(b, _)| s < b) {
+                best = Some((s, e));
+            }
+        };
+        for j in 0..n {
+            if stuck[j] {
+                if !stuck[(j + 1) % n] {
+                    let rf = |f: &[V3]| {
+                        if self.naive_release {
+                            f[j][2]
+                        } else {
+                            contact::release_function(f, stuck, j)
+                        }
+                    };
+                    let nu1 = rf(&self.f);
+                    if nu1 < 0.0 {
+                        let nu0 = rf(&self.backup_f);
+                        let s = if nu0 > 0.0 { nu0 / (nu0 - nu1) } else { 0.0 };
+                        consider(s, Event::Release(j));
+                    }
+                }
+            } else {
+                // The two free nodes behind a trailing edge may dip below the plane by O(h²):
+                // (D5.15b) releases a node whose last half-node load is still downwards, and a
+                // touchdown there would chatter (release, fall, land, release …).
+                let behind = stuck[(j + n - 1) % n] || stuck[(j + n - 2) % n];
+                let z1 = self.state.pos[j][2];
+                if z1 < 0.0 && !(self.exclude_trailing && behind) {
+                    let z0 = self.backup.pos[j][2];
+                    let s = if z0 > 0.0 { z0 / (z0 - z1) } else { 0.0 };
+                    consider(s, Event::Touchdown(j));
+                }
+            }
+        }
+        best
+    }
+
+    fn apply(&mut self, e: Event) {
+        match e {
+            Event::Touchdown(j) => {
+                self.contact.stuck[j] = true;
+                self.state.pos[j][2] = 0.0;
+                let v = self.state.vel[j];
+                let speed = super::constraints::dot(v, v).sqrt();
+                self.counts.touchdown_speed_sum += speed;
+                self.counts.touchdown_speed_max = self.counts.touchdown_speed_max.max(speed);
+                self.counts.touchdown_loss += 0.5 * self.model.node_mass() * speed * speed;
+                self.state.vel[j] = [0.0; 3];
+                self.contact.anchor[j] = self.state.pos[j];
+                self.counts.touchdowns += 1;
+                let n = self.model.nodes();
+                for k in [(j + n - 1) % n, j] {
+                    if self.contact.stuck[k] && self.contact.stuck[(k + 1) % n] {
+                        let d =
+                            super::constraints::sub(self.state.pos[(k + 1) % n], self.state.pos[k]);
+                        let l0sq = self.model.l0sq();
+                        let err = (super::constraints::dot(d, d) - l0sq).abs() / l0sq;
+                        self.max_link_error = self.max_link_error.max(err);
+                    }
+                }
+            }
+            Event::Release(j) => {
+                self.contact.stuck[j] = false;
+                self.state.vel[j] = [0.0; 3];
+                self.counts.releases += 1;
+            }
+        }
+        self.after_change();
+    }
+
+    /// Advances by one step Δt, resolving the contact events inside it.
+    pub fn step(&mut self) -> Result<(), DynamicsError> {
+        let mut remaining = self.dt;
+        let tiny = 1e-9 * self.dt;
+        let mut events = 0;
+        loop {
+            self.save();
+            self.trial(remaining)?;
+            let Some((s, e)) = self.detect() else {
+                return Ok(());
+            };
+            if events >= MAX_EVENTS {
+                self.counts.overflows += 1;
+                // Resolve what is left at the end of the step.
+                loop {
+                    self.save();
+                    match self.detect() {
+                        Some((_, e)) => self.apply(e),
+                        None => return Ok(()),
+                    }
+                }
+            }
+            self.restore();
+            let dt1 = s * remaining;
+            if dt1 > tiny {
+                self.trial(dt1)?;
+            }
+            self.apply(e);
+            events += 1;
+            remaining -= dt1;
+            if remaining <= tiny {
+                return Ok(());
+            }
+        }
+    }
+
+    /// Runs `steps` steps and returns the mean of the samples at their ends (the mean number
+    /// of stuck nodes is rounded down).
+    pub fn run_mean(&mut self, steps: usize) -> Result<RigSample, DynamicsError> {
+        let mut acc = RigSample::default();
+        let k = 1.0 / steps.max(1) as f64;
+        for _ in 0..steps {
+            self.step()?;
+            acc.accumulate(&self.sample, k);
+        }
+        acc.stuck /= steps.max(1);
+        acc.time = self.state.time;
+        Ok(acc)
+    }
+}

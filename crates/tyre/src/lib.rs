@@ -19,9 +19,21 @@
 //! | `f, g` | [`Sidewall::shape_f`], [`Sidewall::shape_g`] | 1 |
 //! | `n0, n1, n2, n3, n12` | [`Coefficients`] | N·m |
 //! | `−n0/r` | [`Derived::tread_tension`] | N |
+//! | `P, F1, F2, M2, M3` | [`steady::DiscLoads`] | N, N·m |
+//! | `α1, α2`, `d1, d2, d3` | [`steady::SteadyState`] | rad, 1 |
+//! | `ε` | [`steady::OperatingPoint::slip_angle`] | rad |
 //!
-//! Equation numbers `(1.9)` refer to the paper; labels `D1.5` to the derivation document
-//! `docs/derivation.md`, and `E1.1` to `docs/errata.md`.
+//! ## Modules
+//! [`geometry`] (the torus), [`sidewall`] (kinematics (1.9)–(1.12), surface (1.1)),
+//! [`stiffness`] (the coefficients of (1.13)), [`derived`] (tension, stiffnesses, roots,
+//! stability), [`params`] (tyre files, presets), [`steady`] (sections 3–4: straight rolling at a
+//! slip angle, rolling on a circle), [`mesh`] (the deformed sidewall for 3D output),
+//! [`dynamics`] (the time-domain model: the tread ring with exact constraints, RATTLE, and a
+//! first rig mode with contact).
+//!
+//! Equation numbers `(1.9)` refer to the paper; labels `D1.5`, `D3.11`, `D5.14` to the
+//! derivation documents `docs/derivation.md`, `docs/derivation-steady.md` and
+//! `docs/derivation-dynamics.md`, and `E1.1` to `docs/errata.md`.
 //!
 //! ## Example
 //! ```
@@ -36,7 +48,6 @@ pub mod dynamics;
 pub mod geometry;
 pub mod mesh;
 pub mod params;
-
 pub mod sidewall;
 pub mod steady;
 pub mod stiffness;
@@ -45,6 +56,5 @@ mod trig_poly;
 pub use derived::{Derived, Stability};
 pub use geometry::{GeometryError, TorusGeometry};
 pub use params::{MassProperties, Preset, Tyre, TyreFileError, PRESETS};
-
 pub use sidewall::{Reading, Sidewall, SidewallDisplacement, TreadDisplacement};
 pub use stiffness::{Coefficients, Method};

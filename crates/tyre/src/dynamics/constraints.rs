@@ -1,5 +1,6 @@
 //! The link constraints of D5.6 and their O(N) solves: `c_k = |R_{k+1} − R_k|² − ℓ0²` on the
-//! closed ring of `N` nodes (all nodes have the same mass `m`).
+//! closed ring of `N` nodes, with per-node inverse masses `w_i` ([`InvMass`]: all `1/m` on the
+//! free ring, `0` on the nodes stuck to the ground in the contact case).
 //!
 //! Convention: link `k` joins nodes `k` and `k + 1 (mod N)`, `Δ_k = R_{k+1} − R_k`, and
 //! `(Jᵀλ)_i = 2λ_{i−1}Δ_{i−1} − 2λ_iΔ_i` is the constraint force direction on node `i`.
@@ -16,9 +17,48 @@ pub(crate) fn dot(a: V3, b: V3) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
-/// Scratch space of the cyclic tridiagonal solves (no allocation per step).
+/// Per-node inverse masses `w_i` of the link solves: the same for every node of the free ring
+/// ([`Uniform`]), `0` on the stuck nodes of the contact case (a slice, see `contact`).
+pub(crate) trait InvMass: Copy {
+    /// `w_i`.
+    fn at(self, i: usize) -> f64;
+    /// `w_k + w_{k+1}`, or `None` when both ends of link `k` are infinitely heavy: the link drops
+    /// out (identity row, rhs 0, multiplier 0).
+    fn link(self, k: usize, kp: usize) -> Option<f64>;
+}
+
+/// Every node has inverse mass `self.0` (the free ring): no link drops out.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Uniform(pub(crate) f64);
+
+impl InvMass for Uniform {
+    #[inline]
+    fn at(self, _: usize) -> f64 {
+        self.0
+    }
+    #[inline]
+    fn link(self, _: usize, _: usize) -> Option<f64> {
+        Some(self.0 + self.0)
+    }
+}
+
+impl InvMass for &[f64] {
+    #[inline]
+    fn at(self, i: usize) -> f64 {
+        self[i]
+    }
+    #[inline]
+    fn link(self, k: usize, kp: usize) -> Option<f64> {
+        let ws = self[k] + self[kp];
+        (ws != 0.0).then_some(ws)
+    }
+}
+
+/// Scratch space and results of the link solves (no allocation per step). The link matrices
+/// are cyclic tridiagonal; with stuck nodes the couplings through them vanish, so the system
+/// splits into open chains and dropped links.
 #[derive(Debug, Clone)]
-pub(crate) struct Workspace {
+pub(crate) struct LinkSolver {
     sub: Vec<f64>,
     diag: Vec<f64>,
     sup: Vec<f64>,
@@ -29,27 +69,6 @@ pub(crate) struct Workspace {
     lambda: Vec<f64>,
     /// Links of the trial configuration.
     trial: Vec<V3>,
-}
-
-impl Workspace {
-    pub(crate) fn new(n: usize) -> Self {
-        Self {
-            sub: vec![0.0; n],
-            diag: vec![0.0; n],
-            sup: vec![0.0; n],
-            rhs: vec![0.0; n],
-            x: vec![0.0; n],
-            z: vec![0.0; n],
-            cp: vec![0.0; n],
-            lambda: vec![0.0; n],
-            trial: vec![[0.0; 3]; n],
-        }
-    }
-
-    /// The last multipliers found (`λ` of the position solve or `η` of the velocity solve).
-    pub(crate) fn multipliers(&self) -> &[f64] {
-        &self.lambda
-    }
 }
 
 /// Solves the cyclic tridiagonal system with `sub[i]` at `(i, i−1)`, `diag[i]`, `sup[i]` at
@@ -120,111 +139,154 @@ pub(crate) fn residual(pos: &[V3], l0sq: f64) -> f64 {
         / l0sq
 }
 
-/// Position projection (SHAKE/RATTLE first stage): finds `λ` with
-/// `c(R̃ − M⁻¹J(q_old)ᵀλ) = 0` by Newton's method, the Jacobian being cyclic tridiagonal.
-/// `pos` holds `R̃` on entry and the projected positions on exit; `old` are the links `Δ_k` of
-/// the configuration whose constraint gradients are used. Returns `(iterations, residual)`; the multipliers are in
-/// `ws.multipliers()` (units kg·m⁻²·m² = kg: `λ = (Δt²/2) μ`).
-pub(crate) fn project_positions(
-    pos: &mut [V3],
-    old: &[V3],
-    inv_mass: f64,
-    l0sq: f64,
-    ws: &mut Workspace,
-    tol: f64,
-    max_iter: usize,
-) -> (usize, f64) {
-    let n = pos.len();
-    ws.lambda.iter_mut().for_each(|l| *l = 0.0);
-    let mut iterations = 0;
-    let mut previous = f64::INFINITY;
-    // Links of the current iterate; pos is updated in place by the accumulated correction.
-    loop {
-        links(pos, &mut ws.trial);
-        let mut worst = 0.0_f64;
-        for k in 0..n {
-            let d = ws.trial[k];
-            let c = dot(d, d) - l0sq;
-            worst = worst.max(c.abs());
-            ws.rhs[k] = -c;
+impl LinkSolver {
+    pub(crate) fn new(n: usize) -> Self {
+        Self {
+            sub: vec![0.0; n],
+            diag: vec![0.0; n],
+            sup: vec![0.0; n],
+            rhs: vec![0.0; n],
+            x: vec![0.0; n],
+            z: vec![0.0; n],
+            cp: vec![0.0; n],
+            lambda: vec![0.0; n],
+            trial: vec![[0.0; 3]; n],
         }
-        let res = worst / l0sq;
-        // Converged, or stagnated at round-off (no more progress below 1e-11).
-        if res < tol || iterations >= max_iter || (res < 1e-11 && res > 0.25 * previous) {
-            return (iterations, res);
-        }
-        previous = res;
-        // dc_k/dλ_j = 2Δ'_k · dΔ'_k/dλ_j, dΔ'_k/dλ_k = −4 D_k/m, dΔ'_k/dλ_{k±1} = 2 D_{k±1}/m.
-        for k in 0..n {
-            let d = ws.trial[k];
-            let km = (k + n - 1) % n;
-            let kp = (k + 1) % n;
-            ws.diag[k] = -8.0 * inv_mass * dot(d, old[k]);
-            ws.sub[k] = 4.0 * inv_mass * dot(d, old[km]);
-            ws.sup[k] = 4.0 * inv_mass * dot(d, old[kp]);
-        }
+    }
+
+    /// The last multipliers found (`λ` of the position solve or `η` of the velocity solve).
+    pub(crate) fn multipliers(&self) -> &[f64] {
+        &self.lambda
+    }
+
+    fn solve(&mut self) {
         solve_cyclic(
-            &ws.sub, &ws.diag, &ws.sup, &ws.rhs, &mut ws.x, &mut ws.z, &mut ws.cp,
+            &self.sub,
+            &self.diag,
+            &self.sup,
+            &self.rhs,
+            &mut self.x,
+            &mut self.z,
+            &mut self.cp,
         );
-        // Apply the increment δλ = x: R_i −= (2/m)(δλ_{i−1}D_{i−1} − δλ_iD_i).
+    }
+
+    /// Solves `J W Jᵀ μ = rhs(k, k + 1)`, the symmetric link matrix of the links `l` (entries
+    /// `4(w_k + w_{k+1})|Δ_k|²`, `−4w_kΔ_k·Δ_{k−1}`, `−4w_{k+1}Δ_k·Δ_{k+1}`; identity rows and
+    /// rhs 0 for dropped links). The result is in `self.multipliers()`.
+    pub(crate) fn solve_symmetric<W: InvMass>(
+        &mut self,
+        l: &[V3],
+        w: W,
+        rhs: impl Fn(usize, usize) -> f64,
+    ) {
+        let n = l.len();
+        for k in 0..n {
+            let kp = (k + 1) % n;
+            let km = (k + n - 1) % n;
+            let Some(ws) = w.link(k, kp) else {
+                self.diag[k] = 1.0;
+                self.sub[k] = 0.0;
+                self.sup[k] = 0.0;
+                self.rhs[k] = 0.0;
+                continue;
+            };
+            let d = l[k];
+            self.rhs[k] = rhs(k, kp);
+            self.diag[k] = 4.0 * ws * dot(d, d);
+            self.sub[k] = -4.0 * w.at(k) * dot(d, l[km]);
+            self.sup[k] = -4.0 * w.at(kp) * dot(d, l[kp]);
+        }
+        self.solve();
+        self.lambda.copy_from_slice(&self.x);
+    }
+
+    /// Position projection (SHAKE/RATTLE first stage): finds `λ` with
+    /// `c(R̃ − W J(q_old)ᵀλ) = 0` by Newton's method, the Jacobian being cyclic tridiagonal.
+    /// `pos` holds `R̃` on entry and the projected positions on exit; `old` are the links `Δ_k`
+    /// of the configuration whose constraint gradients are used. Returns
+    /// `(iterations, residual)`, the residual over the links that are not dropped; the
+    /// multipliers are in `self.multipliers()` (units kg·m⁻²·m² = kg: `λ = (Δt²/2) μ`).
+    pub(crate) fn project_positions<W: InvMass>(
+        &mut self,
+        pos: &mut [V3],
+        old: &[V3],
+        w: W,
+        l0sq: f64,
+        tol: f64,
+        max_iter: usize,
+    ) -> (usize, f64) {
+        let n = pos.len();
+        self.lambda.iter_mut().for_each(|l| *l = 0.0);
+        let mut iterations = 0;
+        let mut previous = f64::INFINITY;
+        // Links of the current iterate; pos is updated in place by the accumulated correction.
+        loop {
+            links(pos, &mut self.trial);
+            let mut worst = 0.0_f64;
+            for k in 0..n {
+                if w.link(k, (k + 1) % n).is_none() {
+                    self.rhs[k] = 0.0;
+                    continue;
+                }
+                let d = self.trial[k];
+                let c = dot(d, d) - l0sq;
+                worst = worst.max(c.abs());
+                self.rhs[k] = -c;
+            }
+            let res = worst / l0sq;
+            // Converged, or stagnated at round-off (no more progress below 1e-11).
+            if res < tol || iterations >= max_iter || (res < 1e-11 && res > 0.25 * previous) {
+                return (iterations, res);
+            }
+            previous = res;
+            // dc_k/dλ_j = 2Δ'_k · dΔ'_k/dλ_j, dΔ'_k/dλ_k = −2(w_k + w_{k+1})D_k,
+            // dΔ'_k/dλ_{k−1} = 2w_kD_{k−1}, dΔ'_k/dλ_{k+1} = 2w_{k+1}D_{k+1}.
+            for k in 0..n {
+                let km = (k + n - 1) % n;
+                let kp = (k + 1) % n;
+                let Some(ws) = w.link(k, kp) else {
+                    self.diag[k] = 1.0;
+                    self.sub[k] = 0.0;
+                    self.sup[k] = 0.0;
+                    continue;
+                };
+                let d = self.trial[k];
+                self.diag[k] = -4.0 * ws * dot(d, old[k]);
+                self.sub[k] = 4.0 * w.at(k) * dot(d, old[km]);
+                self.sup[k] = 4.0 * w.at(kp) * dot(d, old[kp]);
+            }
+            self.solve();
+            // Apply the increment δλ = x: R_i −= 2w_i(δλ_{i−1}D_{i−1} − δλ_iD_i).
+            for i in 0..n {
+                let im = (i + n - 1) % n;
+                let a = 2.0 * w.at(i) * self.x[im];
+                let b = 2.0 * w.at(i) * self.x[i];
+                for c in 0..3 {
+                    pos[i][c] -= a * old[im][c] - b * old[i][c];
+                }
+                self.lambda[i] += self.x[i];
+            }
+            iterations += 1;
+        }
+    }
+
+    /// Velocity projection (RATTLE second stage): `v ← v − W J(q)ᵀη` with `J(q)v = 0`, where
+    /// `l` are the links `Δ_k` of `q`. Linear: one symmetric link solve. The multipliers `η`
+    /// (kg, `η = (Δt/2)μ` in a RATTLE step) are in `self.multipliers()`.
+    pub(crate) fn project_velocities<W: InvMass>(&mut self, vel: &mut [V3], l: &[V3], w: W) {
+        let n = l.len();
+        let v = &vel[..n];
+        self.solve_symmetric(l, w, |k, kp| 2.0 * dot(l[k], sub(v[kp], v[k])));
         for i in 0..n {
             let im = (i + n - 1) % n;
-            let a = 2.0 * inv_mass * ws.x[im];
-            let b = 2.0 * inv_mass * ws.x[i];
+            let a = 2.0 * w.at(i) * self.x[im];
+            let b = 2.0 * w.at(i) * self.x[i];
             for c in 0..3 {
-                pos[i][c] -= a * old[im][c] - b * old[i][c];
+                vel[i][c] -= a * l[im][c] - b * l[i][c];
             }
-            ws.lambda[i] += ws.x[i];
         }
-        iterations += 1;
     }
-}
-
-/// Velocity projection (RATTLE second stage): `v ← v − M⁻¹J(q)ᵀη` with `J(q)v = 0`, where
-/// `links` are the links `Δ_k` of `q`. Linear: one symmetric cyclic tridiagonal solve. The
-/// multipliers `η` (kg, `η = (Δt/2)μ` in a RATTLE step) are in `ws.multipliers()`.
-pub(crate) fn project_velocities(vel: &mut [V3], links: &[V3], inv_mass: f64, ws: &mut Workspace) {
-    let n = vel.len();
-    for k in 0..n {
-        let kp = (k + 1) % n;
-        let km = (k + n - 1) % n;
-        let d = links[k];
-        ws.rhs[k] = 2.0 * dot(d, sub(vel[kp], vel[k]));
-        ws.diag[k] = 8.0 * inv_mass * dot(d, d);
-        ws.sub[k] = -4.0 * inv_mass * dot(d, links[km]);
-        ws.sup[k] = -4.0 * inv_mass * dot(d, links[kp]);
-    }
-    solve_cyclic(
-        &ws.sub, &ws.diag, &ws.sup, &ws.rhs, &mut ws.x, &mut ws.z, &mut ws.cp,
-    );
-    for i in 0..n {
-        let im = (i + n - 1) % n;
-        let a = 2.0 * inv_mass * ws.x[im];
-        let b = 2.0 * inv_mass * ws.x[i];
-        for c in 0..3 {
-            vel[i][c] -= a * links[im][c] - b * links[i][c];
-        }
-        ws.lambda[i] = ws.x[i];
-    }
-}
-
-/// Solves `J M⁻¹ Jᵀ μ = rhs` (the symmetric cyclic tridiagonal matrix of the links `links`);
-/// the result is in `ws.multipliers()`.
-pub(crate) fn solve_link_system(links: &[V3], inv_mass: f64, rhs: &[f64], ws: &mut Workspace) {
-    let n = links.len();
-    for k in 0..n {
-        let kp = (k + 1) % n;
-        let km = (k + n - 1) % n;
-        let d = links[k];
-        ws.rhs[k] = rhs[k];
-        ws.diag[k] = 8.0 * inv_mass * dot(d, d);
-        ws.sub[k] = -4.0 * inv_mass * dot(d, links[km]);
-        ws.sup[k] = -4.0 * inv_mass * dot(d, links[kp]);
-    }
-    solve_cyclic(
-        &ws.sub, &ws.diag, &ws.sup, &ws.rhs, &mut ws.x, &mut ws.z, &mut ws.cp,
-    );
-    ws.lambda.copy_from_slice(&ws.x);
 }
 
 #[cfg(test)]

@@ -15,7 +15,7 @@
 //! (D5.20); [`Rattle`] refuses steps beyond [`RingModel::dt_max`] at the current spin speed.
 //! Cost: O(N) per step and no allocation.
 
-use super::constraints::{self, Workspace, V3};
+use super::constraints::{self, LinkSolver, Uniform, V3};
 use super::ring::{RingModel, State};
 use super::DynamicsError;
 
@@ -24,7 +24,7 @@ use super::DynamicsError;
 pub struct Rattle<'m> {
     model: &'m RingModel,
     dt: f64,
-    ws: Workspace,
+    ws: LinkSolver,
     old_links: Vec<V3>,
     u: Vec<f64>,
     v: Vec<f64>,
@@ -60,7 +60,7 @@ impl<'m> Rattle<'m> {
         Ok(Self {
             model,
             dt,
-            ws: Workspace::new(n),
+            ws: LinkSolver::new(n),
             old_links: vec![[0.0; 3]; n],
             u: vec![0.0; n],
             v: vec![0.0; n],
@@ -127,12 +127,11 @@ impl<'m> Rattle<'m> {
         d.spin += dt * d.spin_rate;
         // Position projection along the old constraint gradients.
         let inv_m = model.inv_node_mass();
-        let (iterations, residual) = constraints::project_positions(
+        let (iterations, residual) = self.ws.project_positions(
             &mut state.pos,
             &self.old_links,
-            inv_m,
+            Uniform(inv_m),
             model.l0sq(),
-            &mut self.ws,
             model.newton_tol(),
             self.max_iterations,
         );
@@ -174,7 +173,8 @@ impl<'m> Rattle<'m> {
         d.yaw_rate += half * a[3];
         d.spin_rate += half * a[4];
         constraints::links(&state.pos, &mut self.old_links);
-        constraints::project_velocities(&mut state.vel, &self.old_links, inv_m, &mut self.ws);
+        self.ws
+            .project_velocities(&mut state.vel, &self.old_links, Uniform(inv_m));
         state.time += dt;
         Ok(())
     }

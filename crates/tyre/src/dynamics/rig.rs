@@ -20,8 +20,9 @@
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
+use super::constraints::LinkSolver;
 use super::constraints::{links, V3};
-use super::contact::{self, ContactSet, LinkSolver};
+use super::contact::{self, ContactSet};
 use super::ring::{DiscState, RingModel, State, TreadField};
 use super::{DiscLoads, DynamicsError};
 use crate::steady::SteadyState;
@@ -292,7 +293,7 @@ impl<'m> RigSim<'m> {
         let (iterations, residual) = sim.solver.project_positions(
             &mut sim.state.pos,
             &sim.old_links,
-            &sim.w,
+            sim.w.as_slice(),
             model.l0sq(),
             model.newton_tol(),
             50,
@@ -379,7 +380,7 @@ impl<'m> RigSim<'m> {
         self.contact.weights(model.inv_node_mass(), &mut self.w);
         links(&self.state.pos, &mut self.links);
         self.solver
-            .project_velocities(&mut self.state.vel, &self.links, &self.w);
+            .project_velocities(&mut self.state.vel, &self.links, self.w.as_slice());
         self.refresh();
     }
 
@@ -394,11 +395,11 @@ impl<'m> RigSim<'m> {
             &st.vel,
             &st.accel,
             &self.contact.stuck,
-            &self.w,
+            self.w.as_slice(),
         );
         contact::reactions(
             &self.links,
-            &self.solver.lambda,
+            self.solver.multipliers(),
             &st.accel,
             &self.contact.stuck,
             model.node_mass(),
@@ -547,7 +548,7 @@ impl<'m> RigSim<'m> {
         let (iterations, residual) = self.solver.project_positions(
             &mut st.pos,
             &self.old_links,
-            &self.w,
+            self.w.as_slice(),
             model.l0sq(),
             model.newton_tol(),
             50,
@@ -559,7 +560,7 @@ impl<'m> RigSim<'m> {
                 iterations,
             });
         }
-        let lam = &self.solver.lambda;
+        let lam = self.solver.multipliers();
         for i in 0..n {
             if self.contact.stuck[i] {
                 continue;
@@ -589,7 +590,7 @@ impl<'m> RigSim<'m> {
         st.disc.spin_rate += half * (st.disc_accel[4] + self.damp_spin);
         links(&st.pos, &mut self.links);
         self.solver
-            .project_velocities(&mut st.vel, &self.links, &self.w);
+            .project_velocities(&mut st.vel, &self.links, self.w.as_slice());
         st.time = t1;
         self.refresh();
         Ok(())

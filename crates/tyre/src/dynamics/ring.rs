@@ -2,7 +2,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use super::constraints::{self, dot, sub, Workspace, V3};
+use super::constraints::{self, dot, sub, LinkSolver, Uniform, V3};
 use super::{DiscLoads, DynamicsError};
 use crate::derived::stability;
 use crate::steady::RollingTyre;
@@ -473,15 +473,14 @@ impl RingModel {
                 vel[j][k] = disc.velocity[k] + rot[k] + rel[k];
             }
         }
-        let mut ws = Workspace::new(n);
+        let mut ws = LinkSolver::new(n);
         let mut own = vec![[0.0; 3]; n];
         constraints::links(&pos, &mut own);
-        let (iterations, residual) = constraints::project_positions(
+        let (iterations, residual) = ws.project_positions(
             &mut pos,
             &own,
-            1.0 / self.m_node,
+            Uniform(1.0 / self.m_node),
             self.l0sq,
-            &mut ws,
             self.newton_tol(),
             50,
         );
@@ -493,7 +492,7 @@ impl RingModel {
             });
         }
         constraints::links(&pos, &mut own);
-        constraints::project_velocities(&mut vel, &own, 1.0 / self.m_node, &mut ws);
+        ws.project_velocities(&mut vel, &own, Uniform(1.0 / self.m_node));
         Ok(State {
             time: 0.0,
             pos,
@@ -761,8 +760,8 @@ impl RingModel {
                 2.0 * dot(l[k], sub(st.accel[kp], st.accel[k])) + 2.0 * dot(dd, dd)
             })
             .collect();
-        let mut ws = Workspace::new(n);
-        constraints::solve_link_system(&l, 1.0 / self.m_node, &rhs, &mut ws);
+        let mut ws = LinkSolver::new(n);
+        ws.solve_symmetric(&l, Uniform(1.0 / self.m_node), |k, _| rhs[k]);
         let l0 = self.link_length();
         Some(ws.multipliers().iter().map(|mu| 2.0 * mu * l0).collect())
     }

@@ -5,6 +5,8 @@
 //! Convention: link `k` joins nodes `k` and `k + 1 (mod N)`, `Δ_k = R_{k+1} − R_k`, and
 //! `(Jᵀλ)_i = 2λ_{i−1}Δ_{i−1} − 2λ_iΔ_i` is the constraint force direction on node `i`.
 
+use super::DynamicsError;
+
 pub(crate) type V3 = [f64; 3];
 
 #[inline]
@@ -53,6 +55,9 @@ impl InvMass for &[f64] {
         (ws != 0.0).then_some(ws)
     }
 }
+
+/// Largest relative link-length residual `max_k |c_k| / ℓ0²` a position projection may leave.
+pub(crate) const PROJECTION_TOLERANCE: f64 = 1e-10;
 
 /// Scratch space and results of the link solves (no allocation per step). The link matrices
 /// are cyclic tridiagonal; with stuck nodes the couplings through them vanish, so the system
@@ -201,13 +206,40 @@ impl LinkSolver {
         self.lambda.copy_from_slice(&self.x);
     }
 
+    /// [`LinkSolver::project_positions`], failing with [`DynamicsError::ConstraintSolve`] (at
+    /// time `time`, s) unless the relative residual ends below [`PROJECTION_TOLERANCE`].
+    /// Returns the Newton iterations done.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn project_positions_checked<W: InvMass>(
+        &mut self,
+        pos: &mut [V3],
+        old: &[V3],
+        w: W,
+        l0sq: f64,
+        tol: f64,
+        max_iter: usize,
+        time: f64,
+    ) -> Result<usize, DynamicsError> {
+        let (iterations, residual) = self.project_positions(pos, old, w, l0sq, tol, max_iter);
+        // Rejects NaN and infinity as well.
+        if residual < PROJECTION_TOLERANCE {
+            Ok(iterations)
+        } else {
+            Err(DynamicsError::ConstraintSolve {
+                time,
+                residual,
+                iterations,
+            })
+        }
+    }
+
     /// Position projection (SHAKE/RATTLE first stage): finds `λ` with
     /// `c(R̃ − W J(q_old)ᵀλ) = 0` by Newton's method, the Jacobian being cyclic tridiagonal.
     /// `pos` holds `R̃` on entry and the projected positions on exit; `old` are the links `Δ_k`
     /// of the configuration whose constraint gradients are used. Returns
     /// `(iterations, residual)`, the residual over the links that are not dropped; the
     /// multipliers are in `self.multipliers()` (units kg·m⁻²·m² = kg: `λ = (Δt²/2) μ`).
-    pub(crate) fn project_positions<W: InvMass>(
+    fn project_positions<W: InvMass>(
         &mut self,
         pos: &mut [V3],
         old: &[V3],

@@ -127,22 +127,24 @@ impl<'m> Rattle<'m> {
         d.spin += dt * d.spin_rate;
         // Position projection along the old constraint gradients.
         let inv_m = model.inv_node_mass();
-        let (iterations, residual) = self.ws.project_positions(
+        let projected = self.ws.project_positions_checked(
             &mut state.pos,
             &self.old_links,
             Uniform(inv_m),
             model.l0sq(),
             model.newton_tol(),
             self.max_iterations,
+            state.time,
         );
-        self.last_iterations = iterations;
-        if residual.is_nan() || residual >= 1e-10 {
-            state.accel_valid = false;
-            return Err(DynamicsError::ConstraintSolve {
-                time: state.time,
-                residual,
-                iterations,
-            });
+        match projected {
+            Ok(iterations) => self.last_iterations = iterations,
+            Err(e) => {
+                if let DynamicsError::ConstraintSolve { iterations, .. } = e {
+                    self.last_iterations = iterations;
+                }
+                state.accel_valid = false;
+                return Err(e);
+            }
         }
         // The half-step velocity that carries q_n to the projected q_{n+1}.
         let lambda = self.ws.multipliers();

@@ -290,21 +290,15 @@ impl<'m> RigSim<'m> {
         // Re-impose the links on the free nodes and the velocity constraints.
         sim.contact.weights(model.inv_node_mass(), &mut sim.w);
         links(&sim.state.pos, &mut sim.old_links);
-        let (iterations, residual) = sim.solver.project_positions(
+        sim.solver.project_positions_checked(
             &mut sim.state.pos,
             &sim.old_links,
             sim.w.as_slice(),
             model.l0sq(),
             model.newton_tol(),
             50,
-        );
-        if residual.is_nan() || residual >= 1e-10 {
-            return Err(DynamicsError::ConstraintSolve {
-                time: 0.0,
-                residual,
-                iterations,
-            });
-        }
+            0.0,
+        )?;
         sim.after_change();
         sim.max_link_error = 0.0;
         Ok(sim)
@@ -545,21 +539,15 @@ impl<'m> RigSim<'m> {
         d.spin_rate += half * (st.disc_accel[4] + self.damp_spin);
         d.spin += dt * d.spin_rate;
         self.contact.weights(model.inv_node_mass(), &mut self.w);
-        let (iterations, residual) = self.solver.project_positions(
+        self.solver.project_positions_checked(
             &mut st.pos,
             &self.old_links,
             self.w.as_slice(),
             model.l0sq(),
             model.newton_tol(),
             50,
-        );
-        if residual.is_nan() || residual >= 1e-10 {
-            return Err(DynamicsError::ConstraintSolve {
-                time: st.time,
-                residual,
-                iterations,
-            });
-        }
+            st.time,
+        )?;
         let lam = self.solver.multipliers();
         for i in 0..n {
             if self.contact.stuck[i] {

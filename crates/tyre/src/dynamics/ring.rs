@@ -476,21 +476,15 @@ impl RingModel {
         let mut ws = LinkSolver::new(n);
         let mut own = vec![[0.0; 3]; n];
         constraints::links(&pos, &mut own);
-        let (iterations, residual) = ws.project_positions(
+        ws.project_positions_checked(
             &mut pos,
             &own,
             Uniform(1.0 / self.m_node),
             self.l0sq,
             self.newton_tol(),
             50,
-        );
-        if residual > 1e-10 || !residual.is_finite() {
-            return Err(DynamicsError::ConstraintSolve {
-                time: 0.0,
-                residual,
-                iterations,
-            });
-        }
+            0.0,
+        )?;
         constraints::links(&pos, &mut own);
         ws.project_velocities(&mut vel, &own, Uniform(1.0 / self.m_node));
         Ok(State {

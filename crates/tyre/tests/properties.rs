@@ -388,6 +388,20 @@ fn stability_doc_maps_match_the_code() {
     }
 }
 
+/// The table rows of the stability document with `len` cells (counting the empty ones
+/// outside the outer bars) whose first cell names a reading: `(line, reading, cells)`.
+fn doc_rows(len: usize) -> impl Iterator<Item = (&'static str, Reading, Vec<&'static str>)> {
+    STABILITY_DOC.lines().filter_map(move |line| {
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        let reading = match cells.get(1).copied() {
+            Some("consistent") => Reading::Consistent,
+            Some("printed") => Reading::Printed,
+            _ => return None,
+        };
+        (cells.len() == len).then_some((line, reading, cells))
+    })
+}
+
 /// Every boundary row `| reading | a/b | ψ0* | side | … |` must be a change of stability
 /// within 1e-5 rad, with the stable side as stated; if the document says there is none,
 /// no grid row may change stability along ψ0 (that is implied by the map check, but the
@@ -395,18 +409,9 @@ fn stability_doc_maps_match_the_code() {
 #[test]
 fn stability_doc_boundary_matches_the_code() {
     let mut rows = 0;
-    for line in STABILITY_DOC.lines() {
-        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
-        // Boundary rows have 5 cells between the outer bars, the last a description.
-        if cells.len() != 7 || !matches!(cells[1], "consistent" | "printed") {
-            continue;
-        }
+    // Boundary rows have 5 cells between the outer bars, the last a description.
+    for (line, reading, cells) in doc_rows(7) {
         rows += 1;
-        let reading = if cells[1] == "consistent" {
-            Reading::Consistent
-        } else {
-            Reading::Printed
-        };
         let ratio: f64 = cells[2].parse().unwrap();
         let psi: f64 = cells[3].parse::<f64>().unwrap().to_radians();
         let below = stability_at((psi - 1e-5).to_degrees(), ratio, reading).is_stable();
@@ -449,17 +454,8 @@ fn stability_doc_boundary_matches_the_code() {
 #[test]
 fn stability_doc_coefficient_table_matches_the_code() {
     let mut rows = 0;
-    for line in STABILITY_DOC.lines() {
-        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
-        if cells.len() != 13 || !matches!(cells[1], "consistent" | "printed") {
-            continue;
-        }
+    for (line, reading, cells) in doc_rows(13) {
         rows += 1;
-        let reading = if cells[1] == "consistent" {
-            Reading::Consistent
-        } else {
-            Reading::Printed
-        };
         let psi: f64 = cells[2].parse().unwrap();
         let ratio: f64 = cells[3].parse().unwrap();
         let n = dimensionless_coefficients(psi.to_radians(), ratio, reading, Method::ClosedForm)

@@ -54,11 +54,13 @@
 
 mod constraints;
 mod contact;
+mod hub;
 mod integrator;
 mod rig;
 mod ring;
 
 pub use crate::steady::DiscLoads;
+pub use hub::{HubDrive, LoadSchedule, RigCommand, RigSchedule, Vertical};
 pub use integrator::Rattle;
 pub use rig::{EventCounts, RigDrive, RigSample, RigSim, MAX_EVENTS};
 pub use ring::{DiscState, RingModel, State, TreadField, TreadSamples};

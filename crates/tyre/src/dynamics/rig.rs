@@ -23,6 +23,7 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 use super::constraints::LinkSolver;
 use super::constraints::{links, V3};
 use super::contact::{self, ContactSet};
+use super::hub::{self, HubDrive, HubPath, RigCommand, Vertical};
 use super::ring::{DiscState, RingModel, State, TreadField};
 use super::{DiscLoads, DynamicsError};
 use crate::steady::SteadyState;
@@ -60,6 +61,12 @@ pub struct RigSample {
     pub stuck: usize,
     /// Spin rate θ̇, rad/s.
     pub spin_rate: f64,
+    /// The hub's coordinates and rates (inertial axes).
+    pub hub: DiscState,
+    /// Kinematic slip angle `ε = atan2(Ẋ2, Ẋ1) − β`, rad (0 at rest).
+    pub slip_angle: f64,
+    /// `d2 = 1 − X3/r`: the hub's vertical deflection over the tread radius.
+    pub d2: f64,
 }
 
 impl RigSample {
@@ -77,6 +84,9 @@ impl RigSample {
         self.alpha2 += k * s.alpha2;
         self.stuck += s.stuck;
         self.spin_rate += k * s.spin_rate;
+        self.slip_angle += k * s.slip_angle;
+        self.d2 += k * s.d2;
+        self.hub = s.hub;
     }
 }
 
@@ -108,6 +118,11 @@ pub struct EventCounts {
 pub struct RigSim<'m> {
     model: &'m RingModel,
     drive: RigDrive,
+    hub: HubDrive,
+    path: HubPath,
+    backup_path: HubPath,
+    /// `[Ẍ1, Ẍ2, Ẍ3, β̈, θ̈]` of the damping's reaction on the free disc coordinates.
+    damp_hub: [f64; 5],
     dt: f64,
     state: State,
     contact: ContactSet,
@@ -131,8 +146,6 @@ pub struct RigSim<'m> {
     /// Damping rate `c_E/(ρr)` of the steady-state-preserving damping (D5.24), 1/s.
     damping_rate: f64,
     damp: Vec<V3>,
-    /// `θ̈` of the damping's reaction on the disc, `−∂R/∂θ̇ / J2d`.
-    damp_spin: f64,
 }
 
 fn interp(alpha: &[f64], y: &[f64], a: f64) -> f64 {
@@ -156,13 +169,64 @@ fn wrap(a: f64) -> f64 {
 }
 
 impl<'m> RigSim<'m> {
-    /// Starts the rig at the steady state `steady` (straight rolling, forward, D5.24): hub at
-    /// `X3 = r(1 − d2)`, speed and slip angle of its operating point, tread `u, v, w` from its
-    /// shape at `α_j = φ_j − π/2` with rates `Ω(U', V', W')`, the nodes with `α_j ∈ [α1, α2]`
-    /// stuck at height 0, `θ̇ = c h/ℓ0` (the discrete rolling rate), time step `dt` (s).
+    /// Starts the rig at the steady state `steady` (forward, D5.24) with the hub held at the
+    /// steady height `X3 = r(1 − d2)` and moving at the steady speed and slip angle, on the
+    /// steady path (straight, or the circle of `path_radius`); time step `dt` (s).
     pub fn from_steady(
         model: &'m RingModel,
         steady: &SteadyState,
+        dt: f64,
+    ) -> Result<Self, DynamicsError> {
+        let op = steady.operating_point;
+        let r = model.radius();
+        let command = RigCommand {
+            speed: op.speed,
+            slip_angle: op.slip_angle,
+            path_curvature: op.path_radius.map_or(0.0, |radius| 1.0 / radius),
+            vertical: Vertical::Height(r * (1.0 - steady.d2)),
+            spin_torque: 0.0,
+        };
+        Self::start(
+            model,
+            steady,
+            HubDrive::Rig(std::sync::Arc::new(move |_t: f64| command)),
+            dt,
+        )
+    }
+
+    /// As [`RigSim::from_steady`] with another constant straight drive (the tread still starts
+    /// from `steady`'s shape).
+    pub fn new(
+        model: &'m RingModel,
+        drive: RigDrive,
+        steady: &SteadyState,
+        dt: f64,
+    ) -> Result<Self, DynamicsError> {
+        let command = RigCommand {
+            speed: drive.speed,
+            slip_angle: drive.slip_angle,
+            path_curvature: 0.0,
+            vertical: Vertical::Height(drive.height),
+            spin_torque: 0.0,
+        };
+        Self::start(
+            model,
+            steady,
+            HubDrive::Rig(std::sync::Arc::new(move |_t: f64| command)),
+            dt,
+        )
+    }
+
+    /// Starts a simulation driven by `hub` (rig or free mode, D5.22–D5.23) from the steady state
+    /// `steady` (D5.24): tread `u, v, w` from its shape at `α_j = φ_j − π/2` with rates
+    /// `Ω(U', V', W')`, the nodes with `α_j ∈ [α1, α2]` stuck at height 0, the hub at
+    /// `X3 = r(1 − d2)` moving at `c(cos ε, sin ε, 0)` with `β = 0` (yaw rate `c/R` on a circle),
+    /// `θ̇ = c h/ℓ0` (the discrete rolling rate). In rig mode the schedule's command at `t = 0`
+    /// should match the steady operating point, or the run starts with a transient.
+    pub fn start(
+        model: &'m RingModel,
+        steady: &SteadyState,
+        hub: HubDrive,
         dt: f64,
     ) -> Result<Self, DynamicsError> {
         let op = steady.operating_point;
@@ -172,50 +236,35 @@ impl<'m> RigSim<'m> {
             slip_angle: op.slip_angle,
             height: r * (1.0 - steady.d2),
         };
-        Self::new(model, drive, steady, dt)
-    }
-
-    /// As [`RigSim::from_steady`] with another prescribed drive (the tread still starts from
-    /// `steady`'s shape).
-    pub fn new(
-        model: &'m RingModel,
-        drive: RigDrive,
-        steady: &SteadyState,
-        dt: f64,
-    ) -> Result<Self, DynamicsError> {
-        if !(drive.speed.is_finite() && drive.speed >= 0.0) {
+        let check = |c: &RigCommand| match hub::invalid_command(c) {
+            Some((field, value, unit, range)) => Err(DynamicsError::InvalidInput {
+                field,
+                value,
+                unit,
+                range,
+            }),
+            None => Ok(()),
+        };
+        let mut speed_max = drive.speed;
+        if let HubDrive::Rig(s) = &hub {
+            check(&s.command(0.0))?;
+            speed_max = speed_max.max(s.command(0.0).speed);
+        }
+        if !(dt.is_finite() && dt > 0.0) {
             return Err(DynamicsError::InvalidInput {
-                field: "speed",
-                value: drive.speed,
-                unit: "m/s",
-                range: "finite, ≥ 0",
+                field: "dt",
+                value: dt,
+                unit: "s",
+                range: "finite, > 0",
             });
         }
-        for (field, value, unit) in [("height", drive.height, "m"), ("dt", dt, "s")] {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(DynamicsError::InvalidInput {
-                    field,
-                    value,
-                    unit,
-                    range: "finite, > 0",
-                });
-            }
-        }
-        if !drive.slip_angle.is_finite() || drive.slip_angle.abs() >= FRAC_PI_2 {
-            return Err(DynamicsError::InvalidInput {
-                field: "slip_angle",
-                value: drive.slip_angle,
-                unit: "rad",
-                range: "|ε| < π/2",
-            });
-        }
-        let dt_max = model.dt_max(drive.speed);
+        let dt_max = model.dt_max(speed_max);
         if dt > dt_max {
             return Err(DynamicsError::TimeStepTooLarge {
                 dt,
                 dt_max,
                 nodes: model.nodes(),
-                speed: drive.speed,
+                speed: speed_max,
             });
         }
         let n = model.nodes();
@@ -247,6 +296,7 @@ impl<'m> RigSim<'m> {
         let disc = DiscState {
             position: [0.0, 0.0, drive.height],
             velocity: [drive.speed * cb, drive.speed * sb, 0.0],
+            yaw_rate: op.path_radius.map_or(0.0, |radius| drive.speed / radius),
             spin_rate: omega,
             ..DiscState::default()
         };
@@ -260,9 +310,16 @@ impl<'m> RigSim<'m> {
                 contact.anchor[j] = state.pos[j];
             }
         }
+        let path = HubPath {
+            heading: drive.slip_angle,
+        };
         let mut sim = Self {
             model,
             drive,
+            hub,
+            path,
+            backup_path: path,
+            damp_hub: [0.0; 5],
             dt,
             backup: state.clone(),
             backup_contact: contact.clone(),
@@ -285,7 +342,6 @@ impl<'m> RigSim<'m> {
             naive_release: false,
             damping_rate: 0.0,
             damp: vec![[0.0; 3]; n],
-            damp_spin: 0.0,
         };
         // Re-impose the links on the free nodes and the velocity constraints.
         sim.contact.weights(model.inv_node_mass(), &mut sim.w);
@@ -303,7 +359,6 @@ impl<'m> RigSim<'m> {
         sim.max_link_error = 0.0;
         Ok(sim)
     }
-
     /// Release rule: `true` for the naive `f_z < 0` (half a node late, D5.15), `false` (the
     /// default) for (D5.15b). With the naive rule the trailing-side nodes are guarded by the
     /// gap like all others.
@@ -419,25 +474,71 @@ impl<'m> RigSim<'m> {
                 gm3 += d[0] * self.f[j][1] - d[1] * self.f[j][0];
             }
         }
-        let (sb, cb) = st.disc.yaw.sin_cos();
-        let (time, spin_rate) = (st.time, st.disc.spin_rate);
+        let disc = st.disc;
+        let time = st.time;
         let (a1, a2) = self.edges();
-        self.sample = RigSample {
+        self.sample = self.make_sample(dg, gf, gm3, a1, a2, disc, time);
+    }
+
+    /// The output sample: loads applied to the disc `I q̈ + ∂V/∂q` (D5.17), with the prescribed
+    /// accelerations of rig mode and the applied loads of the free coordinates.
+    #[allow(clippy::too_many_arguments)]
+    fn make_sample(
+        &self,
+        dg: [f64; 5],
+        ground_force: [f64; 3],
+        ground_m3: f64,
+        alpha1: f64,
+        alpha2: f64,
+        disc: DiscState,
+        time: f64,
+    ) -> RigSample {
+        let model = self.model;
+        let (md, j1, j2) = model.disc_mass_properties();
+        let inertia = [md, md, md, j1, j2];
+        let free = hub::free_coordinates(&self.hub, time);
+        let model_loads = model.applied(disc.yaw);
+        let sched = hub::applied(&self.hub, time, disc.yaw);
+        let presc = match &self.hub {
+            HubDrive::Rig(s) => hub::prescribed_accelerations(s.as_ref(), self.path.heading, time),
+            HubDrive::Free(_) => [0.0; 4],
+        };
+        let mut g = [0.0; 5];
+        for k in 0..5 {
+            g[k] = if free[k] {
+                model_loads[k] + sched[k]
+            } else {
+                inertia[k] * presc[k] + dg[k]
+            };
+        }
+        let (sb, cb) = disc.yaw.sin_cos();
+        let v = disc.velocity;
+        let speed = v[0].hypot(v[1]);
+        let slip_angle = if speed > 0.0 {
+            let x = v[1].atan2(v[0]) - disc.yaw;
+            (x + PI).rem_euclid(TAU) - PI
+        } else {
+            0.0
+        };
+        RigSample {
             time,
             loads: DiscLoads {
-                f1: dg[0] * cb + dg[1] * sb,
-                f2: -dg[0] * sb + dg[1] * cb,
-                p: -dg[2],
-                m2: model.loads().m2,
-                m3: dg[3],
+                f1: g[0] * cb + g[1] * sb,
+                f2: -g[0] * sb + g[1] * cb,
+                p: -g[2],
+                m2: g[4],
+                m3: g[3],
             },
-            ground_force: gf,
-            ground_m3: gm3,
-            alpha1: a1,
-            alpha2: a2,
+            ground_force,
+            ground_m3,
+            alpha1,
+            alpha2,
             stuck: self.contact.count(),
-            spin_rate,
-        };
+            spin_rate: disc.spin_rate,
+            hub: disc,
+            slip_angle,
+            d2: 1.0 - disc.position[2] / model.radius(),
+        }
     }
 
     /// Sub-node edges (D5.16) of the longest stuck run (forward rolling).
@@ -480,7 +581,10 @@ impl<'m> RigSim<'m> {
         (a1, a2)
     }
 
-    /// The damping accelerations of the free nodes at the current state into `self.damp`.
+    /// The damping accelerations of the free nodes at the current state into `self.damp`, and
+    /// the reactions `−∂R/∂q̇` of the damping on the free disc coordinates into `self.damp_hub`.
+    /// The rigid rate removed is `Ẋ + β̇ l3 × (R_j − X) + θ̇ (DR)_j`: the ground-frame rate of a
+    /// steadily rolling (and turning) tread, D5.24.
     fn compute_damping(&mut self) {
         let n = self.model.nodes();
         if self.damping_rate == 0.0 {
@@ -490,23 +594,70 @@ impl<'m> RigSim<'m> {
         let g = self.damping_rate;
         let k = st.disc.spin_rate / (2.0 * self.model.spacing());
         let xd = st.disc.velocity;
+        let x = st.disc.position;
+        let yr = st.disc.yaw_rate;
         let inv_2h = 0.5 / self.model.spacing();
-        let mut torque = 0.0;
+        let m = self.model.node_mass();
+        let mut hub = [0.0; 5];
         for j in 0..n {
             if self.contact.stuck[j] {
                 self.damp[j] = [0.0; 3];
                 continue;
             }
             let (jp, jm) = ((j + 1) % n, (j + n - 1) % n);
+            let arm = [st.pos[j][0] - x[0], st.pos[j][1] - x[1]];
+            let yaw_vel = [-yr * arm[1], yr * arm[0], 0.0];
             for c in 0..3 {
                 let dr = st.pos[jp][c] - st.pos[jm][c];
-                let rate = st.vel[j][c] - xd[c] - k * dr;
+                let rate = st.vel[j][c] - xd[c] - yaw_vel[c] - k * dr;
                 self.damp[j][c] = -g * rate;
-                // −∂R/∂θ̇ = c_E h Σ (DR)_j·rate_j = −m_j Σ (DR)_j·damp_j.
-                torque -= self.model.node_mass() * inv_2h * dr * self.damp[j][c];
+                // −∂R/∂q̇ of the hub coordinates: −m_j Σ (∂rate/∂q̇)·damp_j.
+                hub[c] -= m * self.damp[j][c];
+                hub[4] -= m * inv_2h * dr * self.damp[j][c];
+            }
+            hub[3] -= m * (arm[0] * self.damp[j][1] - arm[1] * self.damp[j][0]);
+        }
+        let (md, j1, j2) = self.model.disc_mass_properties();
+        let inertia = [md, md, md, j1, j2];
+        for c in 0..5 {
+            self.damp_hub[c] = hub[c] / inertia[c];
+        }
+    }
+
+    /// Accelerations `[Ẍ1, Ẍ2, Ẍ3, β̈, θ̈]` of the free disc coordinates at `time` (sidewall,
+    /// model loads, the schedule's applied loads and the damping's reaction); 0 for prescribed
+    /// ones.
+    fn hub_accelerations(&self, time: f64) -> [f64; 5] {
+        let free = hub::free_coordinates(&self.hub, time);
+        let applied = hub::applied(&self.hub, time, self.state.disc.yaw);
+        let (md, j1, j2) = self.model.disc_mass_properties();
+        let inertia = [md, md, md, j1, j2];
+        let mut a = [0.0; 5];
+        for k in 0..5 {
+            if free[k] {
+                a[k] = self.state.disc_accel[k] + applied[k] / inertia[k] + self.damp_hub[k];
             }
         }
-        self.damp_spin = torque / self.model.disc_mass_properties().2;
+        a
+    }
+
+    /// Kick (`Δt/2 · a`) and, if `drift`, drift (`Δt · q̇`) of the free disc coordinates.
+    fn kick_hub(&mut self, a: [f64; 5], half: f64, drift: bool, free: [bool; 5]) {
+        let d = &mut self.state.disc;
+        for k in 0..5 {
+            if !free[k] {
+                continue;
+            }
+            let (q, qd) = match k {
+                0..=2 => (&mut d.position[k], &mut d.velocity[k]),
+                3 => (&mut d.yaw, &mut d.yaw_rate),
+                _ => (&mut d.spin, &mut d.spin_rate),
+            };
+            *qd += half * a[k];
+            if drift {
+                *q += 2.0 * half * *qd;
+            }
+        }
     }
 
     /// One trial RATTLE step of length `dt` with the current contact set.
@@ -528,16 +679,21 @@ impl<'m> RigSim<'m> {
                 st.pos[j][k] += dt * st.vel[j][k];
             }
         }
-        let t1 = st.time + dt;
-        let d = &mut st.disc;
-        let (sb, cb) = self.drive.slip_angle.sin_cos();
-        let c = self.drive.speed;
-        d.velocity = [c * cb, c * sb, 0.0];
-        d.position = [c * cb * t1, c * sb * t1, self.drive.height];
-        d.yaw = 0.0;
-        d.yaw_rate = 0.0;
-        d.spin_rate += half * (st.disc_accel[4] + self.damp_spin);
-        d.spin += dt * d.spin_rate;
+        let t0 = st.time;
+        let t1 = t0 + dt;
+        let free = hub::free_coordinates(&self.hub, t0);
+        let a0 = self.hub_accelerations(t0);
+        self.kick_hub(a0, half, true, free);
+        if let HubDrive::Rig(schedule) = &self.hub {
+            hub::advance_prescribed(
+                schedule.as_ref(),
+                &mut self.path,
+                &mut self.state.disc,
+                t0,
+                dt,
+            );
+        }
+        let st = &mut self.state;
         self.contact.weights(model.inv_node_mass(), &mut self.w);
         self.solver.project_positions_checked(
             &mut st.pos,
@@ -565,6 +721,8 @@ impl<'m> RigSim<'m> {
             return Err(DynamicsError::NonFinite { time: st.time });
         }
         self.compute_damping();
+        let a1 = self.hub_accelerations(t1);
+        self.kick_hub(a1, half, false, free);
         let st = &mut self.state;
         for j in 0..n {
             if self.contact.stuck[j] {
@@ -575,7 +733,6 @@ impl<'m> RigSim<'m> {
                 st.vel[j][k] += half * (st.accel[j][k] + d);
             }
         }
-        st.disc.spin_rate += half * (st.disc_accel[4] + self.damp_spin);
         links(&st.pos, &mut self.links);
         self.solver
             .project_velocities(&mut st.vel, &self.links, self.w.as_slice());
@@ -586,12 +743,14 @@ impl<'m> RigSim<'m> {
 
     fn save(&mut self) {
         self.backup.clone_from(&self.state);
+        self.backup_path = self.path;
         self.backup_contact.clone_from(&self.contact);
         self.backup_f.copy_from_slice(&self.f);
     }
 
     fn restore(&mut self) {
         self.state.clone_from(&self.backup);
+        self.path = self.backup_path;
         self.contact.clone_from(&self.backup_contact);
         self.f.copy_from_slice(&self.backup_f);
     }

@@ -1,11 +1,16 @@
-//! Real-time factor of the free ring (D5.18, D5.20–D5.21): free spin at 20 m/s from the steady
-//! spin-up state with a small lateral m = 2 perturbation, **no contact** (the benchmark,
-//! straight rolling *with contact*, needs the contact step that comes later), one core, at the
-//! production step `Δt = 0.8·2/ω_max(20 m/s)` of D5.20, N = 64, 128, 256.
+//! Real-time factor of the time-domain model, one core, N = 64, 128, 256:
+//!
+//! * `dynamics_rolling`: the benchmark, straight rolling **with contact** in rig mode
+//!   (passenger tyre, 300 N, ε = 1°, 20 m/s, free spin, the D5.24 damping `c_E = 60`), started
+//!   from the steady state, at the step `Δt = min(0.8·2/ω_max, ℓ0/(8c))` (D5.20; at least eight
+//!   steps per node passage so that each contact event is resolved);
+//! * `dynamics_free_spin` (baseline, same run): free spin at 20 m/s from the spin-up state with
+//!   a small lateral m = 2 perturbation, no contact, at `Δt = 0.8·2/ω_max(20 m/s)`.
 //!
 //! Each iteration advances 0.1 simulated seconds; the real-time factor is
 //! `0.1 s / (median time per iteration)` and is printed at the end of the run, with the cost
-//! per node-step (the cost per simulated second grows as N²: N per step times a step count ∝ N).
+//! per node-step (the cost per simulated second grows as N²: N per step times a step count ∝ N)
+//! and the ratio of the rolling cost to the free-spin cost.
 //!
 //! Run: `cargo bench -p tyre --bench dynamics -- --warm-up-time 1 --measurement-time 5`.
 //! Medians: `target/criterion/dynamics_free_spin/N=<n>/new/estimates.json`, key `median`.
@@ -14,8 +19,8 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use tyre::dynamics::{DiscState, Rattle, RingModel, TreadField};
-use tyre::steady::RollingTyre;
+use tyre::dynamics::{DiscState, Rattle, RigSim, RingModel, TreadField};
+use tyre::steady::{solve, OperatingPoint, RollingTyre, SteadyMethod, SteadyState};
 use tyre::{Reading, Tyre};
 
 const SIMULATED: f64 = 0.1;
@@ -41,7 +46,57 @@ fn setup(n: usize) -> (RingModel, tyre::dynamics::State, f64) {
     (model, state, dt)
 }
 
+/// The rolling benchmark's steady state and time step at `n` nodes.
+fn rolling_setup(model: &RingModel) -> (SteadyState, f64) {
+    let tyre = Tyre::preset("passenger").expect("built-in preset");
+    let rolling = RollingTyre::new(&tyre, Reading::Consistent);
+    let mut point = OperatingPoint::straight(300.0, 1f64.to_radians());
+    point.speed = 20.0;
+    let steady = solve(&rolling, &point, SteadyMethod::Exact).expect("steady state");
+    let dt = (0.8 * 2.0 / model.omega_max(20.0)).min(model.link_length() / (8.0 * 20.0));
+    (steady, dt)
+}
+
+/// Median wall time of `f` over `runs` runs, s.
+fn median_of(runs: usize, mut f: impl FnMut()) -> f64 {
+    let mut times: Vec<f64> = (0..runs)
+        .map(|_| {
+            let t0 = Instant::now();
+            f();
+            t0.elapsed().as_secs_f64()
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
 fn bench(c: &mut Criterion) {
+    let mut rolling = Vec::new();
+    {
+        let mut group = c.benchmark_group("dynamics_rolling");
+        group.sample_size(10);
+        for n in [64, 128, 256] {
+            let (model, _, _) = setup(n);
+            let (steady, dt) = rolling_setup(&model);
+            let steps = (SIMULATED / dt).round() as usize;
+            let start = RigSim::from_steady(&model, &steady, dt)
+                .expect("rig")
+                .with_damping(60.0);
+            let run = || {
+                let mut sim = start.clone();
+                for _ in 0..steps {
+                    sim.step().expect("step");
+                }
+                black_box(sim.sample().loads.f2)
+            };
+            group.bench_function(format!("N={n}"), |b| b.iter(run));
+            let median = median_of(7, || {
+                run();
+            });
+            rolling.push((n, dt, steps, median));
+        }
+        group.finish();
+    }
     let mut group = c.benchmark_group("dynamics_free_spin");
     group.sample_size(20);
     let mut summary = Vec::new();
@@ -57,21 +112,27 @@ fn bench(c: &mut Criterion) {
             })
         });
         // A direct median for the summary line (criterion keeps its own in estimates.json).
-        let mut times: Vec<f64> = (0..15)
-            .map(|_| {
-                let mut st = state.clone();
-                let mut rattle = Rattle::new(&model, dt).expect("stable step");
-                let t0 = Instant::now();
-                rattle.run(&mut st, steps).expect("step");
-                black_box(st.time());
-                t0.elapsed().as_secs_f64()
-            })
-            .collect();
-        times.sort_by(f64::total_cmp);
-        let median = times[times.len() / 2];
+        let median = median_of(15, || {
+            let mut st = state.clone();
+            let mut rattle = Rattle::new(&model, dt).expect("stable step");
+            rattle.run(&mut st, steps).expect("step");
+            black_box(st.time());
+        });
         summary.push((n, dt, steps, median));
     }
     group.finish();
+    eprintln!("\nstraight rolling with contact, 300 N, 1°, 20 m/s, one core:");
+    for (&(n, dt, steps, median), &(_, _, steps0, median0)) in rolling.iter().zip(&summary) {
+        eprintln!(
+            "  N = {n:4}: dt = {:.3} ms, {steps} steps per {SIMULATED} s, median {:.2} ms -> real-time factor {:.1}, {:.1} ns per node-step; cost / free spin = {:.2} per simulated s, {:.2} per step",
+            dt * 1e3,
+            median * 1e3,
+            SIMULATED / median,
+            median / (steps * n) as f64 * 1e9,
+            median / median0,
+            (median / steps as f64) / (median0 / steps0 as f64)
+        );
+    }
     eprintln!("\nfree spin at 20 m/s, no contact, one core:");
     for (n, dt, steps, median) in summary {
         eprintln!(

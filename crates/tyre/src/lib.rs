@@ -51,6 +51,7 @@ pub mod params;
 pub mod sidewall;
 pub mod steady;
 pub mod stiffness;
+pub mod stretched_string;
 mod trig_poly;
 
 pub use derived::{Derived, Stability};

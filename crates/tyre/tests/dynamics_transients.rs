@@ -1,0 +1,353 @@
+//! Transients of the rolling tyre in rig mode (issue 4, checks 4 and 5; docs/derivation-dynamics.md
+//! part 6): the lateral force after a step in slip angle and under sinusoidal steer, against
+//! the stretched string ([`tyre::stretched_string`]) that the ring model's lateral problem
+//! reduces to (D3.12), and the independence of the steady loads from speed (D3.14).
+//!
+//! Set-up: passenger preset, 300 N (the hub held at the steady height), free spin, the D5.24
+//! damping. The string is evaluated with the *simulated* contact half-length, and the
+//! simulated force is normalised by the simulation's own steady value, so these checks test the
+//! dynamics of the build-up, not the steady discretisation error of check 1.
+//!
+//! Studies with tables: `cargo test -p tyre --release --test dynamics_transients -- --ignored
+//! --nocapture`.
+
+use std::f64::consts::TAU;
+use std::sync::Arc;
+
+use tyre::dynamics::{HubDrive, RigCommand, RigSample, RigSim, RingModel, Vertical};
+use tyre::steady::{solve, OperatingPoint, RollingTyre, SteadyMethod, SteadyState};
+use tyre::stretched_string::StretchedString;
+use tyre::{Reading, Tyre};
+
+const LOAD: f64 = 300.0;
+
+fn rolling() -> (RollingTyre, tyre::MassProperties) {
+    let t = Tyre::preset("passenger").unwrap();
+    (RollingTyre::new(&t, Reading::Consistent), *t.mass())
+}
+
+fn steady(speed: f64, eps: f64) -> SteadyState {
+    let (t, _) = rolling();
+    let mut point = OperatingPoint::straight(LOAD, eps);
+    point.speed = speed;
+    solve(&t, &point, SteadyMethod::Exact).unwrap()
+}
+
+fn model(n: usize) -> RingModel {
+    let (t, mass) = rolling();
+    RingModel::new(&t, &mass, n).unwrap()
+}
+
+/// A rig run: straight path at `speed`, hub at the steady height, slip angle `eps(t)`; started
+/// from the steady state at `eps(0)`. Returns the samples after every step.
+struct Run {
+    samples: Vec<RigSample>,
+    dt: f64,
+    passage_steps: usize,
+}
+
+fn run(
+    n: usize,
+    speed: f64,
+    c_e: f64,
+    duration: f64,
+    eps: impl Fn(f64) -> f64 + Send + Sync + 'static,
+) -> Run {
+    let model = model(n);
+    let start = steady(speed, eps(0.0));
+    let x3 = model.radius() * (1.0 - start.d2);
+    let schedule = move |t: f64| RigCommand {
+        speed,
+        slip_angle: eps(t),
+        path_curvature: 0.0,
+        vertical: Vertical::Height(x3),
+        spin_torque: 0.0,
+    };
+    let passage = model.link_length() / speed;
+    let dt = (0.8 * model.dt_max(speed)).min(passage / 16.0);
+    let mut sim = RigSim::start(&model, &start, HubDrive::Rig(Arc::new(schedule)), dt)
+        .unwrap()
+        .with_damping(c_e);
+    let steps = (duration / dt).ceil() as usize;
+    let mut samples = Vec::with_capacity(steps);
+    for _ in 0..steps {
+        sim.step().unwrap();
+        samples.push(sim.sample());
+    }
+    Run {
+        samples,
+        dt,
+        passage_steps: (passage / dt).round().max(1.0) as usize,
+    }
+}
+
+impl Run {
+    /// `(t, mean of f over the node passage ending at t)` (the discrete steady motion is
+    /// periodic with the node passage, D5.16).
+    fn smoothed(&self, f: impl Fn(&RigSample) -> f64) -> Vec<(f64, f64)> {
+        let m = self.passage_steps;
+        let s = &self.samples;
+        (m..=s.len())
+            .map(|k| {
+                let mean = s[k - m..k].iter().map(&f).sum::<f64>() / m as f64;
+                (s[k - 1].time - 0.5 * (m - 1) as f64 * self.dt, mean)
+            })
+            .collect()
+    }
+
+    /// Mean of `f` over `t ∈ [from, to]`.
+    fn mean(&self, from: f64, to: f64, f: impl Fn(&RigSample) -> f64) -> f64 {
+        let v: Vec<f64> = self
+            .samples
+            .iter()
+            .filter(|s| s.time >= from && s.time <= to)
+            .map(f)
+            .collect();
+        v.iter().sum::<f64>() / v.len() as f64
+    }
+}
+
+/// Slip step at `t_on` from 0 to `eps1`, ramped over 1 mm of travel.
+fn slip_step(speed: f64, eps1: f64, t_on: f64) -> impl Fn(f64) -> f64 + Send + Sync + 'static {
+    let ramp = 1e-3 / speed;
+    move |t: f64| eps1 * ((t - t_on) / ramp).clamp(0.0, 1.0)
+}
+
+struct StepResult {
+    /// Distances (m, from the middle of the ramp) to 50, 63.2 and 86.5 % of the final force.
+    simulated: [f64; 3],
+    string: [f64; 3],
+    final_f2: f64,
+    half_length: f64,
+}
+
+fn step_response(n: usize, speed: f64, c_e: f64, travel: f64) -> StepResult {
+    let eps1 = 1f64.to_radians();
+    let t_on = 0.01;
+    let r = run(
+        n,
+        speed,
+        c_e,
+        t_on + travel / speed,
+        slip_step(speed, eps1, t_on),
+    );
+    let t_end = t_on + travel / speed;
+    let final_f2 = r.mean(t_end - 0.2 * travel / speed, t_end, |s| s.loads.f2);
+    let rr = model(n).radius();
+    let half_length =
+        0.5 * rr * r.mean(t_end - 0.2 * travel / speed, t_end, |s| s.alpha2 - s.alpha1);
+    let sm = r.smoothed(|s| s.loads.f2);
+    let t_mid = t_on + 0.5e-3 / speed;
+    let reach = |q: f64| {
+        sm.iter()
+            .find(|(t, f)| *t > t_on && *f >= q * final_f2)
+            .map_or(f64::NAN, |(t, _)| (t - t_mid) * speed)
+    };
+    let (tyre, _) = rolling();
+    let string = StretchedString::of_tyre(&tyre, half_length).unwrap();
+    let fr = [0.5, 0.632, 0.865];
+    StepResult {
+        simulated: fr.map(reach),
+        string: fr.map(|q| string.distance_to_fraction(q).unwrap()),
+        final_f2,
+        half_length,
+    }
+}
+
+/// Check 4a: the distance rolled to 63 % of the final force after a slip step, at 2 m/s
+/// (quasi-static: the tread's lateral modes at 400–550 rad/s ring far faster than the rolling
+/// time σ/c = 25 ms), N = 512, c_E = 240 N·s/m². Measured: s50/s63/s86.5 = 69.8/83.3/133.7 mm
+/// against the string's 70.3/85.4/134.8 mm at the simulated contact half-length a = 29.69 mm
+/// (−0.7/−2.5/−0.8 %); the first-order relaxation length σ + a is 78.97 mm and the steady
+/// solution's σ = 49.28 mm. With c_E = 120 the early rise carries some ringing of the lateral
+/// modes excited by the step (s50 −7 %).
+#[test]
+fn slip_step_builds_up_over_the_string_relaxation_length() {
+    let s = step_response(512, 2.0, 240.0, 0.6);
+    eprintln!(
+        "N = 512, 2 m/s: s50/s63/s86 simulated {:?} mm, string {:?} mm, a = {:.2} mm, final F2 {:.2} N",
+        s.simulated.map(|x| (x * 1e4).round() / 10.0),
+        s.string.map(|x| (x * 1e4).round() / 10.0),
+        s.half_length * 1e3,
+        s.final_f2
+    );
+    for k in 0..3 {
+        let rel = s.simulated[k] / s.string[k] - 1.0;
+        assert!(rel.abs() < 0.05, "fraction {k}: {rel:+.3}");
+    }
+    // Not the steady solution's σ, and not the exponential of the first-order model.
+    assert!(s.simulated[1] > 1.5 * 0.049283);
+}
+
+/// Gain `|F2|/(C_Fα ε0)` and phase (deg) of F2 relative to ε under `ε0 sin(2π c t/λ)`, fitted
+/// by least squares (`a sin + b cos + c`) over the whole periods after the first; `c_fa` the
+/// simulation's own cornering stiffness, N/rad.
+fn sine_response(n: usize, speed: f64, c_e: f64, wavelength: f64, c_fa: f64) -> (f64, f64) {
+    let eps0 = 1f64.to_radians();
+    let omega = TAU * speed / wavelength;
+    let period = TAU / omega;
+    let periods = 3.0;
+    let r = run(n, speed, c_e, periods * period, move |t| {
+        eps0 * (omega * t).sin()
+    });
+    // Normal equations of the 3-parameter fit over t ∈ [period, 3 period].
+    let mut m = [[0.0; 3]; 3];
+    let mut rhs = [0.0; 3];
+    for s in r.samples.iter().filter(|s| s.time >= period) {
+        let b = [(omega * s.time).sin(), (omega * s.time).cos(), 1.0];
+        for i in 0..3 {
+            for j in 0..3 {
+                m[i][j] += b[i] * b[j];
+            }
+            rhs[i] += b[i] * s.loads.f2;
+        }
+    }
+    let x = solve3(m, rhs);
+    let gain = x[0].hypot(x[1]) / (c_fa * eps0);
+    (gain, x[1].atan2(x[0]).to_degrees())
+}
+
+/// Cramer's rule for a 3×3 system.
+fn solve3(m: [[f64; 3]; 3], b: [f64; 3]) -> [f64; 3] {
+    let det = |a: [[f64; 3]; 3]| {
+        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
+            - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
+            + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
+    };
+    let d = det(m);
+    let mut x = [0.0; 3];
+    for k in 0..3 {
+        let mut a = m;
+        for i in 0..3 {
+            a[i][k] = b[i];
+        }
+        x[k] = det(a) / d;
+    }
+    x
+}
+
+/// The simulation's steady F2/ε and contact half-length at constant ε = 1°, mean over the last
+/// half of 0.3 m of travel.
+fn steady_response(n: usize, speed: f64, c_e: f64) -> (f64, f64) {
+    let eps = 1f64.to_radians();
+    let duration = 0.3 / speed;
+    let r = run(n, speed, c_e, duration, move |_| eps);
+    let f2 = r.mean(0.5 * duration, duration, |s| s.loads.f2);
+    let a = 0.5 * model(n).radius() * r.mean(0.5 * duration, duration, |s| s.alpha2 - s.alpha1);
+    (f2 / eps, a)
+}
+
+/// Check 4b: sinusoidal steer at path wavelengths 4, 2, 1, 0.5 m, 2 m/s, N = 256, c_E = 240.
+/// Measured (gain / phase): see the table printed by the test; the string model at the simulated
+/// contact half-length is matched within 0.025 in gain and 1° in phase, and the first-order lag
+/// `1/(1 + i k(σ + a))` is the worse fit at short wavelengths, as for the string itself.
+#[test]
+fn sinusoidal_steer_follows_the_string_frequency_response() {
+    let (n, speed, c_e) = (256, 2.0, 240.0);
+    let (c_fa, a) = steady_response(n, speed, c_e);
+    let (tyre, _) = rolling();
+    let string = StretchedString::of_tyre(&tyre, a).unwrap();
+    eprintln!("C_Fα (simulated) = {c_fa:.1} N/rad, a = {:.2} mm", a * 1e3);
+    for wavelength in [4.0, 2.0, 1.0, 0.5] {
+        let (gain, phase) = sine_response(n, speed, c_e, wavelength, c_fa);
+        let k = TAU / wavelength;
+        let s = string.frequency_response(k);
+        let lag =
+            tyre::stretched_string::first_order_lag(k, string.first_order_relaxation_length());
+        eprintln!(
+            "λ = {wavelength} m: simulated {gain:.4} {phase:+.2}°; string {:.4} {:+.2}°; lag {:.4} {:+.2}°",
+            s.norm(),
+            s.arg().to_degrees(),
+            lag.norm(),
+            lag.arg().to_degrees()
+        );
+        assert!(
+            (gain - s.norm()).abs() < 0.025,
+            "λ = {wavelength}: gain {gain}"
+        );
+        assert!(
+            (phase - s.arg().to_degrees()).abs() < 1.0,
+            "λ = {wavelength}: phase {phase}"
+        );
+    }
+}
+
+/// Prints the slip-step distances against N and c_E.
+#[test]
+#[ignore]
+fn study_slip_step() {
+    for (n, c_e) in [(256, 120.0), (512, 120.0), (512, 240.0), (768, 120.0)] {
+        let s = step_response(n, 2.0, c_e, 0.6);
+        eprintln!(
+            "N = {n}, c_E = {c_e}: s50/s63/s86 simulated {:?} mm, string {:?} mm, a = {:.2} mm, final F2 {:.2} N",
+            s.simulated.map(|x| (x * 1e4).round() / 10.0),
+            s.string.map(|x| (x * 1e4).round() / 10.0),
+            s.half_length * 1e3,
+            s.final_f2
+        );
+    }
+}
+
+/// Mean loads and edges at constant ε = 1° over the last half of `travel` metres.
+fn constant_slip(n: usize, speed: f64, c_e: f64, travel: f64) -> [f64; 5] {
+    let eps = 1f64.to_radians();
+    let duration = travel / speed;
+    let r = run(n, speed, c_e, duration, move |_| eps);
+    let m = |f: fn(&RigSample) -> f64| r.mean(0.5 * duration, duration, f);
+    [
+        m(|s| s.loads.p),
+        m(|s| s.loads.f2),
+        m(|s| s.loads.m3),
+        m(|s| s.alpha1),
+        m(|s| s.alpha2),
+    ]
+}
+
+/// Prints check 5's table: the constant-slip state at 2, 10 and 20 m/s for N = 256, 512.
+#[test]
+#[ignore]
+fn study_speed_independence() {
+    for n in [256, 512] {
+        for speed in [2.0, 10.0, 20.0] {
+            let x = constant_slip(n, speed, 240.0, 0.6);
+            eprintln!(
+                "N = {n}, c = {speed:4} m/s: P {:.3} N, F2 {:.3} N, M3 {:.4} N·m, α1 {:.5}, α2 {:.5}",
+                x[0], x[1], x[2], x[3], x[4]
+            );
+        }
+    }
+}
+
+/// Check 5: in straight rolling the loads and edges do not depend on speed (D3.14: the g0 terms
+/// cancel exactly in the continuum). The simulation shows the same in the limit h → 0: the
+/// spread between 2, 10 and 20 m/s halves when N doubles (first order, from the contact edges,
+/// D5.16), and P, which the edges hardly move, agrees to 0.1 %. Measured spread (max − min
+/// over the three speeds, relative to the 2 m/s value): F2 2.9 % → 1.4 %, M3 9.7 % → 4.7 %,
+/// α2 5.2 % → 2.7 % from N = 256 to 512; P 0.10 % and 0.05 %.
+#[test]
+fn steady_loads_do_not_depend_on_speed_in_the_limit() {
+    let spread = |n: usize| {
+        let x: Vec<[f64; 5]> = [2.0, 10.0, 20.0]
+            .iter()
+            .map(|&c| constant_slip(n, c, 240.0, 0.6))
+            .collect();
+        let mut out = [0.0; 5];
+        for k in 0..5 {
+            let (lo, hi) = x
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                    (lo.min(v[k]), hi.max(v[k]))
+                });
+            out[k] = (hi - lo) / x[0][k].abs();
+        }
+        out
+    };
+    let (coarse, fine) = (spread(256), spread(512));
+    eprintln!("speed spread P, F2, M3, α1, α2: N = 256 {coarse:.4?}, N = 512 {fine:.4?}");
+    assert!(coarse[0] < 2e-3 && fine[0] < 1e-3, "P");
+    for k in [1, 2, 4] {
+        let ratio = coarse[k] / fine[k];
+        assert!((1.5..3.0).contains(&ratio), "quantity {k}: ratio {ratio}");
+        assert!(fine[k] < 0.06, "quantity {k}: {}", fine[k]);
+    }
+}

@@ -11,8 +11,8 @@
 //! `n0 W'' + n3 W = −g0 κ (1 − 2 cos α)`, `g0 = ρ r³ Ω²`. At the edges: continuity of `U, V, W`,
 //! the jumps (D3.8) for the concentrated reactions `ν1k, ν2k, ν3k`, (2.5), and the leading-edge
 //! closure (D3.11) `W'_f(2π + α1) = W'_c(α1) = sin(κα1 + δ)`. The lateral force applied to the
-//! disc is `F2 = mRω² − (n3/r)∮W` (ring route, D3.9a, which takes the free tread's inertia
-//! through the sidewall).
+//! disc is `F2 = m_d Rω² − (n3/r)∮W` (ring route, D3.9a, which takes the free tread's inertia
+//! through the sidewall, so the rigid-body term is the disc's own, `m_d = m − 2πρr`, D5.2).
 //!
 //! What the tests here check:
 //! 1. **BVP.** The free-arc ODEs above solved as a two-point BVP by multiple shooting with RK4
@@ -62,12 +62,15 @@ fn exact(tyre: &RollingTyre, p: &OperatingPoint) -> SteadyState {
     solve(tyre, p, SteadyMethod::Exact).expect("exact solve")
 }
 
-/// `F2 − mRω²`, N: the lateral force less the wheel's centripetal force.
+/// `F2 − m_d Rω²`, N: the lateral force less the disc's centripetal force, i.e. the ring route
+/// `−(n3/r)∮W` (the tread's inertia is in W, D4.4). At `g0 = 0` it is `F2 − mRω²`.
 fn turn_force(tyre: &RollingTyre, st: &SteadyState) -> f64 {
     let op = &st.operating_point;
     let radius = op.path_radius.unwrap();
     let omega = op.speed / radius;
-    st.loads.f2 - tyre.wheel_mass * radius * omega * omega
+    let disc_mass =
+        tyre.wheel_mass - std::f64::consts::TAU * tyre.tread_density * tyre.tread_radius;
+    st.loads.f2 - disc_mass * radius * omega * omega
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -11,8 +11,10 @@
 //! `n0W'' + n3W = −g0κ(1 − 2cos α)`, particular solution
 //! `W_p = −g0κ/n3 + 2g0κ cos α/(n3 − n0)`. Jumps (D3.8) and (2.5) unchanged (yaw adds only
 //! continuous terms to Z_i), closure (D3.11) at the leading edge: `W'_f = W'_c = sin(κα1 + δ)`.
-//! Balance: `F2 = mRω² − (n3/r)∮W` (ring route, D3.9a, which takes the free tread's
-//! centripetal and Coriolis loads through the sidewall); `F1, P, M2` by (D3.9), `M3` by the
+//! Balance: `F2 = m_d Rω² − (n3/r)∮W` (ring route, D3.9a). The ring route takes the free
+//! tread's centripetal and Coriolis loads through the sidewall (`W_p`), so the rigid-body term
+//! is the centripetal force of the **disc** alone, `m_d = m − 2πρr` (D4.4, D5.2); the total
+//! `m` would count the tread's `2πρr·Rω²` twice. `F1, P, M2` by (D3.9), `M3` by the
 //! consistent-linear (D3.18).
 //!
 //! For fixed `κ` and `cos δ` the problem is linear exactly as in straight rolling (the contact
@@ -21,9 +23,11 @@
 //! contracts by a factor `O(r/R)` per pass.
 //!
 //! At g0 = 0 and F1 = 0 the result is the turn-slip force (D4.9),
-//! `F2 − mRω² = C_Fφ/R`, `C_Fφ = 2c_y a(σ² + σa coth γh + a²/3)`: the string's aligning
+//! `F2 = C_Fφ/R`, `C_Fφ = 2c_y a(σ² + σa coth γh + a²/3)`: the string's aligning
 //! stiffness (reciprocity `C_Fφ = C_Mα`), equal to the model's own `C_Mα` (D3.20) up to the
 //! ring factor `r sin(a/r)/a` on its σ² and σa terms.
+
+use std::f64::consts::TAU;
 
 use super::contact::{Geometry, LateralShape};
 use super::straight::{assemble, invalid, solve_edges, solve_lateral, validate, Model};
@@ -86,7 +90,8 @@ pub(super) fn solve_raw(
             },
             shape: LateralShape::Circle { kappa, delta },
             particular: [-g0 * kappa / n.n3, 2.0 * g0 * kappa / (n.n3 - n.n0)],
-            inertia_f2: tyre.wheel_mass * radius * omega * omega,
+            // The disc's own centripetal force: the tread's is in ∮W_p (D4.4).
+            inertia_f2: (tyre.wheel_mass - TAU * tyre.tread_density * r) * radius * omega * omega,
             ..base
         };
         let ip = solve_edges(&model, point.load, point.longitudinal_force)?;

@@ -668,8 +668,9 @@ pub(super) fn solve(
     }
 
     if let Some((radius, _, _)) = circle {
-        // The closed form of the circle is the g0 = 0 scheme (E4.4): it leaves out the
-        // centripetal load of the free tread, 2πρ r c²/R, which the exact solver carries (D4.4).
+        // The closed form of the circle is the g0 = 0 scheme (E4.4): its g0 terms of (4.8) are
+        // not consistent, and its free shape leaves out the tread's inertial loads (D4.4), of
+        // the size of the tread's centripetal force 2πρ r c²/R.
         let tread_centripetal = TAU * tyre.tread_density * r * point.speed.powi(2) / radius.abs();
         let turn_slip = (f2 - tyre.wheel_mass * point.speed.powi(2) / radius).abs();
         let ratio = tread_centripetal / turn_slip.max(f64::MIN_POSITIVE);
@@ -679,9 +680,11 @@ pub(super) fn solve(
                 value: ratio,
                 limit: INERTIA_LIMIT,
                 message: format!(
-                    "the closed form on a circle omits the tread's own centripetal load \
-                     ({tread_centripetal:.4} N at this speed; E4.4): its F2 and δ1 are valid at \
-                     low speed only; use the exact method"
+                    "the closed form on a circle is the g0 = 0 scheme: its speed terms are \
+                     not consistent and its tread shape omits the tread's inertial loads, of the \
+                     size of the tread's centripetal force ({tread_centripetal:.4} N at this \
+                     speed; E4.4, D4.4): its F2 and δ1 are valid at low speed only; use the \
+                     exact method"
                 ),
             });
         }

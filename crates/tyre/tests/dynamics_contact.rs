@@ -8,9 +8,11 @@
 //!
 //! The fast tests check the contact machinery (one touchdown and one release per node passage,
 //! stuck nodes frozen, links exact, the discrete rolling rate, a periodic damped state) and the
-//! D5.24 mapping of the steady fields onto the nodes. The agreement with the steady solver is
-//! **not** reached yet: `rolling_agrees_with_steady_state` is `#[ignore]`d with the measured
-//! numbers in its doc comment. The studies print tables:
+//! D5.24 mapping of the steady fields onto the nodes, and the start at large N. The agreement
+//! with the steady solver is **not** reached yet (docs/derivation-dynamics.md D5.25):
+//! `rolling_agrees_with_steady_state` (10 N, N = 4096) and
+//! `rolling_agrees_with_steady_state_at_300_and_100_n` are `#[ignore]`d and fail, with the
+//! measured numbers in their doc comments. The studies print tables:
 //! `cargo test -p tyre --release --test dynamics_contact -- --ignored --nocapture`.
 
 #![allow(clippy::needless_range_loop)]
@@ -173,6 +175,33 @@ fn damped_rolling_settles_to_a_periodic_state() {
     assert!(free_link_residual(&sim, &model) < 1e-10);
 }
 
+#[test]
+fn rig_starts_from_the_steady_state_at_large_n() {
+    // D5.24 at N = 2560 (30 N). Before the fix the initial Newton projection diverged
+    // for N ≥ 2560 (the contact, spanning only two shape samples, was interpolated linearly in
+    // (U, V, W), and the free arc linearly between 1° samples: local length defects of 1–3 % of
+    // ℓ0). Now the contact nodes lie on the straight steady contact line, the free arc is
+    // interpolated by cubics with the second-order part of (1.4) restored, and the projection
+    // falls back to Gauss–Seidel sweeps when Newton fails.
+    let n = 2560;
+    let model = model(n);
+    let st = steady(30.0, 1.0, 5.0);
+    let sim = rig(&model, &st, 16);
+    assert!(free_link_residual(&sim, &model) < 1e-10);
+    let stuck = sim.stuck().iter().filter(|s| **s).count();
+    let h = model.spacing();
+    let expected = (st.alpha2 - st.alpha1) / h;
+    assert!(
+        (stuck as f64 - expected).abs() <= 1.0,
+        "{stuck} vs {expected}"
+    );
+    // The starting P is not the steady P: the projection (and the sweeps) move the free arc by
+    // the O(α²) defect, to which P is sensitive (measured P(t = 0)/P = 1.19 at 10 N, N = 4096).
+    let p0 = sim.sample().loads.p;
+    eprintln!("P at t = 0: {p0} N");
+    assert!((p0 / st.loads.p - 1.0).abs() < 0.25, "P at t = 0: {p0} N");
+}
+
 struct Compared {
     mean: RigSample,
     at_height: SteadyState,
@@ -230,7 +259,7 @@ fn compare(n: usize, load: f64, warm: usize, avg: usize) -> Compared {
 /// itself warns `(n1 + n12) d2/|n0| = 1.08` at 300 N (0.43 at 100 N).
 #[test]
 #[ignore]
-fn rolling_agrees_with_steady_state() {
+fn rolling_agrees_with_steady_state_at_300_and_100_n() {
     for (load, n) in [(300.0, 256), (100.0, 1024)] {
         let c = compare(n, load, 600, 100);
         let rel = |a: f64, b: f64| (a / b - 1.0).abs();
@@ -279,5 +308,76 @@ fn study_standing_tyre() {
             st.alpha2,
             sim.event_counts()
         );
+    }
+}
+
+/// One damped run at ε = 1°, c = 5 m/s, `m` steps per passage, 0.06 s of warm-up (at least 40
+/// passages), then the mean over 100 passages; returns (mean, relative differences P, F2, M3,
+/// α1, α2) as in [`compare`].
+fn run_case(n: usize, load: f64, naive: bool, c_e: f64, m: usize) -> (RigSample, [f64; 5]) {
+    let model = model(n);
+    let at_height = steady(load, 1.0, 5.0);
+    let mut sim = rig(&model, &at_height, m)
+        .with_damping(c_e)
+        .with_naive_release(naive);
+    let passages = ((0.06 / sim.passage_period()) as usize).max(40);
+    sim.run_mean(passages * m).unwrap();
+    let mean = sim.run_mean(100 * m).unwrap();
+    let at_load = steady(mean.loads.p, 1.0, 5.0);
+    let rel = [
+        mean.loads.p / at_height.loads.p - 1.0,
+        mean.loads.f2 / at_load.loads.f2 - 1.0,
+        mean.loads.m3 / at_load.loads.m3 - 1.0,
+        mean.alpha1 / at_load.alpha1 - 1.0,
+        mean.alpha2 / at_load.alpha2 - 1.0,
+    ];
+    let rule = if naive { "f_z<0 " } else { "D5.15b" };
+    eprintln!(
+        "| {load} N | {n} | {rule} | {c_e} | {m} | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {} |",
+        100.0 * rel[0],
+        100.0 * rel[1],
+        100.0 * rel[2],
+        100.0 * rel[3],
+        100.0 * rel[4],
+        mean.stuck
+    );
+    (mean, rel)
+}
+
+/// Check 1 at a small load (10 N, N = 4096, α2/h = 3.9), where the geometric nonlinearity of
+/// D5.25 is negligible. **Fails**: measured (c_E = 60, 16 steps per passage)
+/// P −2.8 %, F2 −0.2 %, M3 −1.1 %, α1 +1.4 %, α2 +6.0 % with the release rule `f_z < 0`; with
+/// (D5.15b) the run stops at 4 ms (the link projection does not converge after a release). The
+/// mean P depends on c_E (D5.25): the simulated state is not the steady state but a vibrating one.
+#[test]
+#[ignore]
+fn rolling_agrees_with_steady_state() {
+    let (_, rel) = run_case(4096, 10.0, true, C_E, 16);
+    for (name, r) in ["P", "F2", "M3", "α1", "α2"].iter().zip(rel) {
+        assert!(r.abs() < 5e-3, "{name}: {:+.2} %", 100.0 * r);
+    }
+}
+
+/// Prints the tables of D5.25 (about 3 minutes in release):
+/// `cargo test -p tyre --release --test dynamics_contact study_check1 -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn study_check1_small_loads() {
+    eprintln!("| load | N | release | c_E | steps/passage | P | F2 | M3 | α1 | α2 | stuck |");
+    eprintln!("|---|---|---|---|---|---|---|---|---|---|---|");
+    for (load, ns) in [(30.0, [512, 1024, 2048]), (10.0, [1024, 2048, 4096])] {
+        for n in ns {
+            for naive in [false, true] {
+                if let Err(e) = std::panic::catch_unwind(|| run_case(n, load, naive, C_E, 16)) {
+                    eprintln!("| {load} N | {n} | naive {naive} | failed: {e:?} |");
+                }
+            }
+        }
+    }
+    for c_e in [15.0, 30.0, 60.0, 120.0, 240.0] {
+        run_case(2048, 10.0, true, c_e, 16);
+    }
+    for m in [16, 32] {
+        run_case(1024, 30.0, true, C_E, m);
     }
 }

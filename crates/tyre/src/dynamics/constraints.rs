@@ -124,6 +124,56 @@ pub(crate) fn solve_cyclic(
     }
 }
 
+/// Nonlinear Gauss–Seidel sweeps over the links (SHAKE node by node): each link with a free end
+/// is put to the length `l0` by moving its ends along it, in proportion to their inverse masses.
+/// Used only to precondition an initial configuration whose local length defects are too large
+/// for the Newton projection (a defect of a fraction of `ℓ0` at large N).
+pub(crate) fn relax_links<W: InvMass>(pos: &mut [V3], w: W, l0: f64, sweeps: usize) {
+    let n = pos.len();
+    for _ in 0..sweeps {
+        for k in 0..n {
+            let kp = (k + 1) % n;
+            let Some(ws) = w.link(k, kp) else {
+                continue;
+            };
+            let d = sub(pos[kp], pos[k]);
+            let len = dot(d, d).sqrt();
+            let corr = (len - l0) / (len * ws);
+            let (a, b) = (w.at(k) * corr, w.at(kp) * corr);
+            for c in 0..3 {
+                pos[k][c] += a * d[c];
+                pos[kp][c] -= b * d[c];
+            }
+        }
+    }
+}
+
+/// The initial projection: [`LinkSolver::project_positions_checked`] with the gradients of the
+/// configuration itself; if the Newton iteration fails from `pos`, it is retried after
+/// [`relax_links`] sweeps (more each time).
+pub(crate) fn project_initial<W: InvMass>(
+    solver: &mut LinkSolver,
+    pos: &mut [V3],
+    w: W,
+    l0sq: f64,
+    tol: f64,
+) -> Result<usize, DynamicsError> {
+    let n = pos.len();
+    let start = pos.to_vec();
+    let mut old = vec![[0.0; 3]; n];
+    let mut result = Ok(0);
+    for sweeps in [0, 200, 2000, 20000] {
+        pos.copy_from_slice(&start);
+        relax_links(pos, w, l0sq.sqrt(), sweeps);
+        links(pos, &mut old);
+        result = solver.project_positions_checked(pos, &old, w, l0sq, tol, 50, 0.0);
+        if result.is_ok() {
+            return result;
+        }
+    }
+    result
+}
+
 /// Fills `links[k] = R_{k+1} − R_k`.
 pub(crate) fn links(pos: &[V3], links: &mut [V3]) {
     let n = pos.len();

@@ -146,6 +146,53 @@ fn interp(alpha: &[f64], y: &[f64], a: f64) -> f64 {
     y[i] + t * (y[i + 1] - y[i])
 }
 
+/// Position of the material point at `φ` (rad, with `α = φ − π/2` in the contact) on the steady
+/// contact line, interpolated linearly in α between the contact edges, where the steady shape is
+/// sampled exactly. The steady contact line is straight and inextensible, so this is exact; the
+/// linear interpolation of `(U, V, W)` between shape samples is not (its error, `~α_e²/8` in U
+/// when the contact spans few samples, is larger than `ℓ0` at large N and defeats the initial
+/// projection).
+fn contact_line_position(steady: &SteadyState, r: f64, x3: f64, phi: f64) -> V3 {
+    let shape = &steady.shape;
+    let at = |a: f64| -> V3 {
+        let (u, v, w) = (
+            interp(&shape.alpha, &shape.radial, a),
+            interp(&shape.alpha, &shape.circumferential, a),
+            interp(&shape.alpha, &shape.lateral, a),
+        );
+        let (s, c) = (a + FRAC_PI_2).sin_cos();
+        [
+            r * ((1.0 + u) * c - v * s),
+            r * w,
+            x3 + r * (-(1.0 + u) * s - v * c),
+        ]
+    };
+    let (a1, a2) = (steady.alpha1, steady.alpha2);
+    let a = a1 + (phi - FRAC_PI_2 - a1).rem_euclid(TAU);
+    let (p1, p2) = (at(a1), at(a2));
+    let t = (a - a1) / (a2 - a1);
+    [0, 1, 2].map(|c| p1[c] + t * (p2[c] - p1[c]))
+}
+
+/// Cubic Lagrange interpolation through the four samples around `a`, taken from the indices
+/// `lo..` only (one smooth segment of the shape).
+fn interp_cubic(alpha: &[f64], y: &[f64], a: f64, lo: usize) -> f64 {
+    let n = alpha.len();
+    let i = alpha.partition_point(|x| *x <= a).saturating_sub(1);
+    let i0 = i.saturating_sub(1).clamp(lo, n - 4);
+    let mut sum = 0.0;
+    for k in i0..i0 + 4 {
+        let mut l = 1.0;
+        for m in i0..i0 + 4 {
+            if m != k {
+                l *= (a - alpha[m]) / (alpha[k] - alpha[m]);
+            }
+        }
+        sum += l * y[k];
+    }
+    sum
+}
+
 fn wrap(a: f64) -> f64 {
     let x = (a + PI).rem_euclid(TAU) - PI;
     if x <= -PI {
@@ -235,9 +282,38 @@ impl<'m> RigSim<'m> {
             let der = ys.map(|y| {
                 (interp(&shape.alpha, y, a + da) - interp(&shape.alpha, y, a - da)) / (2.0 * da)
             });
-            field.u[j] = val[0];
-            field.v[j] = val[1];
-            field.w[j] = val[2];
+            // Free arc: cubic interpolation within the free-arc samples (the linear one leaves
+            // first-order errors in v' that the initial projection cannot remove at large N).
+            let (val, der) = if a > a2 {
+                let lo = shape.alpha.partition_point(|x| *x < a2 - 1e-12);
+                let d3 = 1e-5;
+                (
+                    ys.map(|y| interp_cubic(&shape.alpha, y, a, lo)),
+                    ys.map(|y| {
+                        (interp_cubic(&shape.alpha, y, a + d3, lo)
+                            - interp_cubic(&shape.alpha, y, a - d3, lo))
+                            / (2.0 * d3)
+                    }),
+                )
+            } else {
+                (val, der)
+            };
+            // The steady free arc satisfies the linearised (1.5) `u + v' = 0`; the second-order
+            // part of (1.4) is restored here, so that the projection below only has O(α³) to do
+            // (the SHAKE-type projection does not converge from the O(α²) defect at large N).
+            if a <= a2 {
+                // On the straight steady contact line (exact, see `contact_line_position`).
+                let r = model.radius();
+                let p = contact_line_position(steady, r, 0.0, h * j as f64);
+                let (s, c) = (h * j as f64).sin_cos();
+                field.u[j] = (p[0] * c - p[2] * s) / r - 1.0;
+                field.v[j] = -(p[0] * s + p[2] * c) / r;
+                field.w[j] = p[1] / r;
+            } else {
+                field.u[j] = val[0] - 0.5 * ((val[1] - der[0]).powi(2) + der[2].powi(2));
+                field.v[j] = val[1];
+                field.w[j] = val[2];
+            }
             field.u_dot[j] = omega * der[0];
             field.v_dot[j] = omega * der[1];
             field.w_dot[j] = omega * der[2];
@@ -289,15 +365,12 @@ impl<'m> RigSim<'m> {
         };
         // Re-impose the links on the free nodes and the velocity constraints.
         sim.contact.weights(model.inv_node_mass(), &mut sim.w);
-        links(&sim.state.pos, &mut sim.old_links);
-        sim.solver.project_positions_checked(
+        super::constraints::project_initial(
+            &mut sim.solver,
             &mut sim.state.pos,
-            &sim.old_links,
             sim.w.as_slice(),
             model.l0sq(),
             model.newton_tol(),
-            50,
-            0.0,
         )?;
         sim.after_change();
         sim.max_link_error = 0.0;

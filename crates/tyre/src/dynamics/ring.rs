@@ -476,14 +476,12 @@ impl RingModel {
         let mut ws = LinkSolver::new(n);
         let mut own = vec![[0.0; 3]; n];
         constraints::links(&pos, &mut own);
-        ws.project_positions_checked(
+        constraints::project_initial(
+            &mut ws,
             &mut pos,
-            &own,
             Uniform(1.0 / self.m_node),
             self.l0sq,
             self.newton_tol(),
-            50,
-            0.0,
         )?;
         constraints::links(&pos, &mut own);
         ws.project_velocities(&mut vel, &own, Uniform(1.0 / self.m_node));

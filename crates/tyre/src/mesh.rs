@@ -1,9 +1,12 @@
-//! The deformed sidewall surface `R(φ, ψ)` of a steady state as a triangle mesh (physics only;
-//! the file formats live in the command-line crate).
+//! The deformed sidewall surface `R(φ, ψ)` of a steady state, or of one instant of a
+//! simulation, as a triangle mesh (physics only; the file formats live in the command-line
+//! crate).
 //!
 //! Every point is (1.1), [`point_from_displacement`], with the second-order sidewall
-//! displacement [`Sidewall::displacement`] driven by the tread fields `U, V, W` of
-//! [`SteadyState::shape`] at that point's `α`.
+//! displacement [`Sidewall::displacement`] driven by the tread fields `U, V, W` at that point's
+//! `α`: those of [`SteadyState::shape`] ([`deformed_sidewall`]), or any [`TreadShape`]
+//! ([`deformed_sidewall_of`]), e.g. one made from the node samples of a simulation by
+//! [`tread_shape_from_nodes`].
 //!
 //! ## Frame
 //! Ground-fixed, right-handed, metres, **origin on the ground plane directly under the wheel
@@ -12,6 +15,10 @@
 //! `φ = α + π/2`, D3.1) shifted up by the height of the centre `X3 = r(1 − d2)`; the `x` axis is
 //! the wheel plane's heading, not the velocity of the centre (they differ by the slip angle ε).
 //! At true scale (`scale = 1`) the tread points in the contact arc are on the ground, `z = 0`.
+//! For a simulation snapshot the frame is the disc's at that instant, yawed with it: the world
+//! (inertial) position of a mesh point `p` is `(X1, X2, 0) + Γ3(β) p`, with the centre
+//! `X = (X1, X2, X3)`, `X3` the `centre_height`, and the yaw `β` (D5.1). The spin θ does not
+//! enter the frame: it only places the material nodes at `α = φ + θ − π/2`.
 //! The model's contact is a line (the tread), so the sidewall beside it is not held by the
 //! ground: in the contact it dips slightly below `z = 0` next to the tread line (by about 7% of
 //! the deflection `r d2` for the passenger preset), since the fibre slope `f'` has a kink at
@@ -63,15 +70,26 @@ pub enum MeshError {
         /// Valid range.
         range: &'static str,
     },
-    /// The steady state's tread shape cannot be interpolated.
-    #[error("the steady state's tread shape is not usable: {reason}")]
+    /// The tread shape (of a steady state or built from node samples) cannot be interpolated.
+    #[error("the tread shape is not usable: {reason}")]
     InvalidShape {
         /// What is wrong.
         reason: String,
     },
+    /// An array of node samples has a different length from the material angles `phi`.
+    #[error("{field} has {got} samples, expected {expected} (one per node of phi)")]
+    LengthMismatch {
+        /// Name of the array (`u`, `v`, `w`).
+        field: &'static str,
+        /// Number of nodes, `phi.len()`.
+        expected: usize,
+        /// Its length.
+        got: usize,
+    },
 }
 
-/// The deformed sidewall surface of a steady state (see the module docs for frame and layout).
+/// The deformed sidewall surface of a steady state or of one instant of a simulation (see the
+/// module docs for frame and layout).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SurfaceMesh {
     /// Deformed positions at the requested scale, m, ground frame (z up, ground `z = 0`).
@@ -94,7 +112,8 @@ pub struct SurfaceMesh {
     pub psi: Vec<f64>,
     /// The displacement scale factor used for [`SurfaceMesh::positions`].
     pub scale: f64,
-    /// Height of the wheel centre above the ground, `r(1 − d2)`, m.
+    /// Height of the wheel centre above the ground, m: `r(1 − d2)` of a steady state, the
+    /// `centre_height` given to [`deformed_sidewall_of`] (the disc's `X3`) otherwise.
     pub centre_height: f64,
 }
 
@@ -295,10 +314,53 @@ fn in_arc(alpha: f64, alpha1: f64, alpha2: f64) -> bool {
 /// `n_phi ≥ 3` columns around the circumference, an odd `n_psi ≥ 3` rows across the sidewall,
 /// and the displacements multiplied by `scale` (finite, > 0) in
 /// [`SurfaceMesh::positions`]. See the module docs for the frame.
+///
+/// This is [`deformed_sidewall_of`] with the steady state's tread shape, its contact edges
+/// `(α1, α2)` and the centre height `r(1 − d2)`.
 pub fn deformed_sidewall(
     geometry: &TorusGeometry,
     sidewall: &Sidewall,
     state: &SteadyState,
+    n_phi: usize,
+    n_psi: usize,
+    scale: f64,
+) -> Result<SurfaceMesh, MeshError> {
+    let centre_height = geometry.tread_radius() * (1.0 - state.d2);
+    deformed_sidewall_of(
+        geometry,
+        sidewall,
+        &state.shape,
+        (state.alpha1, state.alpha2),
+        centre_height,
+        n_phi,
+        n_psi,
+        scale,
+    )
+}
+
+/// Builds the deformed sidewall surface of any tread shape: a steady state's, or a snapshot of
+/// a simulation ([`tread_shape_from_nodes`]). The frame, layout and scale are those of the
+/// module docs, with the wheel centre at height `centre_height` (m, finite, > 0; the `X3` of
+/// the disc, `r(1 − d2)` in a steady state) above the ground.
+///
+/// * `shape`: the tread fields `U, V, W` against `α` (see [`TreadInterpolator::new`] for what
+///   is accepted; only `alpha`, `radial`, `circumferential` and `lateral` are read).
+/// * `contact`: the contact edges `(α1, α2)`, rad, which decide
+///   [`SurfaceMesh::in_contact`]: finite with `α1 ≤ α2 ≤ α1 + 2π`, or both NaN for a wheel
+///   without contact (no point in contact; the rig reports NaN edges then).
+/// * `n_phi ≥ 3`, odd `n_psi ≥ 3`, `scale` finite and > 0, as for [`deformed_sidewall`].
+///
+/// Errors name the offending input (`scale`, `n_phi`, `n_psi`, `centre_height`, `alpha1`,
+/// `alpha2`) or say why `shape` cannot be interpolated.
+// The inputs are the independent quantities a mesh is made of; a struct for them would only
+// rename them.
+#[allow(clippy::too_many_arguments)]
+pub fn deformed_sidewall_of(
+    geometry: &TorusGeometry,
+    sidewall: &Sidewall,
+    shape: &TreadShape,
+    contact: (f64, f64),
+    centre_height: f64,
     n_phi: usize,
     n_psi: usize,
     scale: f64,
@@ -331,9 +393,32 @@ pub fn deformed_sidewall(
             range: "at most 20000000 points",
         });
     }
-    let tread = TreadInterpolator::new(&state.shape)?;
-    let r = geometry.tread_radius();
-    let centre_height = r * (1.0 - state.d2);
+    if !(centre_height.is_finite() && centre_height > 0.0) {
+        return Err(MeshError::InvalidInput {
+            field: "centre_height",
+            value: centre_height,
+            range: "finite, > 0 (m)",
+        });
+    }
+    let (alpha1, alpha2) = contact;
+    let has_contact = !(alpha1.is_nan() && alpha2.is_nan());
+    if has_contact {
+        if !alpha1.is_finite() {
+            return Err(MeshError::InvalidInput {
+                field: "alpha1",
+                value: alpha1,
+                range: "finite (rad), or α1 and α2 both NaN for no contact",
+            });
+        }
+        if !(alpha2.is_finite() && alpha2 >= alpha1 && alpha2 - alpha1 <= TAU) {
+            return Err(MeshError::InvalidInput {
+                field: "alpha2",
+                value: alpha2,
+                range: "finite (rad), α1 ≤ α2 ≤ α1 + 2π",
+            });
+        }
+    }
+    let tread = TreadInterpolator::new(shape)?;
     let psi0 = sidewall.bead_half_angle();
     let half = (n_psi / 2) as f64;
     let psi: Vec<f64> = (0..n_psi)
@@ -356,7 +441,7 @@ pub fn deformed_sidewall(
     for &al in &alpha {
         let phi = al + 0.5 * PI;
         let t = tread.at(al);
-        let contact = in_arc(al, state.alpha1, state.alpha2);
+        let contact = has_contact && in_arc(al, alpha1, alpha2);
         for &ps in &psi {
             let p0 = lift(point_from_displacement(
                 geometry,
@@ -405,6 +490,98 @@ pub fn deformed_sidewall(
         psi,
         scale,
         centre_height,
+    })
+}
+
+/// The tread shape of one instant of a simulation, from its node samples (D5.1): node `j` at
+/// material angle `φ_j` (rad) has the relative displacements `u_j, v_j, w_j` (radial,
+/// circumferential, lateral, / r) and, with the disc's spin angle `θ = spin` (rad), sits at
+///
+/// `α_j = φ_j + θ − π/2` (D3.1: `α = φ + Ωt − π/2`, with `θ` in place of `Ωt`),
+///
+/// `α = 0` at the bottom of the wheel. The samples are wrapped into one revolution
+/// `(−π, π]` (the convention of the rig's contact edges, `dynamics::RigSim`) and sorted by
+/// `α`; [`TreadInterpolator`] joins the last one to the first across `α = ±π`.
+///
+/// The result fills only what node samples determine: `alpha`, `radial` (`u`),
+/// `circumferential` (`v`) and `lateral` (`w`). `in_contact` is `false` and `tension` is `None`
+/// at every sample: which nodes are stuck, and the tension, are not part of the samples (the
+/// contact of a mesh is given to [`deformed_sidewall_of`] by its edges).
+///
+/// Errors: fewer than 2 nodes (`phi`), `u, v, w` not as long as `phi`
+/// ([`MeshError::LengthMismatch`]), a value that is not finite (the field `phi`, `spin`, `u`,
+/// `v` or `w` is named), or two nodes at the same `α` modulo 2π (`phi`).
+pub fn tread_shape_from_nodes(
+    phi: &[f64],
+    spin: f64,
+    u: &[f64],
+    v: &[f64],
+    w: &[f64],
+) -> Result<TreadShape, MeshError> {
+    let n = phi.len();
+    if n < 2 {
+        return Err(MeshError::InvalidInput {
+            field: "phi",
+            value: n as f64,
+            range: "at least 2 nodes",
+        });
+    }
+    for (field, values) in [("u", u), ("v", v), ("w", w)] {
+        if values.len() != n {
+            return Err(MeshError::LengthMismatch {
+                field,
+                expected: n,
+                got: values.len(),
+            });
+        }
+    }
+    if !spin.is_finite() {
+        return Err(MeshError::InvalidInput {
+            field: "spin",
+            value: spin,
+            range: "finite (rad)",
+        });
+    }
+    for (field, values) in [("phi", phi), ("u", u), ("v", v), ("w", w)] {
+        if let Some(&bad) = values.iter().find(|x| !x.is_finite()) {
+            return Err(MeshError::InvalidInput {
+                field,
+                value: bad,
+                range: "finite",
+            });
+        }
+    }
+    // α in (−π, π]: −π itself is mapped to π.
+    let wrap = |a: f64| {
+        let x = (a + PI).rem_euclid(TAU) - PI;
+        if x <= -PI {
+            x + TAU
+        } else {
+            x
+        }
+    };
+    let mut order: Vec<(f64, usize)> = phi
+        .iter()
+        .enumerate()
+        .map(|(j, &p)| (wrap(p + spin - 0.5 * PI), j))
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // All α lie in (−π, π], so only neighbours after sorting can coincide.
+    if let Some(p) = order.windows(2).find(|p| p[1].0 <= p[0].0) {
+        return Err(MeshError::InvalidInput {
+            field: "phi",
+            value: phi[p[1].1],
+            range: "nodes at distinct angles modulo 2π",
+        });
+    }
+    let pick = |f: &[f64]| order.iter().map(|&(_, j)| f[j]).collect::<Vec<f64>>();
+    Ok(TreadShape {
+        alpha: order.iter().map(|&(a, _)| a).collect(),
+        radial: pick(u),
+        circumferential: pick(v),
+        lateral: pick(w),
+        in_contact: vec![false; n],
+        tension: vec![None; n],
     })
 }
 
@@ -675,5 +852,286 @@ mod tests {
             TreadInterpolator::new(&bad),
             Err(MeshError::InvalidShape { .. })
         ));
+    }
+
+    /// The steady tread sampled at `n` material nodes `φ_j = j·2π/n` of a disc turned by
+    /// `spin`, as a simulation would report them: `(φ, u, v, w)`.
+    fn node_samples(shape: &TreadShape, n: usize, spin: f64) -> [Vec<f64>; 4] {
+        let interp = TreadInterpolator::new(shape).unwrap();
+        let phi: Vec<f64> = (0..n).map(|j| TAU * j as f64 / n as f64).collect();
+        let t: Vec<TreadDisplacement> =
+            phi.iter().map(|p| interp.at(p + spin - 0.5 * PI)).collect();
+        [
+            phi,
+            t.iter().map(|d| d.radial).collect(),
+            t.iter().map(|d| d.circumferential).collect(),
+            t.iter().map(|d| d.lateral).collect(),
+        ]
+    }
+
+    fn mesh_of(c: &Case, shape: &TreadShape, n_phi: usize, n_psi: usize) -> SurfaceMesh {
+        let g = c.tyre.geometry();
+        deformed_sidewall_of(
+            g,
+            &c.sidewall,
+            shape,
+            (c.state.alpha1, c.state.alpha2),
+            g.tread_radius() * (1.0 - c.state.d2),
+            n_phi,
+            n_psi,
+            1.0,
+        )
+        .unwrap()
+    }
+
+    fn max_distance(a: &[[f64; 3]], b: &[[f64; 3]]) -> f64 {
+        a.iter()
+            .zip(b)
+            .map(|(p, q)| dot(sub(*p, *q), sub(*p, *q)).sqrt())
+            .fold(0.0, f64::max)
+    }
+
+    #[test]
+    fn deformed_sidewall_is_deformed_sidewall_of_the_steady_shape() {
+        let c = straight();
+        let g = c.tyre.geometry();
+        let m = mesh(&c, 90, 11, 3.0);
+        let of = deformed_sidewall_of(
+            g,
+            &c.sidewall,
+            &c.state.shape,
+            (c.state.alpha1, c.state.alpha2),
+            g.tread_radius() * (1.0 - c.state.d2),
+            90,
+            11,
+            3.0,
+        )
+        .unwrap();
+        assert_eq!(m, of);
+    }
+
+    #[test]
+    fn nodes_on_the_mesh_columns_round_trip_to_the_steady_mesh() {
+        // With θ = 3π/2 the nodes φ_j = jh sit at α_j = jh + π ≡ −π + jh, exactly the mesh
+        // columns: the node samples are the steady interpolant at the columns, so the mesh of
+        // the rebuilt shape is the steady mesh up to round-off (a few ulp of r; 1e-12 m).
+        let c = straight();
+        let n_phi = 120;
+        let [phi, u, v, w] = node_samples(&c.state.shape, n_phi, 1.5 * PI);
+        let shape = tread_shape_from_nodes(&phi, 1.5 * PI, &u, &v, &w).unwrap();
+        assert_eq!(shape.alpha.len(), n_phi);
+        assert!(shape.alpha.windows(2).all(|p| p[0] < p[1]));
+        assert!(shape.alpha[0] > -PI && shape.alpha[n_phi - 1] <= PI);
+        assert!(shape.in_contact.iter().all(|&b| !b));
+        assert!(shape.tension.iter().all(Option::is_none));
+        let steady = mesh(&c, n_phi, 21, 1.0);
+        let rebuilt = mesh_of(&c, &shape, n_phi, 21);
+        assert_eq!(rebuilt.in_contact, steady.in_contact);
+        assert_eq!(rebuilt.undeformed, steady.undeformed);
+        assert!(rebuilt.centre_height == steady.centre_height);
+        let d = max_distance(&rebuilt.positions, &steady.positions);
+        assert!(d < 1e-12, "{d} m");
+    }
+
+    #[test]
+    fn nodes_at_any_spin_round_trip_within_the_interpolation_error() {
+        // At a generic spin the nodes fall between the steady samples and between the mesh
+        // columns, so the rebuilt shape is a piecewise-linear interpolant (node spacing h) of
+        // the steady interpolant, itself piecewise linear in H, L, W. Where a node interval
+        // holds no steady sample the two agree; where it holds one (a kink with slope jump J;
+        // never two, since h is below the steady spacing) the error is t(1 − t)·h·J ≤ h·J/4.
+        // With J the largest slope jump of H, L, W over the steady samples, the tread fields at
+        // the mesh columns agree within √2·h·J/4 for (U, V) (a rotation of (H, L)) and h·J/4
+        // for W.
+        let c = straight();
+        let r = c.tyre.geometry().tread_radius();
+        let (n_nodes, n_phi, spin) = (1024, 360, 0.37);
+        let [phi, u, v, w] = node_samples(&c.state.shape, n_nodes, spin);
+        // A simulation's nodes need not come sorted: reverse them.
+        let rev = |x: &[f64]| x.iter().rev().copied().collect::<Vec<f64>>();
+        let shape = tread_shape_from_nodes(&rev(&phi), spin, &rev(&u), &rev(&v), &rev(&w)).unwrap();
+        let sorted = tread_shape_from_nodes(&phi, spin, &u, &v, &w).unwrap();
+        assert_eq!(shape, sorted);
+
+        let steady = TreadInterpolator::new(&c.state.shape).unwrap();
+        let rebuilt = TreadInterpolator::new(&shape).unwrap();
+        // Steady intervals of positive length (the steady shape repeats its first sample at
+        // α1 + 2π), cyclically: (start index, end index, length).
+        let a = &steady.alpha;
+        let intervals: Vec<(usize, usize, f64)> = (0..a.len())
+            .filter_map(|k| {
+                let k1 = (k + 1) % a.len();
+                let da = if k1 == 0 {
+                    a[0] + TAU - a[k]
+                } else {
+                    a[k1] - a[k]
+                };
+                (da > 0.0).then_some((k, k1, da))
+            })
+            .collect();
+        let h = TAU / n_nodes as f64;
+        let spacing = intervals.iter().map(|i| i.2).fold(f64::INFINITY, f64::min);
+        assert!(h < spacing, "{h} vs {spacing}");
+        let jump = |f: &[f64]| {
+            let slopes: Vec<f64> = intervals
+                .iter()
+                .map(|&(k, k1, da)| (f[k1] - f[k]) / da)
+                .collect();
+            (0..slopes.len())
+                .map(|i| (slopes[(i + 1) % slopes.len()] - slopes[i]).abs())
+                .fold(0.0, f64::max)
+        };
+        let (j_hl, j_w) = (jump(&steady.h).max(jump(&steady.l)), jump(&steady.w));
+        let (mut err_uv, mut err_w) = (0.0f64, 0.0f64);
+        let mut err = Vec::with_capacity(n_phi);
+        for i in 0..n_phi {
+            let al = -PI + TAU * i as f64 / n_phi as f64;
+            let (p, q) = (steady.at(al), rebuilt.at(al));
+            let (du, dv, dw) = (
+                p.radial - q.radial,
+                p.circumferential - q.circumferential,
+                p.lateral - q.lateral,
+            );
+            err_uv = err_uv.max(du.hypot(dv));
+            err_w = err_w.max(dw.abs());
+            err.push(du.hypot(dv).hypot(dw));
+        }
+        // 1e-15: round-off of fields of order one.
+        assert!(
+            err_uv <= 2f64.sqrt() * h * j_hl / 4.0 + 1e-15,
+            "{err_uv} vs J = {j_hl}"
+        );
+        assert!(err_w <= h * j_w / 4.0 + 1e-15, "{err_w} vs J = {j_w}");
+        assert!(err_uv > 0.0, "the test should interpolate");
+
+        // The meshes. The tread line ψ = 0 is the tread, R = X + r[(1 + U)η1 + Wη2 − Vη3]
+        // (D3.1), so its points differ by exactly r·|Δ(U, V, W)| of their column; the sidewall
+        // points follow the tread and differ by less (bead at rest; measured: at most
+        // 69 % of the tread line's largest difference, here).
+        let a = mesh(&c, n_phi, 21, 1.0);
+        let b = mesh_of(&c, &shape, n_phi, 21);
+        let row = b.tread_row();
+        let dist = |k: usize| {
+            let d = sub(a.positions[k], b.positions[k]);
+            dot(d, d).sqrt()
+        };
+        for (i, e) in err.iter().enumerate() {
+            let d = dist(b.index(i, row));
+            assert!(
+                (d - r * e).abs() <= 1e-9 * r * e + 1e-15,
+                "column {i}: {d} vs {}",
+                r * e
+            );
+        }
+        let tread_max = r * err.iter().copied().fold(0.0, f64::max);
+        let sidewall_max = (0..b.positions.len())
+            .filter(|k| k % b.n_psi != row)
+            .map(dist)
+            .fold(0.0, f64::max);
+        assert!(sidewall_max <= tread_max, "{sidewall_max} vs {tread_max}");
+        assert!(max_distance(&a.positions, &b.positions) <= tread_max * (1.0 + 1e-9));
+        // The contact is flat in both (H = 1 − d2 on every node in it, D3.3): at true scale the
+        // tread line is on the ground at every contact column at least one node spacing inside
+        // the edges.
+        let mut inside = 0;
+        for i in 0..n_phi {
+            let al = b.alpha[i];
+            if al > c.state.alpha1 + h && al < c.state.alpha2 - h {
+                inside += 1;
+                let z = b.positions[b.index(i, row)][2];
+                assert!(z.abs() < 1e-9 * r, "α = {al}: z = {z}");
+            }
+        }
+        assert!(inside >= 3, "{inside}");
+    }
+
+    #[test]
+    fn node_samples_are_validated_naming_the_field() {
+        let phi = [0.0, 1.0, 2.0, 3.0];
+        let ok = [0.0; 4];
+        let nan = [0.0, f64::NAN, 0.0, 0.0];
+        let field_of = |e: MeshError| match e {
+            MeshError::InvalidInput { field, .. } | MeshError::LengthMismatch { field, .. } => {
+                field
+            }
+            other => panic!("{other}"),
+        };
+        let e = tread_shape_from_nodes(&phi, 0.0, &ok, &ok[..3], &ok).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                MeshError::LengthMismatch {
+                    field: "v",
+                    expected: 4,
+                    got: 3
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().starts_with("v has 3 samples"), "{e}");
+        for (phi, spin, u, v, w, field) in [
+            (&phi[..1], 0.0, &ok[..1], &ok[..1], &ok[..1], "phi"),
+            (&phi[..], 0.0, &ok[..], &ok[..], &ok[..2], "w"),
+            (&phi[..], f64::NAN, &ok[..], &ok[..], &ok[..], "spin"),
+            (&nan[..], 0.0, &ok[..], &ok[..], &ok[..], "phi"),
+            (&phi[..], 0.0, &nan[..], &ok[..], &ok[..], "u"),
+            (&phi[..], 0.0, &ok[..], &nan[..], &ok[..], "v"),
+            (&phi[..], 0.0, &ok[..], &ok[..], &nan[..], "w"),
+            // φ = 0 and 2π are the same node.
+            (
+                &[0.0, 1.0, TAU][..],
+                0.0,
+                &ok[..3],
+                &ok[..3],
+                &ok[..3],
+                "phi",
+            ),
+        ] {
+            let e = tread_shape_from_nodes(phi, spin, u, v, w).unwrap_err();
+            assert!(e.to_string().starts_with(field), "{e}");
+            assert_eq!(field_of(e), field);
+        }
+    }
+
+    #[test]
+    fn mesh_of_a_shape_validates_contact_and_centre_height() {
+        let c = straight();
+        let g = c.tyre.geometry();
+        let x3 = g.tread_radius() * (1.0 - c.state.d2);
+        let (a1, a2) = (c.state.alpha1, c.state.alpha2);
+        let build = |contact, height| {
+            deformed_sidewall_of(g, &c.sidewall, &c.state.shape, contact, height, 36, 5, 1.0)
+        };
+        for (contact, height, field) in [
+            ((a1, a2), 0.0, "centre_height"),
+            ((a1, a2), f64::NAN, "centre_height"),
+            ((f64::NAN, a2), x3, "alpha1"),
+            ((a1, f64::NAN), x3, "alpha2"),
+            ((a2, a1), x3, "alpha2"),
+            ((a1, a1 + 7.0), x3, "alpha2"),
+        ] {
+            let e = build(contact, height).unwrap_err();
+            assert!(
+                matches!(e, MeshError::InvalidInput { field: f, .. } if f == field),
+                "{e}"
+            );
+        }
+        // Both edges NaN: no contact (the rig's edges of a wheel in the air).
+        let m = build((f64::NAN, f64::NAN), x3).unwrap();
+        assert!(m.in_contact.iter().all(|&b| !b));
+        assert!(build((a1, a2), x3).unwrap().in_contact.iter().any(|&b| b));
+        // A shape that cannot be interpolated.
+        let e = deformed_sidewall_of(
+            g,
+            &c.sidewall,
+            &TreadShape::default(),
+            (a1, a2),
+            x3,
+            36,
+            5,
+            1.0,
+        )
+        .unwrap_err();
+        assert!(matches!(e, MeshError::InvalidShape { .. }), "{e}");
     }
 }

@@ -3,6 +3,7 @@
 //! viewer or browser).
 
 pub mod glb;
+pub mod pvd;
 pub mod vtu;
 
 use std::path::Path;

@@ -9,6 +9,7 @@
 pub mod contact_top_view;
 pub mod lateral_force;
 pub mod load;
+pub mod simulation;
 pub mod style;
 pub mod tread_shape;
 

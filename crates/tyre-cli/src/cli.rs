@@ -46,6 +46,9 @@ pub enum Command {
     /// One self-contained HTML page: parameters, coefficients, characteristics, the plots, the
     /// errata summary and an interactive 3D view of the deformed tyre.
     Report(ReportArgs),
+    /// Time-domain simulation of a scenario (built-in or TOML file): time histories of the hub,
+    /// the loads and the contact edges as CSV.
+    Simulate(SimulateArgs),
 }
 
 /// Which tyre, and which reading of (1.12): shared by every command that needs a tyre.
@@ -477,6 +480,58 @@ pub struct ReportArgs {
     /// The page to write (one self-contained HTML file; no network access needed to view it).
     #[arg(long, value_name = "FILE.html")]
     pub html: PathBuf,
+}
+
+/// Options of `tyre simulate`.
+#[derive(Debug, Args, Clone)]
+pub struct SimulateArgs {
+    /// The tyre.
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+
+    /// The scenario: a built-in name (see `--list`) or a scenario TOML file (format: README,
+    /// "Simulation"; a built-in name wins over a file of the same name, write `./NAME` then).
+    #[arg(long, value_name = "NAME|FILE", required_unless_present = "list")]
+    pub scenario: Option<String>,
+
+    /// List the built-in scenarios with their descriptions and exit.
+    #[arg(long, conflicts_with = "scenario")]
+    pub list: bool,
+
+    /// Number of tread nodes N (even, ≥ 8; default: the scenario's, else 128).
+    #[arg(long, value_name = "N")]
+    pub nodes: Option<usize>,
+
+    /// Time step, s (default: min(0.8 dt_max, ℓ0/(8 c_max)), a whole number of steps per run).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+
+    /// Damping constant c_E of the steady-state-preserving damping (D5.24), N·s/m² (≥ 0;
+    /// default: the scenario's, else 60).
+    #[arg(long, value_name = "C_E", allow_negative_numbers = true)]
+    pub damping: Option<f64>,
+
+    /// Duration of each run, s (default: the scenario's).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+
+    /// Interval between output rows, s, rounded to whole steps (default: duration/1000).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub output_interval: Option<f64>,
+
+    /// Write the time histories to this CSV file instead of standard output (and, with it,
+    /// FILE-tread.csv for --snapshots and FILE-response.csv for a sine steer).
+    #[arg(long, value_name = "FILE.csv")]
+    pub out: Option<PathBuf>,
+
+    /// Also write tread snapshots every EVERY_S seconds to FILE-tread.csv (needs --out).
+    #[arg(long, value_name = "EVERY_S", allow_negative_numbers = true)]
+    pub snapshots: Option<f64>,
+
+    /// Print a JSON summary on standard output instead of the summary table (the CSV is then
+    /// written only with --out).
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Options of `tyre presets`.

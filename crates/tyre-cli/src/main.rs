@@ -64,6 +64,7 @@ fn run(cli: cli::Cli) -> Result<(), Failure> {
         Some(cli::Command::Shape(args)) => commands::shape::run(&args),
         Some(cli::Command::Plot(args)) => commands::plot::run(&args),
         Some(cli::Command::Report(args)) => commands::report::run(&args),
+        Some(cli::Command::Simulate(args)) => commands::simulate::run(&args),
     }
 }
 

@@ -315,15 +315,28 @@ fn study_standing_tyre() {
 /// passages), then the mean over 100 passages; returns (mean, relative differences P, F2, M3,
 /// α1, α2) as in [`compare`].
 fn run_case(n: usize, load: f64, naive: bool, c_e: f64, m: usize) -> (RigSample, [f64; 5]) {
+    run_case_at(n, load, 5.0, 0.3, naive, c_e, m)
+}
+
+/// As [`run_case`] at `speed` with `warm` metres of warm-up travel.
+fn run_case_at(
+    n: usize,
+    load: f64,
+    speed: f64,
+    warm: f64,
+    naive: bool,
+    c_e: f64,
+    m: usize,
+) -> (RigSample, [f64; 5]) {
     let model = model(n);
-    let at_height = steady(load, 1.0, 5.0);
+    let at_height = steady(load, 1.0, speed);
     let mut sim = rig(&model, &at_height, m)
         .with_damping(c_e)
         .with_naive_release(naive);
-    let passages = ((0.06 / sim.passage_period()) as usize).max(40);
+    let passages = ((warm / speed / sim.passage_period()) as usize).max(40);
     sim.run_mean(passages * m).unwrap();
     let mean = sim.run_mean(100 * m).unwrap();
-    let at_load = steady(mean.loads.p, 1.0, 5.0);
+    let at_load = steady(mean.loads.p, 1.0, speed);
     let rel = [
         mean.loads.p / at_height.loads.p - 1.0,
         mean.loads.f2 / at_load.loads.f2 - 1.0,
@@ -333,7 +346,7 @@ fn run_case(n: usize, load: f64, naive: bool, c_e: f64, m: usize) -> (RigSample,
     ];
     let rule = if naive { "f_z<0 " } else { "D5.15b" };
     eprintln!(
-        "| {load} N | {n} | {rule} | {c_e} | {m} | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {} |",
+        "| {load} N | {speed} m/s | {n} | {rule} | {c_e} | {m} | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {} |",
         100.0 * rel[0],
         100.0 * rel[1],
         100.0 * rel[2],
@@ -380,4 +393,57 @@ fn study_check1_small_loads() {
     for m in [16, 32] {
         run_case(1024, 30.0, true, C_E, m);
     }
+}
+
+/// The same table at 20 m/s, above the speed `c ≈ (2/π)√((T0 + ρc²)/ρ) = 16 m/s` below which
+/// the passing contact resonates with the lattice's short waves (D5.25).
+#[test]
+#[ignore]
+fn study_check1_at_speed() {
+    let args: Vec<String> = std::env::var("STUDY")
+        .unwrap_or_default()
+        .split(',')
+        .map(String::from)
+        .collect();
+    let get = |k: usize, d: f64| args.get(k).and_then(|x| x.parse().ok()).unwrap_or(d);
+    let (load, n, speed, c_e, naive, m) = (
+        get(0, 300.0),
+        get(1, 256.0) as usize,
+        get(2, 20.0),
+        get(3, 240.0),
+        get(4, 1.0) > 0.0,
+        get(5, 16.0) as usize,
+    );
+    let (mean, _) = run_case_at(n, load, speed, 0.5, naive, c_e, m);
+    eprintln!(
+        "ring P {:.4} N, ground Σf_z {:.4} N, F1 {:.4} N, F2 ring {:.4} ground {:.4} N, M3 ring {:.5} ground {:.5}",
+        mean.loads.p, mean.ground_force[2], mean.loads.f1, mean.loads.f2, mean.ground_force[1], mean.loads.m3, mean.ground_m3
+    );
+}
+
+/// The standing tyre (c = 0, ε = 0) at the steady X3 of `STANDING=load,N,c_E`, damped, mean
+/// over the second half of 0.4 s.
+#[test]
+#[ignore]
+fn study_standing_damped() {
+    let args: Vec<f64> = std::env::var("STANDING")
+        .unwrap_or_default()
+        .split(',')
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    let (load, n, c_e) = (args[0], args[1] as usize, args[2]);
+    let model = model(n);
+    let st = steady(load, 0.0, 0.0);
+    let dt = 0.5 * model.dt_max(0.0);
+    let mut sim = RigSim::from_steady(&model, &st, dt)
+        .unwrap()
+        .with_damping(c_e)
+        .with_naive_release(true);
+    let steps = (0.2 / dt) as usize;
+    sim.run_mean(steps).unwrap();
+    let mean = sim.run_mean(steps).unwrap();
+    eprintln!(
+        "standing {load} N, N = {n}, c_E = {c_e}: P {:.4} (ratio {:.5}), α1 {:.6} α2 {:.6} vs {:.6}, events {:?}",
+        mean.loads.p, mean.loads.p / load, mean.alpha1, mean.alpha2, st.alpha2, sim.event_counts()
+    );
 }

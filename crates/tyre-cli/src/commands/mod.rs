@@ -6,6 +6,7 @@ pub mod plot;
 pub mod presets;
 pub mod report;
 pub mod shape;
+pub mod simulate;
 pub mod steady;
 pub mod sweep;
 

@@ -58,12 +58,18 @@ mod hub;
 mod integrator;
 mod rig;
 mod ring;
+mod scenario;
 
 pub use crate::steady::DiscLoads;
 pub use hub::{HubDrive, LoadSchedule, RigCommand, RigSchedule, Vertical};
 pub use integrator::Rattle;
 pub use rig::{EventCounts, RigDrive, RigSample, RigSim, MAX_EVENTS};
 pub use ring::{DiscState, RingModel, State, TreadField, TreadSamples};
+pub use scenario::{
+    fit_sinusoid, simulate, Channel, ContactEdges, FreeInputs, Inputs, Mode, ResponsePoint,
+    RigInputs, Run, Sample, Scenario, ScenarioError, SimOptions, SimulateError, Simulation,
+    SineFit, SineSteer, SlipAngleInput, TreadSnapshot, VerticalInput,
+};
 
 /// Why a dynamics model, state or step was rejected.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

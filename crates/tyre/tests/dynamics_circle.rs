@@ -36,7 +36,7 @@ fn simulate(n: usize, st: &SteadyState, c_e: f64, travel: f64) -> RigSample {
 /// Check 1b on R = 30 m at 300 N, N = 256, c_E = 240: the centripetal bookkeeping and the turn
 /// force. Measured: F2(10 m/s) − F2(2 m/s) = 63.98 N against `m(c₁² − c₀²)/R` = 64.00 N (the
 /// whole wheel's mass: the disc's through the rig, the tread's through the sidewall); the turn
-/// force `F2 − mRω²` is 2.454 N at 2 m/s and 2.438 N at 10 m/s (speed independent, as in the
+/// force `F2 − mRω²` is 2.460 N at 2 m/s and 2.440 N at 10 m/s (speed independent, as in the
 /// steady solver, 2.797 and 2.830 N); its discretisation error, −12 % at N = 256 and N = 512,
 /// is that of the straight-rolling F2 at these N (check 1, `dynamics_contact.rs`).
 #[test]

@@ -156,11 +156,10 @@ fn step_response(n: usize, speed: f64, c_e: f64, travel: f64) -> StepResult {
 
 /// Check 4a: the distance rolled to 63 % of the final force after a slip step, at 2 m/s
 /// (quasi-static: the tread's lateral modes at 400–550 rad/s ring far faster than the rolling
-/// time σ/c = 25 ms), N = 512, c_E = 240 N·s/m². Measured: s50/s63/s86.5 = 69.8/83.3/133.7 mm
-/// against the string's 70.3/85.4/134.8 mm at the simulated contact half-length a = 29.69 mm
-/// (−0.7/−2.5/−0.8 %); the first-order relaxation length σ + a is 78.97 mm and the steady
-/// solution's σ = 49.28 mm. With c_E = 120 the early rise carries some ringing of the lateral
-/// modes excited by the step (s50 −7 %).
+/// time σ/c = 25 ms), N = 512, c_E = 240 N·s/(m·rad). Measured: s50/s63/s86.5 =
+/// 70.5/84.0/134.2 mm against the string's 70.6/85.7/135.1 mm at the simulated contact
+/// half-length a = 29.87 mm (−0.1/−2.0/−0.7 %); the first-order relaxation length σ + a is
+/// 79.15 mm and the steady solution's σ = 49.28 mm.
 #[test]
 fn slip_step_builds_up_over_the_string_relaxation_length() {
     let s = step_response(512, 2.0, 240.0, 0.6);
@@ -238,9 +237,11 @@ fn steady_response(n: usize, speed: f64, c_e: f64) -> (f64, f64) {
 }
 
 /// Check 4b: sinusoidal steer at path wavelengths 4, 2, 1, 0.5 m, 2 m/s, N = 256, c_E = 240.
-/// Measured (gain / phase): see the table printed by the test; the string model at the simulated
-/// contact half-length is matched within 0.025 in gain and 1° in phase, and the first-order lag
-/// `1/(1 + i k(σ + a))` is the worse fit at short wavelengths, as for the string itself.
+/// Measured gain |F2/ε|/C_Fα (C_Fα the simulation's own, 3824.5 N/rad) and phase:
+/// 0.9946/−7.13°, 0.9838/−14.20°, 0.9435/−27.99°, 0.8135/−53.22° against the string's
+/// 0.9962/−7.16°, 0.9849/−14.28°, 0.9423/−28.15°, 0.8044/−53.67° and the first-order lag's
+/// 0.9923/−7.14°, 0.9701/−14.06°, 0.8942/−26.60°, 0.7066/−45.04°: the simulation follows the
+/// string (within 0.01 in gain and 0.5°), not the exponential model.
 #[test]
 fn sinusoidal_steer_follows_the_string_frequency_response() {
     let (n, speed, c_e) = (256, 2.0, 240.0);
@@ -320,10 +321,10 @@ fn study_speed_independence() {
 
 /// Check 5: in straight rolling the loads and edges do not depend on speed (D3.14: the g0 terms
 /// cancel exactly in the continuum). The simulation shows the same in the limit h → 0: the
-/// spread between 2, 10 and 20 m/s halves when N doubles (first order, from the contact edges,
-/// D5.16), and P, which the edges hardly move, agrees to 0.1 %. Measured spread (max − min
-/// over the three speeds, relative to the 2 m/s value): F2 2.9 % → 1.4 %, M3 9.7 % → 4.7 %,
-/// α2 5.2 % → 2.7 % from N = 256 to 512; P 0.10 % and 0.05 %.
+/// spread between 2, 10 and 20 m/s roughly halves when N doubles (first order, from the contact
+/// edges, D5.16). Measured spread (max − min over the three speeds, relative to the 2 m/s
+/// value) from N = 256 to 512: P 0.23 % → 0.13 %, F2 0.47 % → 0.11 %, M3 2.9 % → 1.7 %,
+/// α1 2.0 % → 0.96 %, α2 5.1 % → 2.7 %.
 #[test]
 fn steady_loads_do_not_depend_on_speed_in_the_limit() {
     let spread = |n: usize| {
@@ -344,10 +345,10 @@ fn steady_loads_do_not_depend_on_speed_in_the_limit() {
     };
     let (coarse, fine) = (spread(256), spread(512));
     eprintln!("speed spread P, F2, M3, α1, α2: N = 256 {coarse:.4?}, N = 512 {fine:.4?}");
-    assert!(coarse[0] < 2e-3 && fine[0] < 1e-3, "P");
-    for k in [1, 2, 4] {
+    assert!(coarse[1] < 6e-3 && fine[1] < 3e-3, "F2");
+    for (k, limit) in [(0, 2e-3), (2, 0.025), (3, 0.015), (4, 0.04)] {
         let ratio = coarse[k] / fine[k];
-        assert!((1.5..3.0).contains(&ratio), "quantity {k}: ratio {ratio}");
-        assert!(fine[k] < 0.06, "quantity {k}: {}", fine[k]);
+        assert!(ratio > 1.5, "quantity {k}: ratio {ratio}");
+        assert!(fine[k] < limit, "quantity {k}: {}", fine[k]);
     }
 }

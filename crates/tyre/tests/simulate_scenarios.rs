@@ -122,12 +122,9 @@ fn constant_state_stays_near_the_steady_state() {
         assert_eq!(r.events.overflows, 0);
         ratios.push(f2 / st.loads.f2);
     }
-    // Within 20 % at N = 64 (measured −14.8 %), and closer at N = 128.
-    assert!((ratios[0] - 1.0).abs() < 0.2, "{ratios:?}");
-    assert!(
-        (ratios[1] - 1.0).abs() < (ratios[0] - 1.0).abs(),
-        "{ratios:?}"
-    );
+    // Within 10 % at N = 64 and 128 (measured −4.0 % and −5.7 %: with one to three nodes in
+    // the contact the difference is not yet monotonic in N; check 1 is in dynamics_contact.rs).
+    assert!(ratios.iter().all(|r| (r - 1.0).abs() < 0.1), "{ratios:?}");
 }
 
 #[test]

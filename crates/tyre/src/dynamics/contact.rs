@@ -13,6 +13,9 @@ use super::constraints::{dot, sub, LinkSolver, V3};
 pub(crate) struct ContactSet {
     pub(crate) stuck: Vec<bool>,
     pub(crate) anchor: Vec<V3>,
+    /// Whether a free node has been above the plane since it was last released: only such a
+    /// node can touch down (a released node that has not yet lifted off would chatter).
+    pub(crate) lifted: Vec<bool>,
 }
 
 impl ContactSet {
@@ -20,6 +23,7 @@ impl ContactSet {
         Self {
             stuck: vec![false; n],
             anchor: vec![[0.0; 3]; n],
+            lifted: vec![true; n],
         }
     }
 

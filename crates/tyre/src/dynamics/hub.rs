@@ -183,13 +183,17 @@ pub(crate) fn set_orientation(
 }
 
 /// Prescribed accelerations `[Ẍ1, Ẍ2, Ẍ3, β̈]` of rig mode at `time` and heading `heading`, by
-/// central differences of the schedule (for the inertial part of the reported loads, D5.17).
+/// central differences of the schedule over one step `dt` (s), for the inertial part of the
+/// reported loads (D5.17). Over a step the difference is the step-averaged acceleration, so a
+/// kink of a piecewise-linear schedule (a jump of the rate) gives the impulse spread over one
+/// step rather than a spike that depends on the difference width.
 pub(crate) fn prescribed_accelerations(
     schedule: &dyn RigSchedule,
     heading: f64,
     time: f64,
+    dt: f64,
 ) -> [f64; 4] {
-    let e = SCHEDULE_DT * 10.0;
+    let e = 0.5 * dt.max(SCHEDULE_DT);
     let (t0, t1) = ((time - e).max(0.0), time + e);
     let span = t1 - t0;
     let (a, b, m) = (
@@ -207,15 +211,16 @@ pub(crate) fn prescribed_accelerations(
         Vertical::Height(z) => Some(z),
         Vertical::Load(_) => None,
     };
+    let second = |fa: f64, fm: f64, fb: f64| {
+        let (h0, h1) = (time - t0, t1 - time);
+        2.0 * (h0 * fb - span * fm + h1 * fa) / (h0 * h1 * span)
+    };
     let az = match (height(&a), height(&m), height(&b)) {
-        (Some(za), Some(zm), Some(zb)) if t0 < time => {
-            let (h0, h1) = (time - t0, t1 - time);
-            2.0 * (h0 * zb - span * zm + h1 * za) / (h0 * h1 * span)
-        }
+        (Some(za), Some(zm), Some(zb)) if t0 < time => second(za, zm, zb),
         _ => 0.0,
     };
     let eps_acc = if t0 < time {
-        (a.slip_angle - 2.0 * m.slip_angle + b.slip_angle) / (e * e)
+        second(a.slip_angle, m.slip_angle, b.slip_angle)
     } else {
         0.0
     };

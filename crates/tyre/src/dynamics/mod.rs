@@ -63,7 +63,7 @@ mod scenario;
 pub use crate::steady::DiscLoads;
 pub use hub::{HubDrive, LoadSchedule, RigCommand, RigSchedule, Vertical};
 pub use integrator::Rattle;
-pub use rig::{EventCounts, RigDrive, RigSample, RigSim, MAX_EVENTS};
+pub use rig::{EventCounts, ReleaseRule, RigDrive, RigSample, RigSim, MAX_EVENTS};
 pub use ring::{DiscState, RingModel, State, TreadField, TreadSamples};
 pub use scenario::{
     fit_sinusoid, simulate, Channel, ContactEdges, FreeInputs, Inputs, Mode, ResponsePoint,

@@ -96,6 +96,21 @@ enum Event {
     Release(usize),
 }
 
+/// When the last stuck node at the trailing edge leaves the plane (D5.15).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ReleaseRule {
+    /// When its vertical ground reaction `f_z` would become tensile (the unilateral contact).
+    /// The default: measured, it gives F2 and M3 closer to the steady state than
+    /// [`ReleaseRule::ConcentratedPart`] (D5.25), and released nodes do not sag below the plane.
+    #[default]
+    VerticalReaction,
+    /// When the *concentrated* part `f_z − ½hμ_n` would become tensile (D5.15b). It releases a
+    /// node that still carries half a node's distributed load, so released nodes sag below the
+    /// plane; the two free nodes behind the edge are then kept from touching down again.
+    ConcentratedPart,
+}
+
 /// Counters of the contact events.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct EventCounts {
@@ -141,8 +156,7 @@ pub struct RigSim<'m> {
     sample: RigSample,
     counts: EventCounts,
     max_link_error: f64,
-    exclude_trailing: bool,
-    naive_release: bool,
+    release: ReleaseRule,
     /// Damping rate `c_E/(ρr)` of the steady-state-preserving damping (D5.24), 1/s.
     damping_rate: f64,
     damp: Vec<V3>,
@@ -414,8 +428,7 @@ impl<'m> RigSim<'m> {
             sample: RigSample::default(),
             counts: EventCounts::default(),
             max_link_error: 0.0,
-            exclude_trailing: true,
-            naive_release: false,
+            release: ReleaseRule::default(),
             damping_rate: 0.0,
             damp: vec![[0.0; 3]; n],
         };
@@ -432,12 +445,9 @@ impl<'m> RigSim<'m> {
         sim.max_link_error = 0.0;
         Ok(sim)
     }
-    /// Release rule: `true` for the naive `f_z < 0` (half a node late, D5.15), `false` (the
-    /// default) for (D5.15b). With the naive rule the trailing-side nodes are guarded by the
-    /// gap like all others.
-    pub fn with_naive_release(mut self, naive: bool) -> Self {
-        self.naive_release = naive;
-        self.exclude_trailing = !naive;
+    /// The trailing-edge release rule (default [`ReleaseRule::VerticalReaction`]).
+    pub fn with_release_rule(mut self, rule: ReleaseRule) -> Self {
+        self.release = rule;
         self
     }
 
@@ -461,9 +471,10 @@ impl<'m> RigSim<'m> {
     pub fn drive(&self) -> RigDrive {
         self.drive
     }
-    /// The node-passage period `ℓ0/c`, s: the period of the discrete steady motion.
+    /// The node-passage period `ℓ0/(r|θ̇|)` at the current spin rate, s: the period of the
+    /// discrete steady motion (`ℓ0/c` in free rolling at speed c; infinite at rest).
     pub fn passage_period(&self) -> f64 {
-        self.model.link_length() / self.drive.speed
+        self.model.spacing() / self.state.disc.spin_rate.abs()
     }
     /// The current state.
     pub fn state(&self) -> &State {
@@ -573,7 +584,9 @@ impl<'m> RigSim<'m> {
         let model_loads = model.applied(disc.yaw);
         let sched = hub::applied(&self.hub, time, disc.yaw);
         let presc = match &self.hub {
-            HubDrive::Rig(s) => hub::prescribed_accelerations(s.as_ref(), self.path.heading, time),
+            HubDrive::Rig(s) => {
+                hub::prescribed_accelerations(s.as_ref(), self.path.heading, time, self.dt)
+            }
             HubDrive::Free(_) => [0.0; 4],
         };
         let mut g = [0.0; 5];
@@ -644,13 +657,16 @@ impl<'m> RigSim<'m> {
         let z = |k: isize| self.state.pos[idx(k)][2];
         let first = best.0 as isize;
         let last = first + best.1 as isize - 1;
+        // The edge lies between the first free node and its stuck neighbour.
         let a1 = contact::sub_node_edge(
             alpha(first - 1),
             z(first - 1),
             alpha(first - 2),
             z(first - 2),
-        );
-        let a2 = contact::sub_node_edge(alpha(last + 1), z(last + 1), alpha(last + 2), z(last + 2));
+        )
+        .clamp(alpha(first - 1), alpha(first));
+        let a2 = contact::sub_node_edge(alpha(last + 1), z(last + 1), alpha(last + 2), z(last + 2))
+            .clamp(alpha(last), alpha(last + 1));
         (a1, a2)
     }
 
@@ -680,13 +696,16 @@ impl<'m> RigSim<'m> {
             let (jp, jm) = ((j + 1) % n, (j + n - 1) % n);
             let arm = [st.pos[j][0] - x[0], st.pos[j][1] - x[1]];
             let yaw_vel = [-yr * arm[1], yr * arm[0], 0.0];
+            let (mut rate, mut dr) = ([0.0; 3], [0.0; 3]);
             for c in 0..3 {
-                let dr = st.pos[jp][c] - st.pos[jm][c];
-                let rate = st.vel[j][c] - xd[c] - yaw_vel[c] - k * dr;
-                self.damp[j][c] = -g * rate;
+                dr[c] = st.pos[jp][c] - st.pos[jm][c];
+                rate[c] = st.vel[j][c] - xd[c] - yaw_vel[c] - k * dr[c];
+            }
+            for c in 0..3 {
+                self.damp[j][c] = -g * rate[c];
                 // −∂R/∂q̇ of the hub coordinates: −m_j Σ (∂rate/∂q̇)·damp_j.
                 hub[c] -= m * self.damp[j][c];
-                hub[4] -= m * inv_2h * dr * self.damp[j][c];
+                hub[4] -= m * inv_2h * dr[c] * self.damp[j][c];
             }
             hub[3] -= m * (arm[0] * self.damp[j][1] - arm[1] * self.damp[j][0]);
         }
@@ -810,6 +829,11 @@ impl<'m> RigSim<'m> {
         self.solver
             .project_velocities(&mut st.vel, &self.links, self.w.as_slice());
         st.time = t1;
+        for j in 0..n {
+            if !self.contact.stuck[j] && self.state.pos[j][2] > 0.0 {
+                self.contact.lifted[j] = true;
+            }
+        }
         self.refresh();
         Ok(())
     }
@@ -842,7 +866,7 @@ impl<'m> RigSim<'m> {
             if stuck[j] {
                 if !stuck[(j + 1) % n] {
                     let rf = |f: &[V3]| {
-                        if self.naive_release {
+                        if self.release == ReleaseRule::VerticalReaction {
                             f[j][2]
                         } else {
                             contact::release_function(f, stuck, j)
@@ -861,7 +885,8 @@ impl<'m> RigSim<'m> {
                 // touchdown there would chatter (release, fall, land, release …).
                 let behind = stuck[(j + n - 1) % n] || stuck[(j + n - 2) % n];
                 let z1 = self.state.pos[j][2];
-                if z1 < 0.0 && !(self.exclude_trailing && behind) {
+                let guarded = self.release == ReleaseRule::ConcentratedPart && behind;
+                if z1 < 0.0 && !guarded && self.backup_contact.lifted[j] {
                     let z0 = self.backup.pos[j][2];
                     let s = if z0 > 0.0 { z0 / (z0 - z1) } else { 0.0 };
                     consider(s, Event::Touchdown(j));
@@ -874,29 +899,43 @@ impl<'m> RigSim<'m> {
     fn apply(&mut self, e: Event) {
         match e {
             Event::Touchdown(j) => {
-                self.contact.stuck[j] = true;
-                self.state.pos[j][2] = 0.0;
-                let v = self.state.vel[j];
-                let speed = super::constraints::dot(v, v).sqrt();
-                self.counts.touchdown_speed_sum += speed;
-                self.counts.touchdown_speed_max = self.counts.touchdown_speed_max.max(speed);
-                self.counts.touchdown_loss += 0.5 * self.model.node_mass() * speed * speed;
-                self.state.vel[j] = [0.0; 3];
-                self.contact.anchor[j] = self.state.pos[j];
-                self.counts.touchdowns += 1;
                 let n = self.model.nodes();
-                for k in [(j + n - 1) % n, j] {
-                    if self.contact.stuck[k] && self.contact.stuck[(k + 1) % n] {
-                        let d =
-                            super::constraints::sub(self.state.pos[(k + 1) % n], self.state.pos[k]);
-                        let l0sq = self.model.l0sq();
-                        let err = (super::constraints::dot(d, d) - l0sq).abs() / l0sq;
-                        self.max_link_error = self.max_link_error.max(err);
+                // A landing node one or two free nodes away from the patch would leave a free
+                // chain between two anchors on the plane that is (nearly) straight: its links
+                // cannot move (a singular constraint Jacobian). The nodes of such a gap lie on
+                // the plane up to O(h²): they land with it.
+                let mut landing = vec![j];
+                for dir in [n - 1, 1] {
+                    let step = |k: usize| (k + dir) % n;
+                    let (mut k, mut gap) = (step(j), Vec::new());
+                    while gap.len() < 3 && !self.contact.stuck[k] {
+                        gap.push(k);
+                        k = step(k);
+                    }
+                    if gap.len() <= 2 && self.contact.stuck[k] {
+                        landing.extend(gap);
+                    }
+                }
+                for &k in &landing {
+                    self.stick(k);
+                }
+                for &k in &landing {
+                    for a in [(k + n - 1) % n, k] {
+                        if self.contact.stuck[a] && self.contact.stuck[(a + 1) % n] {
+                            let d = super::constraints::sub(
+                                self.state.pos[(a + 1) % n],
+                                self.state.pos[a],
+                            );
+                            let l0sq = self.model.l0sq();
+                            let err = (super::constraints::dot(d, d) - l0sq).abs() / l0sq;
+                            self.max_link_error = self.max_link_error.max(err);
+                        }
                     }
                 }
             }
             Event::Release(j) => {
                 self.contact.stuck[j] = false;
+                self.contact.lifted[j] = false;
                 self.state.vel[j] = [0.0; 3];
                 self.counts.releases += 1;
             }
@@ -904,8 +943,36 @@ impl<'m> RigSim<'m> {
         self.after_change();
     }
 
+    /// Sticks node `j` where it is, on the plane (height 0), at rest (D5.14), counting the
+    /// landing speed and the kinetic energy removed.
+    fn stick(&mut self, j: usize) {
+        self.contact.stuck[j] = true;
+        self.state.pos[j][2] = 0.0;
+        let v = self.state.vel[j];
+        let speed = super::constraints::dot(v, v).sqrt();
+        self.counts.touchdown_speed_sum += speed;
+        self.counts.touchdown_speed_max = self.counts.touchdown_speed_max.max(speed);
+        self.counts.touchdown_loss += 0.5 * self.model.node_mass() * speed * speed;
+        self.state.vel[j] = [0.0; 3];
+        self.contact.anchor[j] = self.state.pos[j];
+        self.counts.touchdowns += 1;
+    }
+
     /// Advances by one step Δt, resolving the contact events inside it.
     pub fn step(&mut self) -> Result<(), DynamicsError> {
+        // The stability limit at the current tread and hub speeds (D5.20): a ramp may outrun it.
+        let d = self.state.disc;
+        let speed =
+            (d.spin_rate.abs() * self.model.radius()).max(d.velocity[0].hypot(d.velocity[1]));
+        let dt_max = self.model.dt_max(speed);
+        if self.dt > dt_max {
+            return Err(DynamicsError::TimeStepTooLarge {
+                dt: self.dt,
+                dt_max,
+                nodes: self.model.nodes(),
+                speed,
+            });
+        }
         let mut remaining = self.dt;
         let tiny = 1e-9 * self.dt;
         let mut events = 0;

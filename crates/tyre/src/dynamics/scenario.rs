@@ -33,7 +33,7 @@ use crate::steady::{
 
 /// Default number of tread nodes.
 pub const DEFAULT_NODES: usize = 128;
-/// Default damping constant `c_E` of D5.24, N·s/m² (damping rate `c_E/(ρr)` = 96 s⁻¹ for the
+/// Default damping constant `c_E` of D5.24, N·s/(m·rad) (damping rate `c_E/(ρr)` = 96 s⁻¹ for the
 /// passenger tyre). Without it the undamped lateral ring modes, kicked at every contact event,
 /// make the laid contact line wander (`tests/dynamics_contact.rs`).
 pub const DEFAULT_DAMPING: f64 = 60.0;
@@ -282,7 +282,7 @@ pub enum Inputs {
 /// [numerics]                       # optional table
 /// nodes = 128                      # tread nodes N, even, ≥ 8 (default 128)
 /// dt = 2e-4                        # s, optional; default min(0.8 dt_max(c_max), ℓ0/(8 c_max))
-/// damping = 60.0                   # c_E, N·s/m², ≥ 0 (default 60; 0 = undamped, D5.24)
+/// damping = 60.0                   # c_E, N·s/(m·rad), ≥ 0 (default 60; 0 = undamped, D5.24)
 ///
 /// [rig]                            # the inputs of mode = "rig"
 /// speed = 5.0                      # c, m/s, ≥ 0 (required)
@@ -428,7 +428,7 @@ impl Scenario {
     pub fn dt(&self) -> Option<f64> {
         self.dt
     }
-    /// Damping constant `c_E`, N·s/m².
+    /// Damping constant `c_E`, N·s/(m·rad).
     pub fn damping(&self) -> f64 {
         self.damping
     }
@@ -839,10 +839,10 @@ fn expectation(key: &str) -> String {
         "mode" => "\"rig\" or \"free\" (optional, default \"rig\")",
         "duration" => "a number, s, > 0",
         "output_interval" | "snapshot_interval" => "a number, s, > 0 (optional)",
-        "numerics" => "an optional table [numerics] with nodes, dt (s), damping (N·s/m²)",
+        "numerics" => "an optional table [numerics] with nodes, dt (s), damping (N·s/(m·rad))",
         "numerics.nodes" => "a whole number, even, ≥ 8",
         "numerics.dt" => "a number, s, > 0",
-        "numerics.damping" => "a number, N·s/m², ≥ 0",
+        "numerics.damping" => "a number, N·s/(m·rad), ≥ 0",
         "rig" => "a table [rig] with speed (m/s) and load (N) or height (m)",
         "free" => "a table [free] with initial_speed (m/s) and load (N)",
         "rig.path_radius" => "a number, m, ≠ 0 (constant)",
@@ -1202,8 +1202,8 @@ impl Checker<'_> {
                 damping = self.range(
                     "numerics.damping",
                     c,
-                    "N·s/m²",
-                    "finite, ≥ 0 N·s/m²",
+                    "N·s/(m·rad)",
+                    "finite, ≥ 0 N·s/(m·rad)",
                     |v| v >= 0.0,
                 )?;
             }
@@ -1485,7 +1485,7 @@ pub struct SimOptions {
     pub nodes: Option<usize>,
     /// Time step, s.
     pub dt: Option<f64>,
-    /// Damping constant `c_E`, N·s/m².
+    /// Damping constant `c_E`, N·s/(m·rad).
     pub damping: Option<f64>,
     /// Duration of each run, s.
     pub duration: Option<f64>,
@@ -1619,7 +1619,7 @@ pub struct Simulation {
     pub nodes: usize,
     /// Time step, s.
     pub dt: f64,
-    /// `c_E`, N·s/m².
+    /// `c_E`, N·s/(m·rad).
     pub damping: f64,
     /// Duration of each run, s.
     pub duration: f64,
@@ -1988,8 +1988,8 @@ pub fn simulate(
     check_option(
         key(options.damping.is_some(), "damping", "numerics.damping"),
         damping,
-        "N·s/m²",
-        "finite, ≥ 0 N·s/m²",
+        "N·s/(m·rad)",
+        "finite, ≥ 0 N·s/(m·rad)",
         damping >= 0.0,
     )?;
     let frequencies = scenario.run_frequencies();
@@ -2595,7 +2595,7 @@ load = 300
             ("duration = -1\n[rig]\nspeed = 2\nload = 300\n", &["s.toml:1", "`duration` = -1 s", "> 0 s"]),
             ("duration = nan\n[rig]\nspeed = 2\nload = 300\n", &["`duration` = NaN s"]),
             ("duration = 1\n[numerics]\nnodes = 63\n[rig]\nspeed = 2\nload = 300\n", &["s.toml:3", "`numerics.nodes` = 63", "even, 8 ≤ nodes"]),
-            ("duration = 1\n[numerics]\ndamping = -1\n[rig]\nspeed = 2\nload = 300\n", &["s.toml:3", "`numerics.damping` = -1 N·s/m²", "≥ 0"]),
+            ("duration = 1\n[numerics]\ndamping = -1\n[rig]\nspeed = 2\nload = 300\n", &["s.toml:3", "`numerics.damping` = -1 N·s/(m·rad)", "≥ 0"]),
             ("duration = 1\n[rig]\nspeed = -2\nload = 300\n", &["s.toml:3", "`rig.speed` = -2 m/s", "≥ 0 m/s"]),
             ("duration = 1\n[rig]\nspeed = 2\nload = 300\nslip_angle_deg = 95\n", &["s.toml:5", "`rig.slip_angle_deg` = 95 degrees", "-90 < ε < 90"]),
             ("duration = 1\n[rig]\nspeed = 2\nload = { table = [[0, 300], [1, -5]] }\n", &["s.toml:4", "`rig.load.table[1].value` = -5 N", "≥ 0 N"]),

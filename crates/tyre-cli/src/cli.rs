@@ -41,13 +41,14 @@ pub enum Command {
     /// binary glTF (.glb, any glTF viewer or browser).
     Shape(ShapeArgs),
     /// Pictures (SVG or PNG): F2 and M3 against slip angle, contact and stiffness against
-    /// load, the tread shape around the wheel, the top view of the contact.
+    /// load, the tread shape around the wheel, the top view of the contact; the time histories
+    /// and the frequency response of a simulation.
     Plot(PlotArgs),
     /// One self-contained HTML page: parameters, coefficients, characteristics, the plots, the
     /// errata summary and an interactive 3D view of the deformed tyre.
     Report(ReportArgs),
     /// Time-domain simulation of a scenario (built-in or TOML file): time histories of the hub,
-    /// the loads and the contact edges as CSV.
+    /// the loads and the contact edges as CSV; the deformed tyre over time as a ParaView series.
     Simulate(SimulateArgs),
 }
 
@@ -329,6 +330,12 @@ pub enum PlotKind {
     TreadShape,
     /// Top view of the contact line and the lateral deflection of the tread.
     ContactTopView,
+    /// Time histories of a simulation (`--scenario`): F₂, M₃ and the contact edges, one line
+    /// per run, the steady state at the final inputs dashed.
+    History,
+    /// Frequency response of a sinusoidal steer (`--scenario`): gain and phase of F₂ against
+    /// the steer frequency, with the first-order relaxation model and the stretched string.
+    Response,
 }
 
 /// A picture size `WIDTHxHEIGHT` in pixels.
@@ -382,18 +389,17 @@ pub struct PlotArgs {
     )]
     pub slip_angle_deg: Option<f64>,
 
-    /// Speed c of the wheel centre, m/s (≥ 0).
-    #[arg(
-        long,
-        value_name = "V",
-        default_value_t = 10.0,
-        allow_negative_numbers = true
-    )]
-    pub speed: f64,
+    /// Speed c of the wheel centre in the steady plots, m/s (≥ 0; default 10).
+    #[arg(long, value_name = "V", allow_negative_numbers = true)]
+    pub speed: Option<f64>,
 
     /// The rest of the operating point (as in `tyre steady`).
     #[command(flatten)]
     pub point: PointArgs,
+
+    /// The simulation of history and response (as in `tyre simulate`).
+    #[command(flatten)]
+    pub sim: ScenarioArgs,
 
     /// Loads P, N, comma-separated: the curves of lateral-force (default 100,300,1000), the
     /// load axis of load (default 40 loads from 10 to 3000, evenly spaced on a log scale).
@@ -418,8 +424,8 @@ pub struct PlotArgs {
     #[arg(long, value_name = "FILE.svg|FILE.png")]
     pub out: PathBuf,
 
-    /// Size in pixels, WIDTHxHEIGHT (default: 900x900 lateral-force, 900x1050 load and
-    /// tread-shape, 1000x620 contact-top-view).
+    /// Size in pixels, WIDTHxHEIGHT (default: 900x900 lateral-force and response, 900x1050
+    /// load, tread-shape and history, 1000x620 contact-top-view).
     #[arg(long, value_name = "WxH", value_parser = parse_plot_size)]
     pub size: Option<PlotSize>,
 }
@@ -482,21 +488,15 @@ pub struct ReportArgs {
     pub html: PathBuf,
 }
 
-/// Options of `tyre simulate`.
-#[derive(Debug, Args, Clone)]
-pub struct SimulateArgs {
-    /// The tyre.
-    #[command(flatten)]
-    pub tyre: TyreArgs,
-
-    /// The scenario: a built-in name (see `--list`) or a scenario TOML file (format: README,
-    /// "Simulation"; a built-in name wins over a file of the same name, write `./NAME` then).
-    #[arg(long, value_name = "NAME|FILE", required_unless_present = "list")]
+/// The scenario of a simulation and the overrides of its numerics: shared by `tyre simulate`
+/// and `tyre plot history|response`.
+#[derive(Debug, Args, Clone, Default)]
+pub struct ScenarioArgs {
+    /// The scenario: a built-in name (see `tyre simulate --list`) or a scenario TOML file
+    /// (format: README, "Simulation"; a built-in name wins over a file of the same name, write
+    /// `./NAME` then).
+    #[arg(long, value_name = "NAME|FILE")]
     pub scenario: Option<String>,
-
-    /// List the built-in scenarios with their descriptions and exit.
-    #[arg(long, conflicts_with = "scenario")]
-    pub list: bool,
 
     /// Number of tread nodes N (even, ≥ 8; default: the scenario's, else 128).
     #[arg(long, value_name = "N")]
@@ -518,15 +518,78 @@ pub struct SimulateArgs {
     /// Interval between output rows, s, rounded to whole steps (default: duration/1000).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub output_interval: Option<f64>,
+}
+
+impl ScenarioArgs {
+    /// The flags given, by their command-line names (empty when none is).
+    pub fn given(&self) -> Vec<&'static str> {
+        [
+            ("--scenario", self.scenario.is_some()),
+            ("--nodes", self.nodes.is_some()),
+            ("--dt", self.dt.is_some()),
+            ("--damping", self.damping.is_some()),
+            ("--duration", self.duration.is_some()),
+            ("--output-interval", self.output_interval.is_some()),
+        ]
+        .into_iter()
+        .filter_map(|(flag, given)| given.then_some(flag))
+        .collect()
+    }
+}
+
+/// Default number of frames of `tyre simulate --pvd` when neither `--snapshots` nor the
+/// scenario's `snapshot_interval` sets them.
+pub const DEFAULT_PVD_FRAMES: usize = 50;
+
+/// Default mesh (NPHI, NPSI) of the frames of `tyre simulate --pvd`: coarser than `tyre
+/// shape`'s, since there is one mesh per frame.
+pub const DEFAULT_PVD_RESOLUTION: (usize, usize) = (180, 21);
+
+/// Options of `tyre simulate`.
+#[derive(Debug, Args, Clone)]
+pub struct SimulateArgs {
+    /// The tyre.
+    #[command(flatten)]
+    pub tyre: TyreArgs,
+
+    /// The scenario and its numerics.
+    #[command(flatten)]
+    pub sim: ScenarioArgs,
+
+    /// List the built-in scenarios with their descriptions and exit.
+    #[arg(long, conflicts_with = "scenario")]
+    pub list: bool,
 
     /// Write the time histories to this CSV file instead of standard output (and, with it,
     /// FILE-tread.csv for --snapshots and FILE-response.csv for a sine steer).
     #[arg(long, value_name = "FILE.csv")]
     pub out: Option<PathBuf>,
 
-    /// Also write tread snapshots every EVERY_S seconds to FILE-tread.csv (needs --out).
+    /// Take tread snapshots every EVERY_S seconds: written to FILE-tread.csv (with --out) and
+    /// the frames of --pvd.
     #[arg(long, value_name = "EVERY_S", allow_negative_numbers = true)]
     pub snapshots: Option<f64>,
+
+    /// Also write the deformed sidewall at every snapshot as a ParaView time series: FILE.pvd
+    /// and its frames FILE/FILE_0000.vtu, … (a scenario of several runs writes FILE-RUN.pvd per
+    /// run). Frames: --snapshots, else the scenario's snapshot_interval, else 50 over the run.
+    #[arg(long, value_name = "FILE.pvd")]
+    pub pvd: Option<PathBuf>,
+
+    /// Displacement scale factor K (> 0) of the --pvd frames: points are drawn at undeformed +
+    /// K × displacement (default 5; 1 is true scale). Point data keep the true displacement.
+    #[arg(
+        long,
+        value_name = "K",
+        allow_negative_numbers = true,
+        requires = "pvd"
+    )]
+    pub scale: Option<f64>,
+
+    /// Mesh of the --pvd frames: NPHI columns around the circumference (≥ 3), NPSI rows
+    /// across the sidewall (odd, ≥ 3) (default 180,21).
+    #[arg(long, value_name = "NPHI,NPSI", value_parser = parse_resolution, requires = "pvd")]
+    pub resolution: Option<(usize, usize)>,
 
     /// Print a JSON summary on standard output instead of the summary table (the CSV is then
     /// written only with --out).

@@ -203,7 +203,8 @@ fn report_page_draws_in_headless_chromium() {
         .split(';')
         .map(rect)
         .collect();
-    assert_eq!(plots.len(), 4);
+    // The four steady-state plots and the simulation's time history.
+    assert_eq!(plots.len(), 5);
     let height: u32 = attr("data-page-height").unwrap().parse().unwrap();
 
     // 2. A screenshot of the whole page.
@@ -244,20 +245,22 @@ fn report_page_draws_in_headless_chromium() {
     assert!(purple > n / 50, "model colours: {purple} of {n}");
     assert!(reddish > 50, "contact tint: {reddish}");
 
-    // The first plot (lateral force): dark axis and text pixels, the blue series.
-    let plot = img.region(plots[0]);
-    let dark = plot.iter().filter(|p| p.iter().all(|c| *c < 90)).count();
-    let blue = plot
-        .iter()
-        .filter(|p| distance(**p, [0, 114, 178]) < 60)
-        .count();
-    let white = plot.iter().filter(|p| p.iter().all(|c| *c > 245)).count();
-    eprintln!(
-        "plot {:?}: {dark} dark, {blue} blue, {white} white of {}",
-        plots[0],
-        plot.len()
-    );
-    assert!(dark > 2000, "axes and text: {dark}");
-    assert!(blue > 500, "series: {blue}");
-    assert!(white > plot.len() / 2, "background: {white}");
+    // The first plot (lateral force) and the simulation's time history (the last): dark axis
+    // and text pixels, the blue series, a white background.
+    for rect in [plots[0], plots[4]] {
+        let plot = img.region(rect);
+        let dark = plot.iter().filter(|p| p.iter().all(|c| *c < 90)).count();
+        let blue = plot
+            .iter()
+            .filter(|p| distance(**p, [0, 114, 178]) < 60)
+            .count();
+        let white = plot.iter().filter(|p| p.iter().all(|c| *c > 245)).count();
+        eprintln!(
+            "plot {rect:?}: {dark} dark, {blue} blue, {white} white of {}",
+            plot.len()
+        );
+        assert!(dark > 2000, "{rect:?}: axes and text: {dark}");
+        assert!(blue > 500, "{rect:?}: series: {blue}");
+        assert!(white > plot.len() / 2, "{rect:?}: background: {white}");
+    }
 }

@@ -201,10 +201,11 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
     );
     assert!(text_of(doc.select(&sel("#validity")).next().unwrap()).contains("D3.15"));
 
-    // Four inline SVG plots with their series.
+    // Four inline SVG plots of the steady states and one of the simulation, with their series.
     let figures: Vec<_> = doc.select(&sel("figure.plot")).collect();
-    assert_eq!(figures.len(), 4);
-    assert_eq!(doc.select(&sel("figure.plot > svg")).count(), 4);
+    assert_eq!(figures.len(), 5);
+    assert_eq!(doc.select(&sel("#plots figure.plot > svg")).count(), 4);
+    assert_eq!(doc.select(&sel("figure.plot > svg")).count(), 5);
     let svg = |id: &str| {
         let f = doc
             .select(&sel(&format!("figure#{id} > svg")))
@@ -238,6 +239,41 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
         .map(text_of)
         .collect();
     assert_eq!(texts.iter().filter(|t| *t == "F₂ (N)").count(), 1);
+
+    // The simulation: the slip step at N = 128 over 0.3 s, a sample about every millisecond
+    // (whole steps) — F2, M3, α1 and α2 as one line each through all samples, and the steady
+    // state dashed (a line of dashes across each panel: F2, M3, α1, α2).
+    let sim = svg("plot-slip-step");
+    let runs: Vec<usize> = sim
+        .iter()
+        .filter(|(s, n)| s == C0 && *n > 200)
+        .map(|l| l.1)
+        .collect();
+    assert_eq!(runs.len(), 4, "{runs:?}");
+    assert!(
+        runs.iter()
+            .all(|&n| n == runs[0] && (250..=310).contains(&n)),
+        "{runs:?}"
+    );
+    assert_eq!(long_lines(&sim, C1, 2), 0, "one run");
+    let dashes = sim.iter().filter(|(s, n)| s == C0 && *n <= 3).count();
+    assert!(dashes >= 4 * 40, "{dashes} dashes");
+    let texts: Vec<String> = doc
+        .select(&sel("figure#plot-slip-step text"))
+        .map(text_of)
+        .collect();
+    for t in ["slip-step", "slip-step: steady state", "M₃ (N·m)"] {
+        assert_eq!(texts.iter().filter(|x| *x == t).count(), 1, "{t}");
+    }
+    assert!(texts
+        .iter()
+        .any(|t| t.starts_with("passenger: simulation `slip-step`, N = 128")));
+    let section = text_of(doc.select(&sel("section#simulation")).next().unwrap());
+    assert!(section.contains("relaxation length"), "{section}");
+    assert!(
+        section.contains("tyre plot history --scenario slip-step"),
+        "{section}"
+    );
 
     // Errata: the link and one list entry per erratum of docs/errata.md.
     let link = doc.select(&sel("a#errata-link")).next().unwrap();

@@ -1,14 +1,19 @@
-//! `tyre plot KIND`: computes the steady states a picture needs with the library and hands
-//! them to the drawing code in `crate::plot` (SVG or PNG by `--out`'s extension).
+//! `tyre plot KIND`: computes the steady states (or runs the simulation, [`simulation`]) a
+//! picture needs with the library and hands them to the drawing code in `crate::plot` (SVG or
+//! PNG by `--out`'s extension).
 
+mod simulation;
+
+use clap::ValueEnum as _;
 use tyre::steady::{self, OperatingPoint, RollingTyre, SteadyMethod, SteadyState};
-use tyre::Reading;
+use tyre::{Reading, Tyre};
 
 use crate::cli::{PlotArgs, PlotKind, Sweepable};
 use crate::output::num;
 use crate::plot::contact_top_view::TopView;
 use crate::plot::lateral_force::{LateralForce, LoadCurve};
 use crate::plot::load::{LoadPoint, LoadSweep};
+use crate::plot::simulation::{FrequencyResponse, TimeHistories};
 use crate::plot::tread_shape::TreadShapePlot;
 use crate::plot::{self, Format};
 use crate::Failure;
@@ -21,6 +26,8 @@ pub const DEFAULT_SLIP_RANGE_DEG: (f64, f64, f64) = (-5.0, 5.0, 0.25);
 pub const DEFAULT_LOAD: f64 = 300.0;
 /// Slip angle of tread-shape and contact-top-view when `--slip-angle-deg` is not given, deg.
 pub const DEFAULT_SHAPE_SLIP_DEG: f64 = 1.0;
+/// Speed of the steady plots when `--speed` is not given, m/s.
+pub const DEFAULT_SPEED: f64 = 10.0;
 /// Relative load step of the central difference for the vertical stiffness.
 const LOAD_STEP: f64 = 1e-3;
 
@@ -42,6 +49,10 @@ pub enum Picture {
     TreadShape(TreadShapePlot),
     /// `contact-top-view`.
     ContactTopView(TopView),
+    /// `history`.
+    History(TimeHistories),
+    /// `response`.
+    Response(FrequencyResponse),
 }
 
 impl Picture {
@@ -57,6 +68,8 @@ impl Picture {
             Picture::Load(f) => plot::render(f, path, format, size),
             Picture::TreadShape(f) => plot::render(f, path, format, size),
             Picture::ContactTopView(f) => plot::render(f, path, format, size),
+            Picture::History(f) => plot::render(f, path, format, size),
+            Picture::Response(f) => plot::render(f, path, format, size),
         }
     }
 
@@ -67,15 +80,66 @@ impl Picture {
             Picture::Load(f) => plot::render_svg(f, size),
             Picture::TreadShape(f) => plot::render_svg(f, size),
             Picture::ContactTopView(f) => plot::render_svg(f, size),
+            Picture::History(f) => plot::render_svg(f, size),
+            Picture::Response(f) => plot::render_svg(f, size),
         }
     }
 }
 
-/// Computes the picture `args.kind` of the tyre `rolling` (named `name`) from the other
-/// inputs of `args` (`args.out` and `args.size` are not used).
-pub fn picture(args: &PlotArgs, rolling: &RollingTyre, name: &str) -> Result<Picture, Failure> {
+/// Whether `kind` is drawn from a simulation (`--scenario`) rather than steady states.
+fn is_simulation(kind: PlotKind) -> bool {
+    matches!(kind, PlotKind::History | PlotKind::Response)
+}
+
+/// Rejects the inputs that belong to the other family of plots: the scenario flags on a
+/// steady plot, the operating-point flags on a simulation plot (the scenario sets its inputs).
+fn check_inputs(args: &PlotArgs) -> Result<(), Failure> {
+    let kind = args
+        .kind
+        .to_possible_value()
+        .map_or_else(String::new, |v| v.get_name().to_string());
+    if is_simulation(args.kind) {
+        let steady_flags: Vec<&str> = [
+            ("--load", args.load.is_some()),
+            ("--loads", args.loads.is_some()),
+            ("--slip-angle-deg", args.slip_angle_deg.is_some()),
+            ("--slip-range-deg", args.slip_range_deg.is_some()),
+            ("--speed", args.speed.is_some()),
+            ("--path-radius", args.point.path_radius.is_some()),
+            ("--lateral-force", args.point.lateral_force.is_some()),
+        ]
+        .into_iter()
+        .filter_map(|(f, given)| given.then_some(f))
+        .collect();
+        if !steady_flags.is_empty() {
+            return Err(Failure::Usage(format!(
+                "{kind} draws a simulation, whose inputs come from the scenario: {} cannot be \
+                 used with it (change the inputs in a scenario file, see `tyre simulate`)",
+                steady_flags.join(", ")
+            )));
+        }
+    } else {
+        let given = args.sim.given();
+        if !given.is_empty() {
+            return Err(Failure::Usage(format!(
+                "{} can only be used with the simulation plots `history` and `response`, not \
+                 with {kind}",
+                given.join(", ")
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Computes the picture `args.kind` of `tyre` (rolling as `rolling`) from the other inputs of
+/// `args` (`args.out` and `args.size` are not used).
+pub fn picture(args: &PlotArgs, tyre: &Tyre, rolling: &RollingTyre) -> Result<Picture, Failure> {
+    check_inputs(args)?;
     let method = SteadyMethod::from(args.point.method);
+    let name = tyre.name();
     Ok(match args.kind {
+        PlotKind::History => Picture::History(simulation::history(args, tyre, rolling)?),
+        PlotKind::Response => Picture::Response(simulation::response(args, tyre, rolling)?),
         PlotKind::LateralForce => {
             Picture::LateralForce(lateral_force(args, rolling, method, name)?)
         }
@@ -102,7 +166,7 @@ pub fn run(args: &PlotArgs) -> Result<(), Failure> {
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
     let size = args.size.map(|s| (s.width, s.height));
-    let picture = picture(args, &rolling, tyre.name())?;
+    let picture = picture(args, &tyre, &rolling)?;
     picture.render(&args.out, format, size).map_err(|e| {
         Failure::Other(anyhow::anyhow!(
             "cannot draw the picture {}: {e}",
@@ -140,7 +204,12 @@ fn title(name: &str, s: &SteadyState) -> String {
 }
 
 fn point(args: &PlotArgs, load: f64, slip_angle_deg: f64) -> Result<OperatingPoint, Failure> {
-    super::steady::operating_point(load, slip_angle_deg, args.speed, &args.point)
+    super::steady::operating_point(
+        load,
+        slip_angle_deg,
+        args.speed.unwrap_or(DEFAULT_SPEED),
+        &args.point,
+    )
 }
 
 fn single_state(
@@ -244,7 +313,7 @@ fn lateral_force(
     Ok(LateralForce {
         title: format!(
             "{name}: lateral force and aligning moment, c = {} m/s",
-            num(args.speed, 4)
+            num(args.speed.unwrap_or(DEFAULT_SPEED), 4)
         ),
         method: method_text(method).to_string(),
         curves,

@@ -1,8 +1,9 @@
 //! `tyre report`: one self-contained HTML page about one tyre (issue "A report page"): the
 //! parameters, coefficients and derived quantities (as `tyre coeffs`), the characteristics
 //! against load (as `tyre characteristics`), the four steady-rolling plots of `tyre plot`
-//! (inline SVG), the errata summary and a 3D view of the deformed tyre at the default operating
-//! point (the GLB of `tyre shape`, drawn by the vendored three.js). See [`crate::report`].
+//! (inline SVG), the time history of the `slip-step` simulation (as `tyre plot history`), the
+//! errata summary and a 3D view of the deformed tyre at the default operating point (the GLB
+//! of `tyre shape`, drawn by the vendored three.js). See [`crate::report`].
 
 use std::io::Write;
 
@@ -11,8 +12,8 @@ use tyre::steady::{self, RollingTyre, SteadyMethod};
 use tyre::{Reading, Sidewall};
 
 use crate::cli::{
-    ClosureArg, DirectionArg, MethodArg, PlotArgs, PlotKind, PointArgs, ReportArgs, TyreArgs,
-    DEFAULT_SHAPE_SCALE,
+    ClosureArg, DirectionArg, MethodArg, PlotArgs, PlotKind, PointArgs, ReportArgs, ScenarioArgs,
+    TyreArgs, DEFAULT_SHAPE_SCALE,
 };
 use crate::export::glb;
 use crate::output::num;
@@ -26,6 +27,17 @@ pub const VIEW_SLIP_DEG: f64 = super::plot::DEFAULT_SHAPE_SLIP_DEG;
 /// Mesh of the 3D view (NPHI, NPSI): coarser than `tyre shape`'s default, to keep the page
 /// small.
 pub const VIEW_RESOLUTION: (usize, usize) = (180, 21);
+/// The scenario of the simulation section.
+pub const SIM_SCENARIO: &str = "slip-step";
+/// Tread nodes of the simulation section.
+pub const SIM_NODES: usize = 128;
+/// Duration of the simulation section's run, s: the built-in's 0.3 s (0.6 m of travel, about
+/// 50 ms of computing in release), enough for F2 to relax (63 % after about 90 mm).
+pub const SIM_DURATION: f64 = 0.3;
+/// Output interval of the simulation section, s (rounded to whole steps: about 300 samples),
+/// which still resolves the node-passage ripple (period ℓ0/c ≈ 7.7 ms at 2 m/s and N = 128)
+/// and keeps the page small.
+pub const SIM_OUTPUT_INTERVAL: f64 = 1e-3;
 
 /// The defaults of `tyre steady` for the rest of the operating point.
 fn default_point() -> PointArgs {
@@ -46,8 +58,9 @@ fn plot_args(kind: PlotKind, tyre: &TyreArgs) -> PlotArgs {
         tyre: tyre.clone(),
         load: None,
         slip_angle_deg: None,
-        speed: 10.0,
+        speed: None,
         point: default_point(),
+        sim: ScenarioArgs::default(),
         loads: None,
         slip_range_deg: None,
         out: "report.svg".into(),
@@ -65,7 +78,7 @@ fn message(e: Failure) -> String {
 }
 
 /// The four pictures, each with its caption.
-fn plots(args: &ReportArgs, rolling: &RollingTyre, name: &str) -> Vec<Plot> {
+fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plot> {
     let (a, b, s) = super::plot::DEFAULT_SLIP_RANGE_DEG;
     let loads: Vec<String> = super::plot::DEFAULT_CURVE_LOADS
         .iter()
@@ -117,7 +130,7 @@ fn plots(args: &ReportArgs, rolling: &RollingTyre, name: &str) -> Vec<Plot> {
     ]
     .into_iter()
     .map(|(kind, id, heading, caption)| {
-        let svg = super::plot::picture(&plot_args(kind, &args.tyre), rolling, name)
+        let svg = super::plot::picture(&plot_args(kind, &args.tyre), tyre, rolling)
             .map_err(message)
             .and_then(|p| p.to_svg(None).map_err(|e| e.to_string()));
         Plot {
@@ -128,6 +141,36 @@ fn plots(args: &ReportArgs, rolling: &RollingTyre, name: &str) -> Vec<Plot> {
         }
     })
     .collect()
+}
+
+/// The time history of a slip step (as `tyre plot history --scenario slip-step`).
+fn simulation(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Plot {
+    let mut plot = plot_args(PlotKind::History, &args.tyre);
+    plot.sim = ScenarioArgs {
+        scenario: Some(SIM_SCENARIO.into()),
+        nodes: Some(SIM_NODES),
+        duration: Some(SIM_DURATION),
+        output_interval: Some(SIM_OUTPUT_INTERVAL),
+        ..ScenarioArgs::default()
+    };
+    let svg = super::plot::picture(&plot, tyre, rolling)
+        .map_err(message)
+        .and_then(|p| p.to_svg(None).map_err(|e| e.to_string()));
+    Plot {
+        id: "plot-slip-step",
+        heading: "Time history of a step in slip angle",
+        caption: format!(
+            "The wheel rolls straight at 2 m/s and 300 N; after 2 cm its slip angle is stepped \
+             from 0 to 1° (over 1 mm of travel). F2 builds up over the relaxation length and \
+             settles near the dashed exact steady state at ε = 1° (below it by the \
+             discretisation error of the N = {SIM_NODES} tread nodes, with the node-passage \
+             ripple); the spike of M3 at the step is the rig turning the wheel through 1° within \
+             0.5 ms. `tyre plot history --scenario {SIM_SCENARIO} --nodes {SIM_NODES}`, {} s of \
+             simulated time.",
+            num(SIM_DURATION, 4)
+        ),
+        svg,
+    }
 }
 
 /// The deformed tyre at the default operating point, as GLB.
@@ -193,8 +236,8 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
         .map(|&p| super::characteristics::row(&rolling, p))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| e.to_string());
-    let name = tyre.name().to_string();
-    let plots = plots(args, &rolling, &name);
+    let plots = plots(args, &tyre, &rolling);
+    let simulation = simulation(args, &tyre, &rolling);
     let model = model(&tyre, reading, &rolling);
     let coeffs = super::coeffs::compute(tyre, reading);
     let coeffs_json = serde_json::to_string_pretty(&super::coeffs::json(&coeffs))?;
@@ -203,6 +246,7 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
         coeffs_json,
         characteristics,
         plots,
+        simulation,
         model,
         errata: errata::parse(errata::ERRATA_MD),
     };
@@ -216,11 +260,16 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
     let mut out = std::io::stdout().lock();
     writeln!(
         out,
-        "wrote {} ({} kB): tyre {}, {} plots, 3D view {}, {} errata",
+        "wrote {} ({} kB): tyre {}, {} plots, simulation {}, 3D view {}, {} errata",
         args.html.display(),
         html.len().div_ceil(1024),
         coeffs.tyre.name(),
         page.plots.iter().filter(|p| p.svg.is_ok()).count(),
+        if page.simulation.svg.is_ok() {
+            SIM_SCENARIO
+        } else {
+            "not available"
+        },
         match &page.model {
             Ok(_) => format!(
                 "at P = {} N, ε = {}°",
@@ -231,7 +280,12 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
         },
         page.errata.len()
     )?;
-    for p in page.plots.iter().filter(|p| p.svg.is_err()) {
+    for p in page
+        .plots
+        .iter()
+        .chain([&page.simulation])
+        .filter(|p| p.svg.is_err())
+    {
         if let Err(e) = &p.svg {
             writeln!(out, "warning: plot {} not available: {e}", p.id)?;
         }

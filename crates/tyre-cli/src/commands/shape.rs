@@ -23,6 +23,22 @@ fn flag(field: &str) -> &'static str {
     }
 }
 
+/// A mesh error as the user should see it: a bad `--scale` or `--resolution` is a usage error
+/// (exit status 2) naming the flag; anything else is not the user's (exit status 1). Shared
+/// with `tyre simulate --pvd`.
+pub fn mesh_failure(e: MeshError) -> Failure {
+    match e {
+        MeshError::InvalidInput {
+            field,
+            value,
+            range,
+        } if matches!(field, "scale" | "n_phi" | "n_psi" | "n_phi × n_psi") => {
+            Failure::Usage(format!("{} = {value} is not valid: {range}", flag(field)))
+        }
+        other => Failure::Other(anyhow::Error::new(other)),
+    }
+}
+
 /// Runs `tyre shape`.
 pub fn run(args: &ShapeArgs) -> Result<(), Failure> {
     // Check what is cheap before solving.
@@ -44,14 +60,7 @@ pub fn run(args: &ShapeArgs) -> Result<(), Failure> {
     let sidewall = Sidewall::new(tyre.geometry(), reading);
     let (n_phi, n_psi) = args.resolution;
     let surface = mesh::deformed_sidewall(tyre.geometry(), &sidewall, &state, n_phi, n_psi, scale)
-        .map_err(|e| match e {
-            MeshError::InvalidInput {
-                field,
-                value,
-                range,
-            } => Failure::Usage(format!("{} = {value} is not valid: {range}", flag(field))),
-            other => Failure::Other(anyhow::Error::new(other)),
-        })?;
+        .map_err(mesh_failure)?;
     export::write(&surface, format, &args.out).map_err(Failure::Other)?;
 
     let r = tyre.geometry().tread_radius();

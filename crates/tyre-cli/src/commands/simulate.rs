@@ -3,9 +3,13 @@
 //!
 //! Files: the time histories to `--out FILE.csv` (or standard output), the tread snapshots of
 //! `--snapshots` to `FILE-tread.csv`, the frequency response of a sine steer to
-//! `FILE-response.csv`. A summary table goes to standard output when the CSV goes to a file, to
-//! standard error when the CSV is on standard output; `--json` prints a JSON summary instead.
-//! A progress bar appears on standard error when it is a terminal.
+//! `FILE-response.csv`, and with `--pvd FILE.pvd` the deformed sidewall at every snapshot as a
+//! ParaView time series ([`crate::export::pvd`]). A summary table goes to standard output when
+//! the CSV goes to a file, to standard error when the CSV is on standard output; `--json`
+//! prints a JSON summary instead. A progress bar appears on standard error when it is a
+//! terminal.
+//!
+//! [`scenario_of`] and [`run_simulation`] are shared with `tyre plot history|response`.
 
 use std::fmt::Write as _;
 use std::fs::File;
@@ -18,10 +22,14 @@ use tyre::dynamics::{
     simulate, EventCounts, Mode, ResponsePoint, Run, Sample, Scenario, SimOptions, SimulateError,
     Simulation,
 };
+use tyre::mesh::{self, SurfaceMesh};
 use tyre::steady::{DiscLoads, RollingTyre};
-use tyre::Reading;
+use tyre::{MassProperties, Reading, Sidewall, Tyre};
 
-use crate::cli::SimulateArgs;
+use crate::cli::{
+    ScenarioArgs, SimulateArgs, DEFAULT_PVD_FRAMES, DEFAULT_PVD_RESOLUTION, DEFAULT_SHAPE_SCALE,
+};
+use crate::export::pvd::{self, Frame};
 use crate::output::{num, Table};
 use crate::Failure;
 
@@ -51,41 +59,35 @@ fn load_scenario(arg: &str) -> Result<Scenario, Failure> {
     }
 }
 
-/// `FILE.csv` → `FILE-suffix.csv`.
-fn sibling(out: &Path, suffix: &str) -> PathBuf {
-    let stem = out
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "simulation".into());
-    out.with_file_name(format!("{stem}-{suffix}.csv"))
+/// The scenario of `--scenario NAME|FILE`, which must be given.
+pub fn scenario_of(flags: &ScenarioArgs) -> Result<Scenario, Failure> {
+    let name = flags.scenario.as_deref().ok_or_else(|| {
+        Failure::Usage(
+            "--scenario NAME|FILE is required (see `tyre simulate --list` for the built-ins)"
+                .into(),
+        )
+    })?;
+    load_scenario(name)
 }
 
-/// Runs `tyre simulate`.
-pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
-    if args.list {
-        return list(args.json);
-    }
-    let name = args
-        .scenario
-        .as_deref()
-        .ok_or_else(|| Failure::Usage("--scenario NAME|FILE is required (see --list)".into()))?;
-    if args.snapshots.is_some() && args.out.is_none() {
-        return Err(Failure::Usage(
-            "--snapshots writes FILE-tread.csv next to --out FILE.csv; give --out".into(),
-        ));
-    }
-    let scenario = load_scenario(name)?;
-    let tyre = super::load_tyre(&args.tyre)?;
-    let rolling = RollingTyre::new(&tyre, Reading::from(args.tyre.reading));
+/// Runs `scenario` on the tyre (`rolling`, `mass`) with the overrides of `flags` and tread
+/// snapshots every `snapshot_interval` seconds (none if `None`), with a progress bar on a
+/// terminal. Errors in the user's values (exit status 2) name the flag or the scenario key.
+pub fn run_simulation(
+    rolling: &RollingTyre,
+    mass: &MassProperties,
+    scenario: &Scenario,
+    flags: &ScenarioArgs,
+    snapshot_interval: Option<f64>,
+) -> Result<Simulation, Failure> {
     let options = SimOptions {
-        nodes: args.nodes,
-        dt: args.dt,
-        damping: args.damping,
-        duration: args.duration,
-        output_interval: args.output_interval,
-        snapshot_interval: args.snapshots,
+        nodes: flags.nodes,
+        dt: flags.dt,
+        damping: flags.damping,
+        duration: flags.duration,
+        output_interval: flags.output_interval,
+        snapshot_interval,
     };
-
     let bar = std::io::stderr().is_terminal().then(|| {
         let bar = ProgressBar::with_draw_target(Some(1000), ProgressDrawTarget::stderr());
         if let Ok(style) =
@@ -101,11 +103,11 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
             b.set_position((1000.0 * f).round() as u64);
         }
     };
-    let result = simulate(&rolling, tyre.mass(), &scenario, &options, &mut progress);
+    let result = simulate(rolling, mass, scenario, &options, &mut progress);
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    let sim = result.map_err(|e| {
+    result.map_err(|e| {
         if let SimulateError::InvalidOption {
             option,
             value,
@@ -115,12 +117,12 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
         {
             // The library names the SimOptions field; the user typed a flag.
             let flag = match *option {
-                "nodes" if args.nodes.is_some() => Some("--nodes"),
-                "dt" if args.dt.is_some() => Some("--dt"),
-                "damping" if args.damping.is_some() => Some("--damping"),
-                "duration" if args.duration.is_some() => Some("--duration"),
-                "output_interval" if args.output_interval.is_some() => Some("--output-interval"),
-                "snapshot_interval" if args.snapshots.is_some() => Some("--snapshots"),
+                "nodes" if flags.nodes.is_some() => Some("--nodes"),
+                "dt" if flags.dt.is_some() => Some("--dt"),
+                "damping" if flags.damping.is_some() => Some("--damping"),
+                "duration" if flags.duration.is_some() => Some("--duration"),
+                "output_interval" if flags.output_interval.is_some() => Some("--output-interval"),
+                "snapshot_interval" if snapshot_interval.is_some() => Some("--snapshots"),
                 _ => None,
             };
             if let Some(flag) = flag {
@@ -142,7 +144,221 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
                 scenario.name()
             )))
         }
-    })?;
+    })
+}
+
+/// `FILE.csv` → `FILE-suffix.csv`.
+fn sibling(out: &Path, suffix: &str) -> PathBuf {
+    let stem = out
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "simulation".into());
+    out.with_file_name(format!("{stem}-{suffix}.csv"))
+}
+
+/// What `--pvd` writes: the mesh of every frame and the collection(s).
+struct PvdOutput {
+    /// The `--pvd` path.
+    path: PathBuf,
+    /// Displacement scale, and whether it is the default.
+    scale: (f64, bool),
+    /// (NPHI, NPSI).
+    resolution: (usize, usize),
+}
+
+impl PvdOutput {
+    /// Checks `--pvd`, `--scale` and `--resolution` before any simulation: the extension, and
+    /// the mesh inputs by building the mesh of the undeformed tread with them.
+    fn of(args: &SimulateArgs, tyre: &Tyre, reading: Reading) -> Result<Option<Self>, Failure> {
+        let Some(path) = &args.pvd else {
+            return Ok(None);
+        };
+        if crate::output::lowercase_extension(path).as_deref() != Some("pvd") {
+            return Err(Failure::Usage(format!(
+                "--pvd {}: the time series is written as FILE.pvd (a ParaView collection of \
+                 .vtu frames); use a name ending in .pvd",
+                path.display()
+            )));
+        }
+        let out = PvdOutput {
+            path: path.clone(),
+            scale: match args.scale {
+                Some(k) => (k, false),
+                None => (DEFAULT_SHAPE_SCALE, true),
+            },
+            resolution: args.resolution.unwrap_or(DEFAULT_PVD_RESOLUTION),
+        };
+        let nodes = 8;
+        let phi: Vec<f64> = (0..nodes)
+            .map(|j| std::f64::consts::TAU * j as f64 / nodes as f64)
+            .collect();
+        let zero = vec![0.0; nodes];
+        let shape = mesh::tread_shape_from_nodes(&phi, 0.0, &zero, &zero, &zero)
+            .map_err(|e| Failure::Other(anyhow::Error::new(e)))?;
+        out.mesh(
+            tyre,
+            &Sidewall::new(tyre.geometry(), reading),
+            &shape,
+            (f64::NAN, f64::NAN),
+            tyre.geometry().tread_radius(),
+        )?;
+        Ok(Some(out))
+    }
+
+    /// One frame's mesh.
+    fn mesh(
+        &self,
+        tyre: &Tyre,
+        sidewall: &Sidewall,
+        shape: &tyre::steady::TreadShape,
+        contact: (f64, f64),
+        centre_height: f64,
+    ) -> Result<SurfaceMesh, Failure> {
+        let (n_phi, n_psi) = self.resolution;
+        mesh::deformed_sidewall_of(
+            tyre.geometry(),
+            sidewall,
+            shape,
+            contact,
+            centre_height,
+            n_phi,
+            n_psi,
+            self.scale.0,
+        )
+        .map_err(super::shape::mesh_failure)
+    }
+
+    /// The collection of run `label`: the `--pvd` path itself for a single run, else
+    /// `FILE-LABEL.pvd` (characters other than letters, digits, `.`, `-` and `_` in the label
+    /// replaced by `_`).
+    fn path_of(&self, label: &str, runs: usize) -> PathBuf {
+        if runs <= 1 {
+            return self.path.clone();
+        }
+        let stem = self
+            .path
+            .file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default();
+        let label: String = label
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || matches!(c, '.' | '-' | '_') {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        self.path.with_file_name(format!("{stem}-{label}.pvd"))
+    }
+
+    /// The frames of `run`: one per tread snapshot, the tread shape from its node samples
+    /// (D5.1), the contact edges from the sample nearest in time (none when that sample has no
+    /// contact), the centre at the snapshot's hub height `X3`, moved into the world by the
+    /// hub's `X1, X2` and yaw `β`.
+    fn frames(&self, run: &Run, tyre: &Tyre, sidewall: &Sidewall) -> Result<Vec<Frame>, Failure> {
+        let samples = &run.samples;
+        let mut frames = Vec::with_capacity(run.snapshots.len());
+        for snap in &run.snapshots {
+            let shape =
+                mesh::tread_shape_from_nodes(&snap.phi, snap.hub.spin, &snap.u, &snap.v, &snap.w)
+                    .map_err(|e| {
+                    Failure::Other(anyhow::Error::new(e).context(format!(
+                        "the tread of run `{}` at t = {} s",
+                        run.label, snap.time
+                    )))
+                })?;
+            let k = samples.partition_point(|s| s.time < snap.time);
+            let nearest = [k.checked_sub(1), Some(k)]
+                .into_iter()
+                .flatten()
+                .filter_map(|i| samples.get(i))
+                .min_by(|a, b| {
+                    (a.time - snap.time)
+                        .abs()
+                        .total_cmp(&(b.time - snap.time).abs())
+                });
+            let contact = nearest
+                .and_then(|s| s.edges)
+                .map_or((f64::NAN, f64::NAN), |e| (e.alpha1, e.alpha2));
+            let h = snap.hub.position;
+            frames.push(Frame {
+                time: snap.time,
+                mesh: self.mesh(tyre, sidewall, &shape, contact, h[2])?,
+                hub: [h[0], h[1]],
+                yaw: snap.hub.yaw,
+            });
+        }
+        Ok(frames)
+    }
+
+    /// Writes one collection per run; returns the `.pvd` paths and a line for the summary.
+    fn write(
+        &self,
+        sim: &Simulation,
+        tyre: &Tyre,
+        reading: Reading,
+    ) -> Result<(Vec<PathBuf>, String), Failure> {
+        let sidewall = Sidewall::new(tyre.geometry(), reading);
+        let mut paths = Vec::with_capacity(sim.runs.len());
+        let mut frames_written = 0;
+        for run in &sim.runs {
+            let frames = self.frames(run, tyre, &sidewall)?;
+            let path = self.path_of(&run.label, sim.runs.len());
+            pvd::write_series(&frames, &path).map_err(Failure::Other)?;
+            frames_written += frames.len();
+            paths.push(path);
+        }
+        let (n_phi, n_psi) = self.resolution;
+        let (k, defaulted) = self.scale;
+        let note = format!(
+            "time series: {} frame(s) in {} collection(s), meshes of {n_phi} × {n_psi} points in \
+             the world frame (z up, ground z = 0); displacements drawn × {}{}",
+            frames_written,
+            paths.len(),
+            num(k, 6),
+            if defaulted {
+                " (default; --scale K to change)"
+            } else {
+                ""
+            }
+        );
+        Ok((paths, note))
+    }
+}
+
+/// Runs `tyre simulate`.
+pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
+    if args.list {
+        return list(args.json);
+    }
+    let scenario = scenario_of(&args.sim)?;
+    if args.snapshots.is_some() && args.out.is_none() && args.pvd.is_none() {
+        return Err(Failure::Usage(
+            "--snapshots writes FILE-tread.csv next to --out FILE.csv or sets the frames of \
+             --pvd FILE.pvd; give --out or --pvd"
+                .into(),
+        ));
+    }
+    let tyre = super::load_tyre(&args.tyre)?;
+    let reading = Reading::from(args.tyre.reading);
+    let rolling = RollingTyre::new(&tyre, reading);
+    let pvd_out = PvdOutput::of(args, &tyre, reading)?;
+    // Snapshots: --snapshots, else the scenario's; --pvd needs some, by default
+    // DEFAULT_PVD_FRAMES over the run.
+    let snapshot_interval = args.snapshots.or(scenario.snapshot_interval()).or_else(|| {
+        pvd_out.as_ref().map(|_| {
+            args.sim.duration.unwrap_or(scenario.duration()) / (DEFAULT_PVD_FRAMES - 1) as f64
+        })
+    });
+    let sim = run_simulation(
+        &rolling,
+        tyre.mass(),
+        &scenario,
+        &args.sim,
+        snapshot_interval,
+    )?;
 
     let write_file = |path: &Path, f: &dyn Fn(&mut dyn Write) -> std::io::Result<()>| {
         let wrap = |e: std::io::Error| {
@@ -177,6 +393,12 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
         }
         None => {}
     }
+    let mut notes = Vec::new();
+    if let Some(p) = &pvd_out {
+        let (paths, note) = p.write(&sim, &tyre, reading)?;
+        files.extend(paths);
+        notes.push(note);
+    }
 
     if args.json {
         let mut out = std::io::stdout().lock();
@@ -187,7 +409,10 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
         writeln!(out)?;
         out.flush()?;
     } else {
-        let text = summary_table(&scenario, tyre.name(), rolling.tread_radius, &sim, &files);
+        let mut text = summary_table(&scenario, tyre.name(), rolling.tread_radius, &sim, &files);
+        for n in &notes {
+            let _ = writeln!(text, "{n}");
+        }
         if args.out.is_some() {
             let mut out = std::io::stdout().lock();
             out.write_all(text.as_bytes())?;

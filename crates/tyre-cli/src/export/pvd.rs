@@ -28,9 +28,6 @@
 //!
 //! with `timestep` in seconds (shortest decimal that reads back as the same `f64`).
 
-// `tyre simulate` will call this module; until then only its tests do.
-#![cfg_attr(not(test), allow(dead_code))]
-
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 

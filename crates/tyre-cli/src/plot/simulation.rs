@@ -6,9 +6,6 @@
 //! moments applied to the disc with the paper's signs (2.8), angles in radians except where a
 //! field says degrees.
 
-// `tyre simulate` will draw these; until then only the tests do.
-#![cfg_attr(not(test), allow(dead_code))]
-
 use std::f64::consts::TAU;
 use std::ops::Range;
 

@@ -55,8 +55,10 @@ pub struct Page<'a> {
     pub coeffs_json: String,
     /// Characteristics against load, or why they are missing.
     pub characteristics: Result<Vec<Row>, String>,
-    /// The pictures.
+    /// The pictures of the steady states.
     pub plots: Vec<Plot>,
+    /// The time history of a simulation.
+    pub simulation: Plot,
     /// The deformed tyre, or why it is missing.
     pub model: Result<Model, String>,
     /// The errata summary.
@@ -142,6 +144,7 @@ pub fn html(page: &Page<'_>) -> String {
     coefficients(&mut o, page);
     characteristics(&mut o, page);
     plots(&mut o, page);
+    simulation(&mut o, page);
     errata_section(&mut o, page);
     let _ = writeln!(
         o,
@@ -184,7 +187,8 @@ fn header(o: &mut String, page: &Page<'_>) {
         "<p class=\"meta\">coefficients: {}</p>\n<nav><a href=\"#validity\">validity</a>\
          <a href=\"#view3d\">3D view</a><a href=\"#parameters\">parameters</a>\
          <a href=\"#coefficients\">coefficients</a><a href=\"#characteristics\">characteristics</a>\
-         <a href=\"#plots\">plots</a><a href=\"#errata\">errata</a></nav>\n</header>",
+         <a href=\"#plots\">plots</a><a href=\"#simulation\">simulation</a>\
+         <a href=\"#errata\">errata</a></nav>\n</header>",
         esc(&origin)
     );
     for w in &r.warnings {
@@ -557,32 +561,49 @@ fn characteristics(o: &mut String, page: &Page<'_>) {
     o.push_str("</section>\n");
 }
 
+/// One picture with its heading and caption.
+fn figure(o: &mut String, p: &Plot) {
+    let _ = writeln!(
+        o,
+        "<figure class=\"plot\" id=\"{}\">\n<h3>{}</h3>",
+        p.id,
+        esc(p.heading)
+    );
+    match &p.svg {
+        Ok(svg) => {
+            // Drop an XML declaration, if any: inline SVG starts at the element.
+            let start = svg.find("<svg").unwrap_or(0);
+            o.push_str(svg[start..].trim_end());
+            o.push('\n');
+        }
+        Err(e) => {
+            let _ = writeln!(o, "<p>Not available: {}</p>", esc(e));
+        }
+    }
+    let _ = writeln!(
+        o,
+        "<figcaption>{}</figcaption>\n</figure>",
+        esc_code(&p.caption)
+    );
+}
+
 fn plots(o: &mut String, page: &Page<'_>) {
     o.push_str("<section id=\"plots\">\n<h2>Plots</h2>\n");
     for p in &page.plots {
-        let _ = writeln!(
-            o,
-            "<figure class=\"plot\" id=\"{}\">\n<h3>{}</h3>",
-            p.id,
-            esc(p.heading)
-        );
-        match &p.svg {
-            Ok(svg) => {
-                // Drop an XML declaration, if any: inline SVG starts at the element.
-                let start = svg.find("<svg").unwrap_or(0);
-                o.push_str(svg[start..].trim_end());
-                o.push('\n');
-            }
-            Err(e) => {
-                let _ = writeln!(o, "<p>Not available: {}</p>", esc(e));
-            }
-        }
-        let _ = writeln!(
-            o,
-            "<figcaption>{}</figcaption>\n</figure>",
-            esc_code(&p.caption)
-        );
+        figure(o, p);
     }
+    o.push_str("</section>\n");
+}
+
+fn simulation(o: &mut String, page: &Page<'_>) {
+    o.push_str(
+        "<section id=\"simulation\">\n<h2>Simulation</h2>\n<p>The time-domain model \
+         (<code>tyre simulate</code>, D5.22–D5.24): the tread as a ring of nodes that stick to \
+         the ground where they land, the hub driven by a rig, started from the steady state. \
+         After a step in slip angle the lateral force does not jump but builds up as the \
+         wheel rolls over about one relaxation length, as the stretched string predicts.</p>\n",
+    );
+    figure(o, &page.simulation);
     o.push_str("</section>\n");
 }
 

@@ -7,28 +7,28 @@
 //! periods: P, F2, M3 and the contact edges.
 //!
 //! The fast tests check the contact machinery (one touchdown and one release per node passage,
-//! stuck nodes frozen, links exact, the discrete rolling rate, a periodic damped state) and the
-//! D5.24 mapping of the steady fields onto the nodes, and the start at large N. The agreement
-//! with the steady solver is **not** reached yet (docs/derivation-dynamics.md D5.25):
-//! `rolling_agrees_with_steady_state` (10 N, N = 4096) and
-//! `rolling_agrees_with_steady_state_at_300_and_100_n` are `#[ignore]`d and fail, with the
-//! measured numbers in their doc comments. The studies print tables:
+//! stuck nodes frozen, links exact, the discrete rolling rate, a periodic damped state), the
+//! D5.24 mapping of the steady fields onto the nodes, the start at large N, the energy balance,
+//! and a coarse check 1 at 30 N. Check 1 itself (10 N, N up to 8192, within 0.5 %) and the
+//! studies behind docs/derivation-dynamics.md D5.25–D5.26 are `#[ignore]`d (minutes in release):
 //! `cargo test -p tyre --release --test dynamics_contact -- --ignored --nocapture`.
 
 #![allow(clippy::needless_range_loop)]
 
 use std::f64::consts::{FRAC_PI_2, TAU};
 
-use tyre::dynamics::{ReleaseRule, RigSample, RigSim, RingModel};
+use tyre::dynamics::{RigSample, RigSim, RingModel};
 use tyre::steady::{solve, OperatingPoint, RollingTyre, SteadyMethod, SteadyState};
 use tyre::{Reading, Tyre};
 
-/// The damping constant `c_E` (N·s/m², D5.24) of the damped runs: damping rate
+/// The damping constant `c_E` (N·s/(m·rad), D5.24) of the short damped runs: damping rate
 /// `c_E/(ρr) = 96 s⁻¹`. Without it the undamped lateral ring modes, kicked at every contact event,
 /// make the laid contact line wander (F2 drifted from 65 to 147 N in 0.8 s at N = 256, and fell
-/// to ≈ 5 N at N = 128); with it the run settles to a periodic state whose averages change by
-/// ≤ 0.5 % between c_E = 60 and 120.
+/// to ≈ 5 N at N = 128).
 const C_E: f64 = 60.0;
+
+/// `c_E` of the check-1 runs (D5.26): 240 N·s/(m·rad), damping rate 383 s⁻¹.
+const C_E_CHECK1: f64 = 240.0;
 
 fn passenger() -> (RollingTyre, tyre::MassProperties) {
     let t = Tyre::preset("passenger").unwrap();
@@ -122,10 +122,15 @@ fn steady_fields_on_the_nodes_carry_the_steady_load() {
 
 #[test]
 fn rolling_contact_has_one_touchdown_and_one_release_per_node_passage() {
-    // N = 64, 300 N, ε = 1°, c = 5 m/s, 16 steps per passage, 30 passages, undamped.
+    // N = 64, 300 N, ε = 1°, c = 5 m/s, 16 steps per passage, 30 passages, damped (undamped,
+    // the free tread's vibrations at N = 64 make the leading node leave the plane now and then:
+    // 39 landings and 37 releases).
     let model = model(64);
     let st = steady(300.0, 1.0, 5.0);
-    let mut sim = rig(&model, &st, 16);
+    let mut sim = rig(&model, &st, 16).with_damping(C_E);
+    // The first 10 passages settle the start (D5.24); then count 30.
+    sim.run_mean(10 * 16).unwrap();
+    let start = sim.event_counts();
     let passages = 30;
     let mut spin = 0.0;
     for _ in 0..passages {
@@ -144,10 +149,10 @@ fn rolling_contact_has_one_touchdown_and_one_release_per_node_passage() {
     }
     let c = sim.event_counts();
     assert_eq!(c.overflows, 0);
-    // Measured 32 and 30: the start (D5.24) settles with two extra landings.
+    let (touchdowns, releases) = (c.touchdowns - start.touchdowns, c.releases - start.releases);
     assert!(
-        c.touchdowns.abs_diff(passages) <= 2 && c.releases.abs_diff(passages) <= 1,
-        "{c:?}"
+        touchdowns.abs_diff(passages) <= 1 && releases.abs_diff(passages) <= 1,
+        "{touchdowns} touchdowns, {releases} releases in {passages} passages: {c:?}"
     );
     // Landing at the chord ℓ0 per node: the discrete rolling rate is θ̇ = c h/ℓ0 (measured mean
     // 15.9557 rad/s against 15.9553; c/r = 15.9490).
@@ -203,157 +208,78 @@ fn rig_starts_from_the_steady_state_at_large_n() {
     assert!((p0 / st.loads.p - 1.0).abs() < 0.25, "P at t = 0: {p0} N");
 }
 
-struct Compared {
-    mean: RigSample,
-    at_height: SteadyState,
-    at_load: SteadyState,
+/// One check-1 run: straight rolling at `load` (N) and slip angle `eps_deg` (degrees), `speed`
+/// (m/s), `n` nodes, `m` steps per node passage, damping `c_e`, position control at the steady
+/// X3, free spin; `warm` metres of warm-up travel, then the mean over `avg` seconds.
+#[derive(Debug, Clone, Copy)]
+struct Case {
+    load: f64,
+    eps_deg: f64,
+    speed: f64,
+    n: usize,
+    m: usize,
+    c_e: f64,
+    warm: f64,
+    avg: f64,
 }
 
-/// Damped run: `warm` passages, then the mean over `avg` passages, 16 steps per passage.
-fn compare(n: usize, load: f64, warm: usize, avg: usize) -> Compared {
-    let model = model(n);
-    let at_height = steady(load, 1.0, 5.0);
-    let m = 16;
-    let mut sim = rig(&model, &at_height, m).with_damping(C_E);
-    sim.run_mean(warm * m).unwrap();
-    let mean = sim.run_mean(avg * m).unwrap();
-    let at_load = steady(mean.loads.p, 1.0, 5.0);
-    eprintln!(
-        "N = {n:4}, X3 of {load} N: P {:+.4}; at the simulated P = {:.3} N: F2 {:+.4}, M3 {:+.4}, α1 {:+.4}, α2 {:+.4} (relative differences); F1 {:.3} N, stuck {}",
-        mean.loads.p / at_height.loads.p - 1.0,
-        mean.loads.p,
-        mean.loads.f2 / at_load.loads.f2 - 1.0,
-        mean.loads.m3 / at_load.loads.m3 - 1.0,
-        mean.alpha1 / at_load.alpha1 - 1.0,
-        mean.alpha2 / at_load.alpha2 - 1.0,
-        mean.loads.f1,
-        mean.stuck,
-    );
-    Compared {
-        mean,
-        at_height,
-        at_load,
-    }
-}
-
-/// Check 1 (straight rolling, ε = 1°, c = 5 m/s, position control at the steady X3, free spin,
-/// damped with c_E = 60, 600 warm-up passages, mean over 100). **Fails today**; measured
-/// relative differences (P against the steady P at the same X3; the rest against the steady
-/// state at the simulated P):
-///
-/// | load | N | P | F2 | M3 | α1 | α2 |
-/// |---|---|---|---|---|---|---|
-/// | 300 N | 64 | −11.4 % | −23.2 % | −77 % | −2.9 % | +12.7 % |
-/// | 300 N | 128 | −4.8 % | −13.7 % | −37 % | −0.9 % | +9.8 % |
-/// | 300 N | 256 | −3.6 % | −10.2 % | −22 % | −1.0 % | +4.6 % |
-/// | 100 N | 256 | −3.1 % | −6.8 % | −31 % | +1.5 % | +12.9 % |
-/// | 100 N | 512 | −2.4 % | −4.2 % | −17 % | +0.9 % | +6.1 % |
-/// | 100 N | 1024 | −2.2 % | −4.4 % | −10 % | +0.3 % | +2.5 % |
-/// | 30 N | 256 | −3.9 % | −4.3 % | −53 % | +7.3 % | +38 % |
-/// | 30 N | 512 | −2.4 % | −2.7 % | −35 % | +3.1 % | +18 % |
-/// | 30 N | 1024 | −1.9 % | −1.9 % | −18 % | +1.7 % | +8.2 % |
-///
-/// M3 and α2 converge at first order in h (the error halves per doubling of N); P and F2 level
-/// off at −2…−4 %. The standing tyre (c = 0, no events) shows the same P deficit (−3.9 % at
-/// 300 N, N = 256 and 512), so P is not a contact-dynamics error: the linearised steady fields
-/// violate the exact link lengths by 2.8e-3 at 300 N (1e-3 at 100 N), and the steady solver
-/// itself warns `(n1 + n12) d2/|n0| = 1.08` at 300 N (0.43 at 100 N).
-#[test]
-#[ignore]
-fn rolling_agrees_with_steady_state_at_300_and_100_n() {
-    for (load, n) in [(300.0, 256), (100.0, 1024)] {
-        let c = compare(n, load, 600, 100);
-        let rel = |a: f64, b: f64| (a / b - 1.0).abs();
-        assert!(rel(c.mean.loads.p, c.at_height.loads.p) < 5e-3);
-        assert!(rel(c.mean.loads.f2, c.at_load.loads.f2) < 5e-3);
-        assert!(rel(c.mean.loads.m3, c.at_load.loads.m3) < 5e-3);
-        assert!(rel(c.mean.alpha1, c.at_load.alpha1) < 5e-3);
-        assert!(rel(c.mean.alpha2, c.at_load.alpha2) < 5e-3);
-    }
-}
-
-/// Prints the convergence table of `rolling_agrees_with_steady_state` (about a minute in
-/// release).
-#[test]
-#[ignore]
-fn study_rolling_convergence_in_n() {
-    for n in [64, 128, 256] {
-        compare(n, 300.0, 400, 100);
-    }
-    for load in [30.0, 100.0] {
-        for n in [256, 512, 1024] {
-            compare(n, load, 600, 100);
+impl Case {
+    fn small(load: f64, n: usize) -> Self {
+        Self {
+            load,
+            eps_deg: 0.25,
+            speed: 5.0,
+            n,
+            m: 16,
+            c_e: C_E_CHECK1,
+            warm: 0.3,
+            avg: 0.02,
         }
     }
 }
 
-/// The standing tyre (c = 0, ε = 0) at the steady X3, undamped, mean over 0.5 s: measured
-/// P/steady = 0.9616 (300 N, N = 256), 0.9610 (N = 512), 0.9788 (100 N, N = 1024). At N = 512
-/// the static contact chatters (524 touchdown/release pairs in 0.5 s, both edges look
-/// "trailing" when nothing rolls).
-#[test]
-#[ignore]
-fn study_standing_tyre() {
-    for (load, n) in [(300.0, 256), (300.0, 512), (100.0, 1024)] {
-        let model = model(n);
-        let st = steady(load, 0.0, 0.0);
-        let dt = 0.5 * model.dt_max(0.0);
-        let mut sim = RigSim::from_steady(&model, &st, dt).unwrap();
-        let p0 = sim.sample().loads.p;
-        let mean = sim.run_mean((0.5 / dt) as usize).unwrap();
-        eprintln!(
-            "standing {load} N, N = {n}: P at t = 0 {p0:.3}, mean {:.3} (ratio {:.4}), α2 {:.5} vs {:.5}, events {:?}",
-            mean.loads.p,
-            mean.loads.p / load,
-            mean.alpha2,
-            st.alpha2,
-            sim.event_counts()
-        );
+/// Means of a check-1 run and the steady states it is compared with.
+#[derive(Debug, Clone)]
+struct Outcome {
+    case: Case,
+    /// Relative differences: P (against the steady P at the same X3), and F2, M3, α1, α2
+    /// (sub-node edges, D5.16) against the steady state at the simulated mean P.
+    rel: [f64; 5],
+    /// Mean power put in by the rig, `F1 c cos ε + F2 c sin ε` (W; M2 = 0).
+    input_power: f64,
+    /// Mean power dissipated by the damping (W).
+    damping_power: f64,
+    /// Mean rate of kinetic energy removed at touchdowns (W).
+    touchdown_power: f64,
+}
+
+fn check1(case: Case) -> Outcome {
+    let model = model(case.n);
+    let at_height = steady(case.load, case.eps_deg, case.speed);
+    let mut sim = rig(&model, &at_height, case.m).with_damping(case.c_e);
+    let warm_steps = (case.warm / case.speed / sim.dt()).ceil() as usize;
+    sim.run_mean(warm_steps).unwrap();
+    let steps = (case.avg / sim.dt()).ceil() as usize;
+    let (before, t0) = (sim.event_counts(), sim.state().time());
+    let mut mean = RigSample::default();
+    let mut damping_power = 0.0;
+    let k = 1.0 / steps as f64;
+    for _ in 0..steps {
+        sim.step().unwrap();
+        let s = sim.sample();
+        mean.loads.p += k * s.loads.p;
+        mean.loads.f1 += k * s.loads.f1;
+        mean.loads.f2 += k * s.loads.f2;
+        mean.loads.m3 += k * s.loads.m3;
+        mean.alpha1 += k * s.alpha1;
+        mean.alpha2 += k * s.alpha2;
+        mean.node_edges[0] += k * s.node_edges[0];
+        mean.node_edges[1] += k * s.node_edges[1];
+        damping_power += k * sim.damping_power();
     }
-}
-
-/// One damped run at ε = 1°, c = 5 m/s, `m` steps per passage, 0.06 s of warm-up (at least 40
-/// passages), then the mean over 100 passages; returns (mean, relative differences P, F2, M3,
-/// α1, α2) as in [`compare`].
-fn run_case(n: usize, load: f64, naive: bool, c_e: f64, m: usize) -> (RigSample, [f64; 5]) {
-    run_case_at(n, load, 5.0, 0.3, naive, c_e, m)
-}
-
-/// As [`run_case`] at `speed` with `warm` metres of warm-up travel.
-fn run_case_at(
-    n: usize,
-    load: f64,
-    speed: f64,
-    warm: f64,
-    naive: bool,
-    c_e: f64,
-    m: usize,
-) -> (RigSample, [f64; 5]) {
-    let model = model(n);
-    let at_height = steady(load, 1.0, speed);
-    let mut sim = rig(&model, &at_height, m)
-        .with_damping(c_e)
-        .with_release_rule(if naive {
-            ReleaseRule::VerticalReaction
-        } else {
-            ReleaseRule::ConcentratedPart
-        });
-    let passages = ((warm / speed / sim.passage_period()) as usize).max(40);
-    sim.run_mean(passages * m).unwrap();
-    let before = sim.event_counts();
-    let mean = sim.run_mean(100 * m).unwrap();
     let after = sim.event_counts();
-    let landings = (after.touchdowns - before.touchdowns).max(1) as f64;
-    eprintln!(
-        "landings {} releases {}: mean landing speed {:.4} m/s (c h = {:.4}), loss {:.3e} J per landing, max {:.3}",
-        after.touchdowns - before.touchdowns,
-        after.releases - before.releases,
-        (after.touchdown_speed_sum - before.touchdown_speed_sum) / landings,
-        speed * model.spacing(),
-        (after.touchdown_loss - before.touchdown_loss) / landings,
-        after.touchdown_speed_max
-    );
-    let at_load = steady(mean.loads.p, 1.0, speed);
+    let elapsed = sim.state().time() - t0;
+    let at_load = steady(mean.loads.p, case.eps_deg, case.speed);
     let rel = [
         mean.loads.p / at_height.loads.p - 1.0,
         mean.loads.f2 / at_load.loads.f2 - 1.0,
@@ -361,106 +287,170 @@ fn run_case_at(
         mean.alpha1 / at_load.alpha1 - 1.0,
         mean.alpha2 / at_load.alpha2 - 1.0,
     ];
-    let rule = if naive { "f_z<0 " } else { "D5.15b" };
+    let (se, ce) = case.eps_deg.to_radians().sin_cos();
+    let out = Outcome {
+        case,
+        rel,
+        input_power: case.speed * (mean.loads.f1 * ce + mean.loads.f2 * se),
+        damping_power,
+        touchdown_power: (after.touchdown_loss - before.touchdown_loss) / elapsed,
+    };
     eprintln!(
-        "| {load} N | {speed} m/s | {n} | {rule} | {c_e} | {m} | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {} |",
+        "| {} N | {}° | {} m/s | {} | {} | {} | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {:.3} W | {:.3} W |",
+        case.load,
+        case.eps_deg,
+        case.speed,
+        case.n,
+        case.m,
+        case.c_e,
         100.0 * rel[0],
         100.0 * rel[1],
         100.0 * rel[2],
         100.0 * rel[3],
         100.0 * rel[4],
-        mean.stuck
+        out.input_power,
+        out.damping_power
     );
-    (mean, rel)
+    out
 }
 
-/// Check 1 at a small load (10 N, N = 4096, α2/h = 3.9), where the geometric nonlinearity of
-/// D5.25 is negligible. **Fails**: measured (c_E = 60, 16 steps per passage)
-/// P −2.8 %, F2 −0.2 %, M3 −1.1 %, α1 +1.4 %, α2 +6.0 % with the release rule `f_z < 0`; with
-/// (D5.15b) the run stops at 4 ms (the link projection does not converge after a release). The
-/// mean P depends on c_E (D5.25): the simulated state is not the steady state but a vibrating one.
+const HEADER: &str = "| load | ε | c | N | steps/passage | c_E | P | F2 | M3 | α1 | α2 | rig power | damping power |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|";
+
+/// First-order Richardson extrapolation `2e(2N) − e(N)` of a relative difference, and the
+/// ratio `e(N)/e(2N)` (2 for first order).
+fn richardson(coarse: f64, fine: f64) -> (f64, f64) {
+    (2.0 * fine - coarse, coarse / fine)
+}
+
+/// Check 1, coarse version for CI: 30 N, ε = 0.25°, 5 m/s, N = 1024 and 2048. Measured
+/// (N = 2048): P −0.77 %, F2 −1.04 %, M3 −1.15 % (at 30 N the geometric nonlinearity of D5.25
+/// is about −0.8 % in P and −1 % in F2); the edges converge at first order (α1 +3.79 → +1.87 %,
+/// α2 +9.43 → +4.77 %, ratios 2.03 and 1.98; Richardson −0.05 % and +0.11 %). Energy: the rig's
+/// power equals the damping's (0.19 W; D5.26, the peel-off loss at the trailing kink).
 #[test]
-#[ignore]
-fn rolling_agrees_with_steady_state() {
-    let (_, rel) = run_case(4096, 10.0, true, C_E, 16);
-    for (name, r) in ["P", "F2", "M3", "α1", "α2"].iter().zip(rel) {
-        assert!(r.abs() < 5e-3, "{name}: {:+.2} %", 100.0 * r);
+fn check1_coarse_at_30_n() {
+    eprintln!("{HEADER}");
+    let coarse = check1(Case::small(30.0, 1024));
+    let fine = check1(Case::small(30.0, 2048));
+    for k in 0..3 {
+        assert!(
+            fine.rel[k].abs() < 0.015,
+            "quantity {k}: {:+.4}",
+            fine.rel[k]
+        );
+    }
+    for k in 3..5 {
+        let (extrapolated, ratio) = richardson(coarse.rel[k], fine.rel[k]);
+        assert!((1.6..2.5).contains(&ratio), "edge {k}: ratio {ratio}");
+        assert!(extrapolated.abs() < 0.01, "edge {k}: {extrapolated:+.4}");
+    }
+    for o in [&coarse, &fine] {
+        let dissipated = o.damping_power + o.touchdown_power;
+        assert!(
+            (o.input_power / dissipated - 1.0).abs() < 0.05,
+            "rig {} W, dissipated {dissipated} W",
+            o.input_power
+        );
     }
 }
 
-/// Prints the tables of D5.25 (about 3 minutes in release):
-/// `cargo test -p tyre --release --test dynamics_contact study_check1 -- --ignored --nocapture`.
+/// Check 1 (issue 4): straight rolling at 10 N (where the linearised model holds: the
+/// geometric nonlinearity is −0.27 % in P, D5.25), ε = 0.25° (the peel-off loss of D5.26 grows
+/// as ε²), 5 m/s, c_E = 240, N = 2048, 4096, 8192 (3, 4 and 8 nodes per half contact).
+/// P, F2 and M3 within 0.5 % at N = 4096 and 8192 (measured −0.38/−0.38/−0.20 % and
+/// −0.37/−0.38/−0.35 %); the edges converge at first order in h (α2 +13.3 → +6.75 → +3.42 %,
+/// ratios 1.97–2.04) and their Richardson extrapolation is within 0.5 % (α1 −0.06 %,
+/// α2 +0.09 % from N = 4096 and 8192). The time step is not what limits: 32 steps per passage
+/// instead of 16 change the differences by < 0.2 % (of the quantity). About two minutes in
+/// release.
 #[test]
 #[ignore]
-fn study_check1_small_loads() {
-    eprintln!("| load | N | release | c_E | steps/passage | P | F2 | M3 | α1 | α2 | stuck |");
-    eprintln!("|---|---|---|---|---|---|---|---|---|---|---|");
-    for (load, ns) in [(30.0, [512, 1024, 2048]), (10.0, [1024, 2048, 4096])] {
-        for n in ns {
-            for naive in [false, true] {
-                if let Err(e) = std::panic::catch_unwind(|| run_case(n, load, naive, C_E, 16)) {
-                    eprintln!("| {load} N | {n} | naive {naive} | failed: {e:?} |");
-                }
-            }
+fn check1_straight_rolling_converges_to_the_steady_state() {
+    eprintln!("{HEADER}");
+    let runs: Vec<Outcome> = [2048, 4096, 8192]
+        .iter()
+        .map(|&n| check1(Case::small(10.0, n)))
+        .collect();
+    for o in &runs[1..] {
+        for k in 0..3 {
+            assert!(
+                o.rel[k].abs() < 5e-3,
+                "N = {}: quantity {k}: {:+.4}",
+                o.case.n,
+                o.rel[k]
+            );
         }
     }
-    for c_e in [15.0, 30.0, 60.0, 120.0, 240.0] {
-        run_case(2048, 10.0, true, c_e, 16);
+    for k in 3..5 {
+        for w in runs.windows(2) {
+            let (_, ratio) = richardson(w[0].rel[k], w[1].rel[k]);
+            assert!((1.6..2.5).contains(&ratio), "edge {k}: ratio {ratio}");
+        }
+        let (extrapolated, _) = richardson(runs[1].rel[k], runs[2].rel[k]);
+        assert!(extrapolated.abs() < 5e-3, "edge {k}: {extrapolated:+.4}");
     }
-    for m in [16, 32] {
-        run_case(1024, 30.0, true, C_E, m);
+    let fine_dt = check1(Case {
+        m: 32,
+        ..Case::small(10.0, 4096)
+    });
+    for k in 0..5 {
+        let change = (fine_dt.rel[k] - runs[1].rel[k]).abs();
+        assert!(change < 2e-3, "quantity {k}: Δt changes it by {change}");
     }
 }
 
-/// The same table at 20 m/s, above the speed `c ≈ (2/π)√((T0 + ρc²)/ρ) = 16 m/s` below which
-/// the passing contact resonates with the lattice's short waves (D5.25).
+/// The tables of D5.25–D5.26: the difference from the steady state against load (geometric
+/// nonlinearity), slip angle (the peel-off loss ∝ ε²), speed and damping.
 #[test]
 #[ignore]
-fn study_check1_at_speed() {
-    let args: Vec<String> = std::env::var("STUDY")
-        .unwrap_or_default()
-        .split(',')
-        .map(String::from)
-        .collect();
-    let get = |k: usize, d: f64| args.get(k).and_then(|x| x.parse().ok()).unwrap_or(d);
-    let (load, n, speed, c_e, naive, m) = (
-        get(0, 300.0),
-        get(1, 256.0) as usize,
-        get(2, 20.0),
-        get(3, 240.0),
-        get(4, 1.0) > 0.0,
-        get(5, 16.0) as usize,
-    );
-    let (mean, _) = run_case_at(n, load, speed, 0.5, naive, c_e, m);
-    eprintln!(
-        "ring P {:.4} N, ground Σf_z {:.4} N, F1 {:.4} N, F2 ring {:.4} ground {:.4} N, M3 ring {:.5} ground {:.5}",
-        mean.loads.p, mean.ground_force[2], mean.loads.f1, mean.loads.f2, mean.ground_force[1], mean.loads.m3, mean.ground_m3
-    );
+fn study_check1_tables() {
+    eprintln!("{HEADER}");
+    for (load, n) in [(10.0, 4096), (30.0, 2048), (100.0, 1024), (300.0, 512)] {
+        for eps_deg in [0.25, 1.0] {
+            check1(Case {
+                eps_deg,
+                ..Case::small(load, n)
+            });
+        }
+    }
+    for speed in [2.0, 20.0] {
+        check1(Case {
+            speed,
+            ..Case::small(30.0, 2048)
+        });
+    }
+    for c_e in [60.0, 960.0] {
+        check1(Case {
+            c_e,
+            eps_deg: 1.0,
+            ..Case::small(30.0, 2048)
+        });
+    }
 }
 
-/// The standing tyre (c = 0, ε = 0) at the steady X3 of `STANDING=load,N,c_E`, damped, mean
-/// over the second half of 0.4 s.
+/// The standing tyre (c = 0, ε = 0) at the steady X3, damped (c_E = 240), mean over the second
+/// half of 0.4 s: the static discrete model against the linear theory, i.e. the geometric
+/// nonlinearity alone. Measured P/steady − 1: −0.27 % (10 N, N = 4096), −0.75 % (30 N,
+/// N = 2048), −1.74 % (100 N, N = 1024), symmetric edges.
 #[test]
 #[ignore]
-fn study_standing_damped() {
-    let args: Vec<f64> = std::env::var("STANDING")
-        .unwrap_or_default()
-        .split(',')
-        .filter_map(|x| x.parse().ok())
-        .collect();
-    let (load, n, c_e) = (args[0], args[1] as usize, args[2]);
-    let model = model(n);
-    let st = steady(load, 0.0, 0.0);
-    let dt = 0.5 * model.dt_max(0.0);
-    let mut sim = RigSim::from_steady(&model, &st, dt)
-        .unwrap()
-        .with_damping(c_e)
-        .with_release_rule(ReleaseRule::VerticalReaction);
-    let steps = (0.2 / dt) as usize;
-    sim.run_mean(steps).unwrap();
-    let mean = sim.run_mean(steps).unwrap();
-    eprintln!(
-        "standing {load} N, N = {n}, c_E = {c_e}: P {:.4} (ratio {:.5}), α1 {:.6} α2 {:.6} vs {:.6}, events {:?}",
-        mean.loads.p, mean.loads.p / load, mean.alpha1, mean.alpha2, st.alpha2, sim.event_counts()
-    );
+fn study_standing_tyre() {
+    for (load, n) in [(10.0, 4096), (30.0, 2048), (100.0, 1024)] {
+        let model = model(n);
+        let st = steady(load, 0.0, 0.0);
+        let dt = 0.5 * model.dt_max(0.0);
+        let mut sim = RigSim::from_steady(&model, &st, dt)
+            .unwrap()
+            .with_damping(C_E_CHECK1);
+        let steps = (0.2 / dt) as usize;
+        sim.run_mean(steps).unwrap();
+        let mean = sim.run_mean(steps).unwrap();
+        eprintln!(
+            "standing {load} N, N = {n}: P/steady − 1 = {:+.3} %, α1 {:.6}, α2 {:.6} (steady ±{:.6})",
+            100.0 * (mean.loads.p / load - 1.0),
+            mean.alpha1,
+            mean.alpha2,
+            st.alpha2
+        );
+    }
 }

@@ -57,6 +57,11 @@ pub struct RigSample {
     pub alpha1: f64,
     /// Trailing edge α2 (sub-node, D5.16), rad.
     pub alpha2: f64,
+    /// The edges by whole nodes, rad: `α` of the first stuck node − h/2 and of the last + h/2.
+    /// A sawtooth of amplitude h in time; its mean over whole node passages is the edge without
+    /// the bias of an interpolation (each node is stuck while `α ∈ [α1, α2]`), so check 1
+    /// compares these means.
+    pub node_edges: [f64; 2],
     /// Number of stuck nodes.
     pub stuck: usize,
     /// Spin rate θ̇, rad/s.
@@ -82,6 +87,8 @@ impl RigSample {
         self.ground_m3 += k * s.ground_m3;
         self.alpha1 += k * s.alpha1;
         self.alpha2 += k * s.alpha2;
+        self.node_edges[0] += k * s.node_edges[0];
+        self.node_edges[1] += k * s.node_edges[1];
         self.stuck += s.stuck;
         self.spin_rate += k * s.spin_rate;
         self.slip_angle += k * s.slip_angle;
@@ -126,6 +133,8 @@ pub struct EventCounts {
     pub touchdown_speed_max: f64,
     /// Kinetic energy removed at touchdowns, J (D5.14: the capture is inelastic).
     pub touchdown_loss: f64,
+    /// Steps redone in pieces because the link projection failed at the full step.
+    pub split_steps: usize,
 }
 
 /// Rig-mode simulation of straight rolling with contact.
@@ -144,6 +153,8 @@ pub struct RigSim<'m> {
     backup: State,
     backup_contact: ContactSet,
     backup_f: Vec<V3>,
+    /// The state at the start of the current step (to redo it in pieces).
+    step_start: (State, ContactSet, Vec<V3>, HubPath),
     w: Vec<f64>,
     solver: LinkSolver,
     old_links: Vec<V3>,
@@ -414,6 +425,7 @@ impl<'m> RigSim<'m> {
             backup: state.clone(),
             backup_contact: contact.clone(),
             backup_f: vec![[0.0; 3]; n],
+            step_start: (state.clone(), contact.clone(), vec![[0.0; 3]; n], path),
             state,
             contact,
             w: vec![0.0; n],
@@ -461,6 +473,23 @@ impl<'m> RigSim<'m> {
     pub fn with_damping(mut self, c_e: f64) -> Self {
         self.damping_rate = c_e.max(0.0) / (self.model.node_mass() / self.model.spacing());
         self
+    }
+
+    /// Power dissipated by the damping of D5.24 at the current state, W (`2R`, `R` its
+    /// Rayleigh function; 0 without damping): a measure of the motion that is not steady rolling.
+    pub fn damping_power(&self) -> f64 {
+        if self.damping_rate == 0.0 {
+            return 0.0;
+        }
+        let m = self.model.node_mass();
+        let sum: f64 = self
+            .damp
+            .iter()
+            .zip(&self.contact.stuck)
+            .filter(|(_, s)| !**s)
+            .map(|(d, _)| d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+            .sum();
+        m * sum / self.damping_rate
     }
 
     /// The time step, s.
@@ -560,8 +589,8 @@ impl<'m> RigSim<'m> {
         }
         let disc = st.disc;
         let time = st.time;
-        let (a1, a2) = self.edges();
-        self.sample = self.make_sample(dg, gf, gm3, a1, a2, disc, time);
+        let [a1, a2, n1, n2] = self.edges();
+        self.sample = self.make_sample(dg, gf, gm3, [a1, a2, n1, n2], disc, time);
     }
 
     /// The output sample: loads applied to the disc `I q̈ + ∂V/∂q` (D5.17), with the prescribed
@@ -572,8 +601,7 @@ impl<'m> RigSim<'m> {
         dg: [f64; 5],
         ground_force: [f64; 3],
         ground_m3: f64,
-        alpha1: f64,
-        alpha2: f64,
+        edges: [f64; 4],
         disc: DiscState,
         time: f64,
     ) -> RigSample {
@@ -617,8 +645,9 @@ impl<'m> RigSim<'m> {
             },
             ground_force,
             ground_m3,
-            alpha1,
-            alpha2,
+            alpha1: edges[0],
+            alpha2: edges[1],
+            node_edges: [edges[2], edges[3]],
             stuck: self.contact.count(),
             spin_rate: disc.spin_rate,
             hub: disc,
@@ -628,7 +657,7 @@ impl<'m> RigSim<'m> {
     }
 
     /// Sub-node edges (D5.16) of the longest stuck run (forward rolling).
-    fn edges(&self) -> (f64, f64) {
+    fn edges(&self) -> [f64; 4] {
         let n = self.model.nodes();
         let h = self.model.spacing();
         let stuck = &self.contact.stuck;
@@ -646,7 +675,7 @@ impl<'m> RigSim<'m> {
             }
         }
         if best.1 == 0 || best.1 == n {
-            return (f64::NAN, f64::NAN);
+            return [f64::NAN; 4];
         }
         let theta = self.state.disc.spin;
         let alpha = |k: isize| {
@@ -667,7 +696,7 @@ impl<'m> RigSim<'m> {
         .clamp(alpha(first - 1), alpha(first));
         let a2 = contact::sub_node_edge(alpha(last + 1), z(last + 1), alpha(last + 2), z(last + 2))
             .clamp(alpha(last), alpha(last + 1));
-        (a1, a2)
+        [a1, a2, alpha(first) - 0.5 * h, alpha(last) + 0.5 * h]
     }
 
     /// The damping accelerations of the free nodes at the current state into `self.damp`, and
@@ -855,6 +884,7 @@ impl<'m> RigSim<'m> {
     /// The earliest event of the trial step just taken (fraction of the step, event).
     fn detect(&self) -> Option<(f64, Event)> {
         let n = self.model.nodes();
+        let spin_speed = self.backup.disc.spin_rate * self.model.radius();
         let stuck = &self.backup_contact.stuck;
         let mut best: Option<(f64, Event)> = None;
         let mut consider = |s: f64, e: Event| {
@@ -864,7 +894,22 @@ impl<'m> RigSim<'m> {
         };
         for j in 0..n {
             if stuck[j] {
-                if !stuck[(j + 1) % n] {
+                // Material leaves the plane at the trailing edge of the rolling direction: the
+                // +α side when θ̇ > 0. A tyre at rest (tread speed below 1 mm/s) may release at
+                // either edge under the vertical-reaction rule; at the leading edge of a rolling
+                // tyre a tensile reaction on a node that has just landed is the O(h) pull of the
+                // first free link, not a lift-off. (D5.15b) is written for θ̇ > 0.
+                let plus = !stuck[(j + 1) % n];
+                let minus = !stuck[(j + n - 1) % n];
+                let vertical = self.release == ReleaseRule::VerticalReaction;
+                let edge = if !vertical || spin_speed > 1e-3 {
+                    plus
+                } else if spin_speed < -1e-3 {
+                    minus
+                } else {
+                    plus || minus
+                };
+                if edge {
                     let rf = |f: &[V3]| {
                         if self.release == ReleaseRule::VerticalReaction {
                             f[j][2]
@@ -973,8 +1018,35 @@ impl<'m> RigSim<'m> {
                 speed,
             });
         }
-        let mut remaining = self.dt;
-        let tiny = 1e-9 * self.dt;
+        self.step_start.0.clone_from(&self.state);
+        self.step_start.1.clone_from(&self.contact);
+        self.step_start.2.copy_from_slice(&self.f);
+        self.step_start.3 = self.path;
+        let counts = self.counts;
+        let mut result = self.advance(self.dt);
+        // A step whose link projection fails (a contact event that leaves a nearly straight
+        // free chain between anchors) is redone as two halves, up to three times.
+        let mut pieces = 1;
+        while matches!(result, Err(DynamicsError::ConstraintSolve { .. })) && pieces < 8 {
+            self.state.clone_from(&self.step_start.0);
+            self.contact.clone_from(&self.step_start.1);
+            self.f.copy_from_slice(&self.step_start.2);
+            self.path = self.step_start.3;
+            self.counts = counts;
+            pieces *= 2;
+            let piece = self.dt / pieces as f64;
+            result = (0..pieces).try_for_each(|_| self.advance(piece));
+        }
+        if pieces > 1 && result.is_ok() {
+            self.counts.split_steps += 1;
+        }
+        result
+    }
+
+    /// Advances by `span` (s), resolving the contact events inside it.
+    fn advance(&mut self, span: f64) -> Result<(), DynamicsError> {
+        let mut remaining = span;
+        let tiny = 1e-9 * span;
         let mut events = 0;
         loop {
             self.save();

@@ -2,8 +2,10 @@
 //!
 //! * `dynamics_rolling`: the benchmark, straight rolling **with contact** in rig mode
 //!   (passenger tyre, 300 N, ε = 1°, 20 m/s, free spin, the D5.24 damping `c_E = 60`), started
-//!   from the steady state, at the step `Δt = min(0.8·2/ω_max, ℓ0/(8c))` (D5.20; at least eight
-//!   steps per node passage so that each contact event is resolved);
+//!   from the steady state, at the step `Δt = min(0.8·2/ω_max, ℓ0/(4c))`: four steps per node
+//!   passage, the coarsest step whose error in the check-1 quantities stays within 0.5 %
+//!   (docs/derivation-dynamics.md D5.25: at 20 m/s 4 steps per passage are within 0.2 % of 16
+//!   for P, F2, M3 and 0.5 % for α2; 2 steps miss M3 by 2.6 %);
 //! * `dynamics_free_spin` (baseline, same run): free spin at 20 m/s from the spin-up state with
 //!   a small lateral m = 2 perturbation, no contact, at `Δt = 0.8·2/ω_max(20 m/s)`.
 //!
@@ -46,14 +48,15 @@ fn setup(n: usize) -> (RingModel, tyre::dynamics::State, f64) {
     (model, state, dt)
 }
 
-/// The rolling benchmark's steady state and time step at `n` nodes.
-fn rolling_setup(model: &RingModel) -> (SteadyState, f64) {
+/// The rolling benchmark's steady state and time step at `n` nodes (`per_passage` steps per
+/// node passage at most, and 0.8 of the stability limit).
+fn rolling_setup(model: &RingModel, per_passage: f64) -> (SteadyState, f64) {
     let tyre = Tyre::preset("passenger").expect("built-in preset");
     let rolling = RollingTyre::new(&tyre, Reading::Consistent);
     let mut point = OperatingPoint::straight(300.0, 1f64.to_radians());
     point.speed = 20.0;
     let steady = solve(&rolling, &point, SteadyMethod::Exact).expect("steady state");
-    let dt = (0.8 * 2.0 / model.omega_max(20.0)).min(model.link_length() / (8.0 * 20.0));
+    let dt = (0.8 * 2.0 / model.omega_max(20.0)).min(model.link_length() / (per_passage * 20.0));
     (steady, dt)
 }
 
@@ -72,28 +75,35 @@ fn median_of(runs: usize, mut f: impl FnMut()) -> f64 {
 
 fn bench(c: &mut Criterion) {
     let mut rolling = Vec::new();
+    let mut coarse = Vec::new();
     {
         let mut group = c.benchmark_group("dynamics_rolling");
         group.sample_size(10);
         for n in [64, 128, 256] {
             let (model, _, _) = setup(n);
-            let (steady, dt) = rolling_setup(&model);
-            let steps = (SIMULATED / dt).round() as usize;
-            let start = RigSim::from_steady(&model, &steady, dt)
-                .expect("rig")
-                .with_damping(60.0);
-            let run = || {
-                let mut sim = start.clone();
-                for _ in 0..steps {
-                    sim.step().expect("step");
+            let mut run_at = |per_passage: f64, measure: bool| {
+                let (steady, dt) = rolling_setup(&model, per_passage);
+                let steps = (SIMULATED / dt).round() as usize;
+                let start = RigSim::from_steady(&model, &steady, dt)
+                    .expect("rig")
+                    .with_damping(60.0);
+                let run = || {
+                    let mut sim = start.clone();
+                    for _ in 0..steps {
+                        sim.step().expect("step");
+                    }
+                    black_box(sim.sample().loads.f2)
+                };
+                if measure {
+                    group.bench_function(format!("N={n}"), |b| b.iter(run));
                 }
-                black_box(sim.sample().loads.f2)
+                let median = median_of(7, || {
+                    run();
+                });
+                (n, dt, steps, median)
             };
-            group.bench_function(format!("N={n}"), |b| b.iter(run));
-            let median = median_of(7, || {
-                run();
-            });
-            rolling.push((n, dt, steps, median));
+            rolling.push(run_at(4.0, true));
+            coarse.push(run_at(1.0, false));
         }
         group.finish();
     }
@@ -131,6 +141,15 @@ fn bench(c: &mut Criterion) {
             median / (steps * n) as f64 * 1e9,
             median / median0,
             (median / steps as f64) / (median0 / steps0 as f64)
+        );
+    }
+    eprintln!("  at the stability-limited step 0.8·2/ω_max (about 2 steps per passage, M3 then off by 2.6 %, D5.25), for comparison: more events per step, each redone in pieces, cost more than the steps saved:");
+    for (n, dt, steps, median) in coarse {
+        eprintln!(
+            "  N = {n:4}: dt = {:.3} ms, {steps} steps per {SIMULATED} s, median {:.2} ms -> real-time factor {:.1}",
+            dt * 1e3,
+            median * 1e3,
+            SIMULATED / median
         );
     }
     eprintln!("\nfree spin at 20 m/s, no contact, one core:");

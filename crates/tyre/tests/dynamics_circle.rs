@@ -70,6 +70,49 @@ fn circle_turn_force_and_centripetal_bookkeeping() {
     assert!(fast.3.loads.m3.abs() < 0.01, "{}", fast.3.loads.m3);
 }
 
+/// Check 1b (issue 4) on a circle at a load where the linearised model holds: 10 N, R = 5 m,
+/// 2 m/s, c_E = 240, 1 m of travel (the mean over the second half). Compared with the steady
+/// circle solver: P at the same X3, the turn force `F2 − mRω²` (the lateral force beyond the
+/// wheel's centripetal force, `C_Fφ/R` at low speed, D4.9) at the simulated P, and the edges.
+/// Measured (N = 2048 / 4096 / 8192): P −0.39/−0.34/−0.33 %, turn force −2.43/+0.59/−0.09 %,
+/// α1 +7.35/+3.68/+2.63 %, α2 +10.60/+5.29/+2.43 %. Asserted at N = 4096 and 8192: P and the
+/// turn force within 0.75 %, α2 by Richardson within 0.5 % (−0.43 %); α1 converges more slowly
+/// than first order between 4096 and 8192 (Richardson +1.6 %), asserted within 2 %. About three
+/// minutes in release.
+#[test]
+#[ignore]
+fn check1b_circle_converges_to_the_steady_state() {
+    let (t, _) = rolling();
+    let (load, radius, speed) = (10.0, 5.0, 2.0);
+    let st = circle(load, radius, speed);
+    let centripetal = t.wheel_mass * speed * speed / radius;
+    let mut rels = Vec::new();
+    for n in [4096, 8192] {
+        let m = simulate(n, &st, 240.0, 1.0);
+        let at_load = circle(m.loads.p, radius, speed);
+        let rel = [
+            m.loads.p / st.loads.p - 1.0,
+            (m.loads.f2 - centripetal) / (at_load.loads.f2 - centripetal) - 1.0,
+            m.alpha1 / at_load.alpha1 - 1.0,
+            m.alpha2 / at_load.alpha2 - 1.0,
+        ];
+        eprintln!(
+            "| {load} N | R = {radius} m | {speed} m/s | {n} | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % |",
+            100.0 * rel[0],
+            100.0 * rel[1],
+            100.0 * rel[2],
+            100.0 * rel[3]
+        );
+        rels.push(rel);
+    }
+    for r in &rels {
+        assert!(r[0].abs() < 7.5e-3 && r[1].abs() < 7.5e-3, "{r:?}");
+    }
+    let extrapolated = |k: usize| 2.0 * rels[1][k] - rels[0][k];
+    assert!(extrapolated(3).abs() < 5e-3, "α2: {:+.4}", extrapolated(3));
+    assert!(extrapolated(2).abs() < 2e-2, "α1: {:+.4}", extrapolated(2));
+}
+
 #[test]
 #[ignore]
 fn study_circle() {

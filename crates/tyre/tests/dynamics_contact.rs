@@ -454,3 +454,18 @@ fn study_standing_tyre() {
         );
     }
 }
+
+/// The time-step error at 20 m/s, 30 N, ε = 0.25°, N = 2048: 2 (≈ 0.8·dt_max), 4, 8 and 16
+/// steps per node passage (D5.20: at 20 m/s the stability limit is 1.6 steps per passage).
+#[test]
+#[ignore]
+fn study_time_step() {
+    eprintln!("{HEADER}");
+    for m in [2, 4, 8, 16] {
+        check1(Case {
+            speed: 20.0,
+            m,
+            ..Case::small(30.0, 2048)
+        });
+    }
+}

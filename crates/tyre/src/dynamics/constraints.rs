@@ -76,6 +76,45 @@ pub(crate) struct LinkSolver {
     trial: Vec<V3>,
 }
 
+/// Solves the cyclic tridiagonal system of [`solve_cyclic`] when it is open at `start`
+/// (`sub[start] = 0` and `sup[start − 1] = 0`): a Thomas sweep over `start, start + 1, …` (mod n).
+fn solve_open(
+    start: usize,
+    sub: &[f64],
+    diag: &[f64],
+    sup: &[f64],
+    rhs: &[f64],
+    x: &mut [f64],
+    cp: &mut [f64],
+) {
+    let n = diag.len();
+    // The sweep order start, start + 1, …, n − 1, 0, …, start − 1, without a modulo per entry.
+    let order = (start..n).chain(0..start);
+    let mut prev: Option<usize> = None;
+    for k in order.clone() {
+        match prev {
+            None => {
+                cp[k] = sup[k] / diag[k];
+                x[k] = rhs[k] / diag[k];
+            }
+            Some(km) => {
+                let denom = diag[k] - sub[k] * cp[km];
+                cp[k] = sup[k] / denom;
+                x[k] = (rhs[k] - sub[k] * x[km]) / denom;
+            }
+        }
+        prev = Some(k);
+    }
+    // Back substitution; the last row's super-diagonal is the open corner (0).
+    let mut next: Option<usize> = None;
+    for k in (start..n).chain(0..start).rev() {
+        if let Some(kp) = next {
+            x[k] -= cp[k] * x[kp];
+        }
+        next = Some(k);
+    }
+}
+
 /// Solves the cyclic tridiagonal system with `sub[i]` at `(i, i−1)`, `diag[i]`, `sup[i]` at
 /// `(i, i+1)` (indices mod n) by the Thomas algorithm with the Sherman–Morrison corner
 /// correction. Overwrites `x`; `z`, `cp` are scratch.
@@ -215,15 +254,29 @@ impl LinkSolver {
     }
 
     fn solve(&mut self) {
-        solve_cyclic(
-            &self.sub,
-            &self.diag,
-            &self.sup,
-            &self.rhs,
-            &mut self.x,
-            &mut self.z,
-            &mut self.cp,
-        );
+        // A stuck node (inverse mass 0) decouples its two links: the ring is then open there and
+        // a plain Thomas sweep starting at that link solves it, at half the cyclic cost.
+        let n = self.diag.len();
+        match (0..n).find(|&k| self.sub[k] == 0.0 && self.sup[(k + n - 1) % n] == 0.0) {
+            Some(start) => solve_open(
+                start,
+                &self.sub,
+                &self.diag,
+                &self.sup,
+                &self.rhs,
+                &mut self.x,
+                &mut self.cp,
+            ),
+            None => solve_cyclic(
+                &self.sub,
+                &self.diag,
+                &self.sup,
+                &self.rhs,
+                &mut self.x,
+                &mut self.z,
+                &mut self.cp,
+            ),
+        }
     }
 
     /// Solves `J W Jᵀ μ = rhs(k, k + 1)`, the symmetric link matrix of the links `l` (entries
@@ -256,6 +309,36 @@ impl LinkSolver {
         self.lambda.copy_from_slice(&self.x);
     }
 
+    /// As [`LinkSolver::project_positions_checked`], starting Newton from the multipliers
+    /// `initial` (those of the previous projection, kg) times `scale` (e.g. `(Δt/Δt_prev)²`, since
+    /// `λ = (Δt²/2)μ`) instead of zero: they change little from step to step, so this saves
+    /// iterations.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn project_positions_warm<W: InvMass>(
+        &mut self,
+        pos: &mut [V3],
+        old: &[V3],
+        w: W,
+        l0sq: f64,
+        tol: f64,
+        max_iter: usize,
+        time: f64,
+        initial: &[f64],
+        scale: f64,
+    ) -> Result<usize, DynamicsError> {
+        let (iterations, residual) =
+            self.project_positions(pos, old, w, l0sq, tol, max_iter, Some((initial, scale)));
+        if residual < PROJECTION_TOLERANCE {
+            Ok(iterations)
+        } else {
+            Err(DynamicsError::ConstraintSolve {
+                time,
+                residual,
+                iterations,
+            })
+        }
+    }
+
     /// [`LinkSolver::project_positions`], failing with [`DynamicsError::ConstraintSolve`] (at
     /// time `time`, s) unless the relative residual ends below [`PROJECTION_TOLERANCE`].
     /// Returns the Newton iterations done.
@@ -270,7 +353,7 @@ impl LinkSolver {
         max_iter: usize,
         time: f64,
     ) -> Result<usize, DynamicsError> {
-        let (iterations, residual) = self.project_positions(pos, old, w, l0sq, tol, max_iter);
+        let (iterations, residual) = self.project_positions(pos, old, w, l0sq, tol, max_iter, None);
         // Rejects NaN and infinity as well.
         if residual < PROJECTION_TOLERANCE {
             Ok(iterations)
@@ -289,6 +372,7 @@ impl LinkSolver {
     /// of the configuration whose constraint gradients are used. Returns
     /// `(iterations, residual)`, the residual over the links that are not dropped; the
     /// multipliers are in `self.multipliers()` (units kg·m⁻²·m² = kg: `λ = (Δt²/2) μ`).
+    #[allow(clippy::too_many_arguments)]
     fn project_positions<W: InvMass>(
         &mut self,
         pos: &mut [V3],
@@ -297,9 +381,31 @@ impl LinkSolver {
         l0sq: f64,
         tol: f64,
         max_iter: usize,
+        warm: Option<(&[f64], f64)>,
     ) -> (usize, f64) {
         let n = pos.len();
-        self.lambda.iter_mut().for_each(|l| *l = 0.0);
+        match warm {
+            Some((initial, scale)) if scale.is_finite() && initial.len() == n => {
+                // Start from the scaled previous multipliers (0 on dropped links).
+                for k in 0..n {
+                    self.x[k] = if w.link(k, (k + 1) % n).is_some() {
+                        scale * initial[k]
+                    } else {
+                        0.0
+                    };
+                }
+                for i in 0..n {
+                    let im = (i + n - 1) % n;
+                    let a = 2.0 * w.at(i) * self.x[im];
+                    let b = 2.0 * w.at(i) * self.x[i];
+                    for c in 0..3 {
+                        pos[i][c] -= a * old[im][c] - b * old[i][c];
+                    }
+                }
+                self.lambda.copy_from_slice(&self.x);
+            }
+            _ => self.lambda.iter_mut().for_each(|l| *l = 0.0),
+        }
         let mut iterations = 0;
         let mut previous = f64::INFINITY;
         // Links of the current iterate; pos is updated in place by the accumulated correction.
@@ -389,6 +495,29 @@ mod tests {
         solve_cyclic(&sub, &diag, &sup, &rhs, &mut x, &mut z, &mut cp);
         for i in 0..n {
             assert!((x[i] - xs[i]).abs() < 1e-13, "{i}: {} vs {}", x[i], xs[i]);
+        }
+    }
+
+    #[test]
+    fn open_solver_matches_dense_product_and_the_cyclic_one() {
+        // Open between links 3 and 4 (a stuck node there): both solvers must agree.
+        let n = 9;
+        let mut sub: Vec<f64> = (0..n).map(|i| 0.3 + 0.01 * i as f64).collect();
+        let mut sup: Vec<f64> = (0..n).map(|i| -0.2 + 0.02 * i as f64).collect();
+        sub[4] = 0.0;
+        sup[3] = 0.0;
+        let diag: Vec<f64> = (0..n).map(|i| 2.0 + 0.1 * i as f64).collect();
+        let xs: Vec<f64> = (0..n).map(|i| (i as f64).cos() - 0.2).collect();
+        let rhs: Vec<f64> = (0..n)
+            .map(|i| sub[i] * xs[(i + n - 1) % n] + diag[i] * xs[i] + sup[i] * xs[(i + 1) % n])
+            .collect();
+        let (mut x, mut z, mut cp) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        solve_open(4, &sub, &diag, &sup, &rhs, &mut x, &mut cp);
+        let mut y = vec![0.0; n];
+        solve_cyclic(&sub, &diag, &sup, &rhs, &mut y, &mut z, &mut cp);
+        for i in 0..n {
+            assert!((x[i] - xs[i]).abs() < 1e-13, "{i}: {} vs {}", x[i], xs[i]);
+            assert!((x[i] - y[i]).abs() < 1e-13);
         }
     }
 }

@@ -20,14 +20,19 @@
 //!   tridiagonal solve for the velocities per step. Symplectic, time-reversible, second order,
 //!   constraints held to round-off. Stable for `Δt < 2/ω_max`, see [`RingModel::dt_max`].
 //!
-//! Free mode only: constant loads `F1, F2, P, M2, M3` ([`DiscLoads`], the paper's signs (2.8))
-//! applied to the disc, no gravity (the paper has none; `P` plays its role).
+//! Contact and driving ([`RigSim`], D5.14–D5.24): tread nodes stick where they land on the plane
+//! `x3 = 0` (the no-slip condition (2.3)) and leave it at the trailing edge when their vertical
+//! reaction would become tensile ([`ReleaseRule`]); events are timed inside the step. The hub is
+//! driven by a [`HubDrive`]: rig mode (speed, slip angle, path curvature, height or load, spin
+//! torque as functions of time, [`RigCommand`]) or free mode (applied `F1, F2, P, M2, M3`,
+//! [`DiscLoads`]). The steady-state-preserving damping of D5.24 (off by default) damps the
+//! motion that is not steady rolling. Started from the steady state (D5.24), constant inputs
+//! converge to it (check 1, docs/derivation-dynamics.md D5.25). Scenarios (built-in and TOML)
+//! and the simulation driver are in [`Scenario`] and [`simulate`].
 //!
-//! Rig mode with contact (first step, [`RigSim`]): straight rolling with the hub driven at
-//! constant velocity and height, free spin, nodes that stick where they land and are released
-//! by (D5.15b), started from the steady state (D5.24), with the optional
-//! steady-state-preserving damping of D5.24. Its agreement with the steady solver is not yet
-//! within the 0.5 % of check 1 (see `tests/dynamics_contact.rs`).
+//! The free ring without contact: [`Rattle`] with constant loads `F1, F2, P, M2, M3`
+//! ([`DiscLoads`], the paper's signs (2.8)) applied to the disc, no gravity (the paper has none;
+//! `P` plays its role).
 //!
 //! Units: SI throughout (m, s, kg, N, N·m, rad); the tread displacements `u, v, w` are
 //! dimensionless (displacement / r), as in the paper.

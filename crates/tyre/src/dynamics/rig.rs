@@ -28,6 +28,11 @@ use super::ring::{DiscState, RingModel, State, TreadField};
 use super::{DiscLoads, DynamicsError};
 use crate::steady::SteadyState;
 
+/// Relative link-length tolerance of the rig's position projection. Contact events already
+/// remove energy, so the round-off tolerance of the free ring (which conserves energy to
+/// O(Δt²)) buys nothing here; 1e-12 of ℓ0² saves a Newton iteration per step.
+const RIG_NEWTON_TOLERANCE: f64 = 1e-12;
+
 /// At most this many contact events are resolved inside one step.
 pub const MAX_EVENTS: usize = 6;
 
@@ -153,6 +158,9 @@ pub struct RigSim<'m> {
     backup: State,
     backup_contact: ContactSet,
     backup_f: Vec<V3>,
+    /// The position multipliers of the last projection (kg) and its step (s): Newton's start.
+    last_lambda: Vec<f64>,
+    last_lambda_dt: f64,
     /// The state at the start of the current step (to redo it in pieces).
     step_start: (State, ContactSet, Vec<V3>, HubPath),
     w: Vec<f64>,
@@ -160,7 +168,6 @@ pub struct RigSim<'m> {
     old_links: Vec<V3>,
     links: Vec<V3>,
     f: Vec<V3>,
-    grad: Vec<V3>,
     su: Vec<f64>,
     sv: Vec<f64>,
     sw: Vec<f64>,
@@ -425,6 +432,8 @@ impl<'m> RigSim<'m> {
             backup: state.clone(),
             backup_contact: contact.clone(),
             backup_f: vec![[0.0; 3]; n],
+            last_lambda: vec![0.0; n],
+            last_lambda_dt: 0.0,
             step_start: (state.clone(), contact.clone(), vec![[0.0; 3]; n], path),
             state,
             contact,
@@ -433,7 +442,6 @@ impl<'m> RigSim<'m> {
             old_links: vec![[0.0; 3]; n],
             links: vec![[0.0; 3]; n],
             f: vec![[0.0; 3]; n],
-            grad: vec![[0.0; 3]; n],
             su: vec![0.0; n],
             sv: vec![0.0; n],
             sw: vec![0.0; n],
@@ -539,6 +547,8 @@ impl<'m> RigSim<'m> {
     /// Re-projects the velocities, recomputes accelerations, reactions and the sample.
     fn after_change(&mut self) {
         let model = self.model;
+        // An event may have moved a node (a landing node is put on the plane).
+        self.state.accel_valid = false;
         self.contact.weights(model.inv_node_mass(), &mut self.w);
         links(&self.state.pos, &mut self.links);
         self.solver
@@ -550,7 +560,9 @@ impl<'m> RigSim<'m> {
     fn refresh(&mut self) {
         let model = self.model;
         let st = &mut self.state;
-        model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
+        if !st.accel_valid {
+            model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
+        }
         links(&st.pos, &mut self.links);
         self.solver.link_multipliers(
             &self.links,
@@ -567,14 +579,7 @@ impl<'m> RigSim<'m> {
             model.node_mass(),
             &mut self.f,
         );
-        let (_, dg) = model.potential(
-            &st.pos,
-            &st.disc,
-            Some(&mut self.grad),
-            &mut self.su,
-            &mut self.sv,
-            &mut self.sw,
-        );
+        let dg = st.disc_grad;
         let mut gf = [0.0; 3];
         let mut gm3 = 0.0;
         let x = st.disc.position;
@@ -816,15 +821,25 @@ impl<'m> RigSim<'m> {
         }
         let st = &mut self.state;
         self.contact.weights(model.inv_node_mass(), &mut self.w);
-        self.solver.project_positions_checked(
+        let scale = if self.last_lambda_dt > 0.0 {
+            (dt / self.last_lambda_dt).powi(2)
+        } else {
+            0.0
+        };
+        self.solver.project_positions_warm(
             &mut st.pos,
             &self.old_links,
             self.w.as_slice(),
             model.l0sq(),
-            model.newton_tol(),
+            RIG_NEWTON_TOLERANCE.max(model.newton_tol()),
             50,
             st.time,
+            &self.last_lambda,
+            scale,
         )?;
+
+        self.last_lambda.copy_from_slice(self.solver.multipliers());
+        self.last_lambda_dt = dt;
         let lam = self.solver.multipliers();
         for i in 0..n {
             if self.contact.stuck[i] {

@@ -85,6 +85,8 @@ pub struct State {
     pub(crate) accel: Vec<V3>,
     /// `[Ẍ1, Ẍ2, Ẍ3, β̈, θ̈]` of the applied and sidewall forces.
     pub(crate) disc_accel: [f64; 5],
+    /// `[∂V/∂X1, ∂V/∂X2, ∂V/∂X3, ∂V/∂β, ∂V/∂θ]` at `pos`, valid with `accel`.
+    pub(crate) disc_grad: [f64; 5],
     pub(crate) accel_valid: bool,
 }
 
@@ -492,6 +494,7 @@ impl RingModel {
             disc,
             accel: vec![[0.0; 3]; n],
             disc_accel: [0.0; 5],
+            disc_grad: [0.0; 5],
             accel_valid: false,
         })
     }
@@ -644,6 +647,7 @@ impl RingModel {
         for k in 0..5 {
             state.disc_accel[k] = (f[k] - dg[k]) / inertia[k];
         }
+        state.disc_grad = dg;
         state.accel_valid = true;
         energy
     }

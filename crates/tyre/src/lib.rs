@@ -52,6 +52,7 @@ pub mod sidewall;
 pub mod steady;
 pub mod stiffness;
 pub mod stretched_string;
+mod toml_span;
 mod trig_poly;
 
 pub use derived::{Derived, Stability};

@@ -76,6 +76,20 @@ pub(crate) struct LinkSolver {
     trial: Vec<V3>,
 }
 
+/// Applies the multiplier increment `x` along the gradients of the links `old`:
+/// `R_i −= 2w_i(x_{i−1}D_{i−1} − x_iD_i)` (positions, or velocities in the velocity projection).
+fn correct_positions<W: InvMass>(pos: &mut [V3], old: &[V3], w: W, x: &[f64]) {
+    let n = pos.len();
+    for i in 0..n {
+        let im = (i + n - 1) % n;
+        let a = 2.0 * w.at(i) * x[im];
+        let b = 2.0 * w.at(i) * x[i];
+        for c in 0..3 {
+            pos[i][c] -= a * old[im][c] - b * old[i][c];
+        }
+    }
+}
+
 /// Solves the cyclic tridiagonal system of [`solve_cyclic`] when it is open at `start`
 /// (`sub[start] = 0` and `sup[start − 1] = 0`): a Thomas sweep over `start, start + 1, …` (mod n).
 fn solve_open(
@@ -394,14 +408,7 @@ impl LinkSolver {
                         0.0
                     };
                 }
-                for i in 0..n {
-                    let im = (i + n - 1) % n;
-                    let a = 2.0 * w.at(i) * self.x[im];
-                    let b = 2.0 * w.at(i) * self.x[i];
-                    for c in 0..3 {
-                        pos[i][c] -= a * old[im][c] - b * old[i][c];
-                    }
-                }
+                correct_positions(pos, old, w, &self.x);
                 self.lambda.copy_from_slice(&self.x);
             }
             _ => self.lambda.iter_mut().for_each(|l| *l = 0.0),
@@ -445,15 +452,9 @@ impl LinkSolver {
                 self.sup[k] = 4.0 * w.at(kp) * dot(d, old[kp]);
             }
             self.solve();
-            // Apply the increment δλ = x: R_i −= 2w_i(δλ_{i−1}D_{i−1} − δλ_iD_i).
-            for i in 0..n {
-                let im = (i + n - 1) % n;
-                let a = 2.0 * w.at(i) * self.x[im];
-                let b = 2.0 * w.at(i) * self.x[i];
-                for c in 0..3 {
-                    pos[i][c] -= a * old[im][c] - b * old[i][c];
-                }
-                self.lambda[i] += self.x[i];
+            correct_positions(pos, old, w, &self.x);
+            for (l, x) in self.lambda.iter_mut().zip(&self.x) {
+                *l += x;
             }
             iterations += 1;
         }
@@ -466,14 +467,7 @@ impl LinkSolver {
         let n = l.len();
         let v = &vel[..n];
         self.solve_symmetric(l, w, |k, kp| 2.0 * dot(l[k], sub(v[kp], v[k])));
-        for i in 0..n {
-            let im = (i + n - 1) % n;
-            let a = 2.0 * w.at(i) * self.x[im];
-            let b = 2.0 * w.at(i) * self.x[i];
-            for c in 0..3 {
-                vel[i][c] -= a * l[im][c] - b * l[i][c];
-            }
-        }
+        correct_positions(&mut vel[..n], l, w, &self.x);
     }
 }
 

@@ -111,17 +111,7 @@ pub(crate) fn applied(drive: &HubDrive, time: f64, yaw: f64) -> [f64; 5] {
             };
             [0.0, 0.0, f3, 0.0, c.spin_torque]
         }
-        HubDrive::Free(s) => {
-            let l = s.loads(time);
-            let (sb, cb) = yaw.sin_cos();
-            [
-                l.f1 * cb - l.f2 * sb,
-                l.f1 * sb + l.f2 * cb,
-                -l.p,
-                l.m3,
-                l.m2,
-            ]
-        }
+        HubDrive::Free(s) => super::ring::generalized_forces(&s.loads(time), yaw),
     }
 }
 

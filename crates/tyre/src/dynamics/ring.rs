@@ -124,6 +124,20 @@ impl State {
     }
 }
 
+/// The loads `F1, F2, P, M2, M3` (the paper's signs (2.8), wheel axes) as generalized forces on
+/// the disc coordinates `[X1, X2, X3, β, θ]` (inertial axes) at yaw `yaw`:
+/// `F1 cos β − F2 sin β`, `F1 sin β + F2 cos β`, `−P`, `M3`, `M2`.
+pub(crate) fn generalized_forces(l: &DiscLoads, yaw: f64) -> [f64; 5] {
+    let (sb, cb) = yaw.sin_cos();
+    [
+        l.f1 * cb - l.f2 * sb,
+        l.f1 * sb + l.f2 * cb,
+        -l.p,
+        l.m3,
+        l.m2,
+    ]
+}
+
 /// The semi-discrete ring model of one tyre with `N` nodes (D5.1–D5.6), free mode.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RingModel {
@@ -610,15 +624,7 @@ impl RingModel {
 
     /// The applied generalized forces `[F_X1, F_X2, F_X3, M3, M2]` at yaw `yaw`.
     pub(crate) fn applied(&self, yaw: f64) -> [f64; 5] {
-        let l = &self.loads;
-        let (sb, cb) = yaw.sin_cos();
-        [
-            l.f1 * cb - l.f2 * sb,
-            l.f1 * sb + l.f2 * cb,
-            -l.p,
-            l.m3,
-            l.m2,
-        ]
+        generalized_forces(&self.loads, yaw)
     }
 
     /// Computes the accelerations of the unconstrained forces into the state's cache; returns V.

@@ -14,6 +14,7 @@
 //! instantaneous state at the end of a step, so they carry the node-passage ripple of period
 //! `ℓ0/c` ([`RigSim::passage_period`]).
 
+use crate::toml_span::{backticked, join, key_span, line_of, locate};
 use std::f64::consts::{PI, TAU};
 use std::fmt;
 use std::path::Path;
@@ -854,65 +855,6 @@ fn expectation(key: &str) -> String {
         _ => CHANNEL_EXPECTED,
     };
     s.to_string()
-}
-
-/// 1-based line of byte offset `offset` in `text`.
-fn line_of(text: &str, offset: usize) -> usize {
-    let end = offset.min(text.len());
-    text.as_bytes()[..end]
-        .iter()
-        .filter(|&&c| c == b'\n')
-        .count()
-        + 1
-}
-
-/// Pushes onto `path` the dotted path of the deepest key whose key or value span contains
-/// `span`. Returns whether a key was found.
-fn locate(
-    table: &toml::de::DeTable<'_>,
-    span: &std::ops::Range<usize>,
-    path: &mut Vec<String>,
-) -> bool {
-    let contains = |s: std::ops::Range<usize>| s.start <= span.start && span.end <= s.end;
-    for (key, value) in table {
-        let here = contains(key.span()) || contains(value.span());
-        path.push(key.get_ref().to_string());
-        let deeper = match value.get_ref() {
-            toml::de::DeValue::Table(inner) => locate(inner, span, path),
-            _ => false,
-        };
-        if here || deeper {
-            return true;
-        }
-        path.pop();
-    }
-    false
-}
-
-/// Span of the key at dotted `path`, if present.
-fn key_span(table: &toml::de::DeTable<'_>, path: &[&str]) -> Option<std::ops::Range<usize>> {
-    let (first, rest) = path.split_first()?;
-    let (key, value) = table.iter().find(|(k, _)| k.get_ref() == first)?;
-    if rest.is_empty() {
-        return Some(key.span());
-    }
-    match value.get_ref() {
-        toml::de::DeValue::Table(inner) => key_span(inner, rest),
-        _ => None,
-    }
-}
-
-/// The name inside the first pair of backticks of a serde message.
-fn backticked(message: &str) -> Option<&str> {
-    let start = message.find('`')? + 1;
-    let len = message[start..].find('`')?;
-    Some(&message[start..start + len])
-}
-
-fn join(path: &[String], leaf: Option<&str>) -> String {
-    let mut parts: Vec<&str> = path.iter().map(String::as_str).collect();
-    parts.extend(leaf);
-    parts.join(".")
 }
 
 /// Turns a serde error of stage 1 into a structured [`ScenarioError`].

@@ -281,9 +281,33 @@ slip_angle_deg = { amplitude_deg = 1.0, wavelength_m = [1.0] }
     let tread = Csv::parse(&std::fs::read_to_string(dir.0.join("sine-tread.csv")).unwrap());
     assert_eq!(
         tread.header.join(","),
-        "time_s,node,phi_rad,u,v,w,x_m,y_m,z_m,stuck,run"
+        "time_s,node,phi_rad,u,v,w,x_m,y_m,z_m,stuck,reaction_x_N,reaction_y_N,reaction_z_N,run"
     );
     assert_eq!(tread.rows.len(), 5 * 64);
+    // Ground reactions: zero on free nodes; on the stuck ones they carry the 300 N load (the
+    // ground route, within the tread's inertia at N = 64: measured 281–322 N after the start;
+    // at t = 0 one node is stuck and carries 107 N, the start is not yet in equilibrium).
+    let (fz, fx) = (tread.col("reaction_z_N"), tread.col("reaction_x_N"));
+    let st = tread.col("stuck");
+    let times = tread.col("time_s");
+    for k in 0..5 {
+        let rows = k * 64..(k + 1) * 64;
+        for i in rows.clone().filter(|&i| st[i] == 0.0) {
+            assert_eq!((fx[i], fz[i]), (0.0, 0.0));
+        }
+        if k == 0 {
+            continue;
+        }
+        let load: f64 = rows.clone().filter(|&i| st[i] == 1.0).map(|i| fz[i]).sum();
+        assert!(
+            (200.0..400.0).contains(&load),
+            "t = {}: Σ f_z = {load} N",
+            times[k * 64]
+        );
+        for i in rows.filter(|&i| st[i] == 0.0) {
+            assert_eq!((fx[i], fz[i]), (0.0, 0.0));
+        }
+    }
     let (node, phi, z, stuck) = (
         tread.col("node"),
         tread.col("phi_rad"),

@@ -37,7 +37,8 @@ use crate::Failure;
 pub const HEADER: &str = "time_s,x1_m,x2_m,x3_m,v1_m_s,v2_m_s,v3_m_s,yaw_rad,yaw_rate_rad_s,spin_rad,spin_rate_rad_s,heading_rad,speed_m_s,slip_angle_rad,d2,f1_N,f2_N,p_N,m2_Nm,m3_Nm,ground_fx_N,ground_fy_N,ground_fz_N,ground_m3_Nm,alpha1_rad,alpha2_rad,contact_length_m,stuck_nodes,run";
 
 /// The CSV header of the tread snapshots.
-pub const TREAD_HEADER: &str = "time_s,node,phi_rad,u,v,w,x_m,y_m,z_m,stuck,run";
+pub const TREAD_HEADER: &str =
+    "time_s,node,phi_rad,u,v,w,x_m,y_m,z_m,stuck,reaction_x_N,reaction_y_N,reaction_z_N,run";
 
 /// The CSV header of the frequency response.
 pub const RESPONSE_HEADER: &str = "run,frequency_hz,wavelength_m,load_N,slip_amplitude_rad,f2_amplitude_N,f2_mean_N,gain_N_per_rad,cornering_stiffness_N_per_rad,gain_ratio,phase_deg,periods,window_start_s,window_end_s";
@@ -554,9 +555,10 @@ fn write_tread(w: &mut dyn Write, sim: &Simulation) -> std::io::Result<()> {
             for j in 0..snap.phi.len() {
                 line.clear();
                 let p = snap.positions[j];
+                let f = snap.reactions[j];
                 let _ = writeln!(
                     line,
-                    "{},{j},{},{},{},{},{},{},{},{},{label}",
+                    "{},{j},{},{},{},{},{},{},{},{},{},{},{},{label}",
                     g(snap.time),
                     g(snap.phi[j]),
                     g(snap.u[j]),
@@ -565,7 +567,10 @@ fn write_tread(w: &mut dyn Write, sim: &Simulation) -> std::io::Result<()> {
                     g(p[0]),
                     g(p[1]),
                     g(p[2]),
-                    u8::from(snap.stuck[j])
+                    u8::from(snap.stuck[j]),
+                    g(f[0]),
+                    g(f[1]),
+                    g(f[2])
                 );
                 w.write_all(line.as_bytes())?;
             }

@@ -1495,6 +1495,9 @@ pub struct TreadSnapshot {
     /// Inertial node positions `R_j`, m (x forward at t = 0, y along the axle, z up; the plane
     /// is z = 0).
     pub positions: Vec<[f64; 3]>,
+    /// Ground reactions on the nodes, N (inertial axes; zero on free nodes): the discrete
+    /// contact reactions `μ h` and, at the edges, the concentrated `ν` (D5.15a).
+    pub reactions: Vec<[f64; 3]>,
     /// The hub at that instant (position, yaw β, spin θ and their rates), for moving the
     /// disc-frame fields `u, v, w` into the inertial frame (D5.1).
     pub hub: DiscState,
@@ -2244,6 +2247,7 @@ fn snapshot(model: &RingModel, sim: &RigSim<'_>) -> TreadSnapshot {
         w: t.w,
         stuck: sim.stuck().to_vec(),
         positions: st.positions().to_vec(),
+        reactions: sim.reactions().to_vec(),
         hub: st.disc(),
     }
 }

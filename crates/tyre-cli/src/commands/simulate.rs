@@ -841,7 +841,7 @@ mod tests {
         assert_eq!(HEADER.split(',').count(), 29);
         assert!(HEADER.starts_with("time_s,x1_m,"));
         assert!(HEADER.ends_with("alpha1_rad,alpha2_rad,contact_length_m,stuck_nodes,run"));
-        assert_eq!(TREAD_HEADER.split(',').count(), 11);
+        assert_eq!(TREAD_HEADER.split(',').count(), 14);
         assert_eq!(RESPONSE_HEADER.split(',').count(), 14);
     }
 }

@@ -506,7 +506,7 @@ pub struct ScenarioArgs {
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub dt: Option<f64>,
 
-    /// Damping constant c_E of the steady-state-preserving damping (D5.24), N·s/m² (≥ 0;
+    /// Damping constant c_E of the steady-state-preserving damping (D5.24), N·s/(m·rad) (≥ 0;
     /// default: the scenario's, else 60).
     #[arg(long, value_name = "C_E", allow_negative_numbers = true)]
     pub damping: Option<f64>,

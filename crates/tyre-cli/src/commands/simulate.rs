@@ -745,7 +745,7 @@ fn summary_table(
     files: &[PathBuf],
 ) -> String {
     let mut text = format!(
-        "Scenario `{}` ({} mode, tyre `{tyre}`): {}\n  N = {}, dt = {} s, c_E = {} N·s/m², {} s per run ({} steps, a row every {} steps)\n",
+        "Scenario `{}` ({} mode, tyre `{tyre}`): {}\n  N = {}, dt = {} s, c_E = {} N·s/(m·rad), {} s per run ({} steps, a row every {} steps)\n",
         scenario.name(),
         sim.mode,
         scenario.description(),

@@ -108,7 +108,7 @@ pub fn history(
     };
     Ok(TimeHistories {
         title: format!(
-            "{}: simulation `{}`, N = {}, c_E = {} N·s/m²",
+            "{}: simulation `{}`, N = {}, c_E = {} N·s/(m·rad)",
             tyre.name(),
             scenario.name(),
             sim.nodes,

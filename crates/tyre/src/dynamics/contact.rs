@@ -16,6 +16,8 @@ pub(crate) struct ContactSet {
     /// Whether a free node has been above the plane since it was last released: only such a
     /// node can touch down (a released node that has not yet lifted off would chatter).
     pub(crate) lifted: Vec<bool>,
+    /// Time at which a stuck node landed, s (−∞ for the nodes stuck at the start).
+    pub(crate) landed_at: Vec<f64>,
 }
 
 impl ContactSet {
@@ -24,6 +26,7 @@ impl ContactSet {
             stuck: vec![false; n],
             anchor: vec![[0.0; 3]; n],
             lifted: vec![true; n],
+            landed_at: vec![f64::NEG_INFINITY; n],
         }
     }
 

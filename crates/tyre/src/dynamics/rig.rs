@@ -821,8 +821,11 @@ impl<'m> RigSim<'m> {
         }
         let st = &mut self.state;
         self.contact.weights(model.inv_node_mass(), &mut self.w);
-        let scale = if self.last_lambda_dt > 0.0 {
-            (dt / self.last_lambda_dt).powi(2)
+        // Warm start only from a step of similar length: after a sliver of a step up to an event,
+        // the scaled multipliers of the sliver would throw the nodes far off.
+        let ratio = dt / self.last_lambda_dt;
+        let scale = if (0.5..=2.0).contains(&ratio) {
+            ratio * ratio
         } else {
             0.0
         };
@@ -900,6 +903,7 @@ impl<'m> RigSim<'m> {
     fn detect(&self) -> Option<(f64, Event)> {
         let n = self.model.nodes();
         let spin_speed = self.backup.disc.spin_rate * self.model.radius();
+        let passage = self.model.spacing() / self.backup.disc.spin_rate.abs();
         let stuck = &self.backup_contact.stuck;
         let mut best: Option<(f64, Event)> = None;
         let mut consider = |s: f64, e: Event| {
@@ -909,18 +913,22 @@ impl<'m> RigSim<'m> {
         };
         for j in 0..n {
             if stuck[j] {
-                // Material leaves the plane at the trailing edge of the rolling direction: the
-                // +α side when θ̇ > 0. A tyre at rest (tread speed below 1 mm/s) may release at
-                // either edge under the vertical-reaction rule; at the leading edge of a rolling
-                // tyre a tensile reaction on a node that has just landed is the O(h) pull of the
-                // first free link, not a lift-off. (D5.15b) is written for θ̇ > 0.
+                // Material leaves the plane at the trailing edge of the rolling direction (the
+                // +α side when θ̇ > 0). Under the vertical-reaction rule the leading node may
+                // leave too, but only once it has been down for a node passage: a tensile
+                // reaction on a node that has just landed is the O(h) pull of the first free
+                // link, and releasing it would chatter at coarse N. At rest (tread speed below
+                // 1 mm/s) either edge may release. (D5.15b) is written for θ̇ > 0.
                 let plus = !stuck[(j + 1) % n];
                 let minus = !stuck[(j + n - 1) % n];
                 let vertical = self.release == ReleaseRule::VerticalReaction;
-                let edge = if !vertical || spin_speed > 1e-3 {
+                let settled = self.backup.time - self.backup_contact.landed_at[j] >= passage;
+                let edge = if !vertical {
                     plus
+                } else if spin_speed > 1e-3 {
+                    plus || (minus && settled)
                 } else if spin_speed < -1e-3 {
-                    minus
+                    minus || (plus && settled)
                 } else {
                     plus || minus
                 };
@@ -1007,6 +1015,7 @@ impl<'m> RigSim<'m> {
     /// landing speed and the kinetic energy removed.
     fn stick(&mut self, j: usize) {
         self.contact.stuck[j] = true;
+        self.contact.landed_at[j] = self.state.time;
         self.state.pos[j][2] = 0.0;
         let v = self.state.vel[j];
         let speed = super::constraints::dot(v, v).sqrt();

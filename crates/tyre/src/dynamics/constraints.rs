@@ -76,6 +76,21 @@ pub(crate) struct LinkSolver {
     trial: Vec<V3>,
 }
 
+/// The iterations of a projection `(iterations, residual)` at time `time` (s), or
+/// [`DynamicsError::ConstraintSolve`] unless the residual is below [`PROJECTION_TOLERANCE`]
+/// (which rejects NaN and infinity as well).
+fn accept((iterations, residual): (usize, f64), time: f64) -> Result<usize, DynamicsError> {
+    if residual < PROJECTION_TOLERANCE {
+        Ok(iterations)
+    } else {
+        Err(DynamicsError::ConstraintSolve {
+            time,
+            residual,
+            iterations,
+        })
+    }
+}
+
 /// Applies the multiplier increment `x` along the gradients of the links `old`:
 /// `R_i −= 2w_i(x_{i−1}D_{i−1} − x_iD_i)` (positions, or velocities in the velocity projection).
 fn correct_positions<W: InvMass>(pos: &mut [V3], old: &[V3], w: W, x: &[f64]) {
@@ -340,17 +355,9 @@ impl LinkSolver {
         initial: &[f64],
         scale: f64,
     ) -> Result<usize, DynamicsError> {
-        let (iterations, residual) =
+        let outcome =
             self.project_positions(pos, old, w, l0sq, tol, max_iter, Some((initial, scale)));
-        if residual < PROJECTION_TOLERANCE {
-            Ok(iterations)
-        } else {
-            Err(DynamicsError::ConstraintSolve {
-                time,
-                residual,
-                iterations,
-            })
-        }
+        accept(outcome, time)
     }
 
     /// [`LinkSolver::project_positions`], failing with [`DynamicsError::ConstraintSolve`] (at
@@ -367,17 +374,8 @@ impl LinkSolver {
         max_iter: usize,
         time: f64,
     ) -> Result<usize, DynamicsError> {
-        let (iterations, residual) = self.project_positions(pos, old, w, l0sq, tol, max_iter, None);
-        // Rejects NaN and infinity as well.
-        if residual < PROJECTION_TOLERANCE {
-            Ok(iterations)
-        } else {
-            Err(DynamicsError::ConstraintSolve {
-                time,
-                residual,
-                iterations,
-            })
-        }
+        let outcome = self.project_positions(pos, old, w, l0sq, tol, max_iter, None);
+        accept(outcome, time)
     }
 
     /// Position projection (SHAKE/RATTLE first stage): finds `λ` with

@@ -248,10 +248,10 @@ pub fn gain_and_phase(f2_per_eps: Complex64, cornering_stiffness: f64) -> (f64, 
     )
 }
 
-/// The simulated response of one run (e.g. one speed or one load) at several steer
-/// frequencies: markers joined by lines.
+/// A response against the steer frequency: the simulated points of one run (markers joined by
+/// lines) or a given reference curve (e.g. the stretched string's, dashed).
 #[derive(Debug, Clone, PartialEq)]
-pub struct FrequencyRun {
+pub struct FrequencySeries {
     /// Legend text.
     pub label: String,
     /// Steer frequency `f`, Hz (> 0: the axis is logarithmic; others are left out).
@@ -259,19 +259,6 @@ pub struct FrequencyRun {
     /// `|F2/ε| / C_Fα`, 1.
     pub gain: Vec<f64>,
     /// Phase of F₂ relative to ε, deg (negative: F₂ lags).
-    pub phase_deg: Vec<f64>,
-}
-
-/// A given reference curve (e.g. the stretched string's response), dashed.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ReferenceCurve {
-    /// Legend text.
-    pub label: String,
-    /// `f`, Hz (> 0).
-    pub frequency_hz: Vec<f64>,
-    /// `|F2/ε| / C_Fα`, 1.
-    pub gain: Vec<f64>,
-    /// Phase, deg.
     pub phase_deg: Vec<f64>,
 }
 
@@ -284,11 +271,11 @@ pub struct FrequencyResponse {
     /// Title line.
     pub title: String,
     /// The simulated runs.
-    pub runs: Vec<FrequencyRun>,
+    pub runs: Vec<FrequencySeries>,
     /// The relaxation model to compare with, if any.
     pub relaxation: Option<RelaxationModel>,
     /// Further reference curves.
-    pub references: Vec<ReferenceCurve>,
+    pub references: Vec<FrequencySeries>,
 }
 
 /// Points `(f, value)` of a curve against frequency (Hz).
@@ -510,7 +497,7 @@ mod tests {
                     gain_and_phase(h * 1.0e4, 1.0e4)
                 })
                 .unzip();
-            FrequencyRun {
+            FrequencySeries {
                 label: label.into(),
                 frequency_hz: freqs,
                 gain,
@@ -518,7 +505,7 @@ mod tests {
             }
         };
         let string_f: Vec<f64> = (0..60).map(|k| 0.15 * 1.1f64.powi(k)).collect();
-        let string = ReferenceCurve {
+        let string = FrequencySeries {
             label: "stretched string".into(),
             gain: string_f
                 .iter()

@@ -76,21 +76,6 @@ pub(crate) struct LinkSolver {
     trial: Vec<V3>,
 }
 
-/// The iterations of a projection `(iterations, residual)` at time `time` (s), or
-/// [`DynamicsError::ConstraintSolve`] unless the residual is below [`PROJECTION_TOLERANCE`]
-/// (which rejects NaN and infinity as well).
-fn accept((iterations, residual): (usize, f64), time: f64) -> Result<usize, DynamicsError> {
-    if residual < PROJECTION_TOLERANCE {
-        Ok(iterations)
-    } else {
-        Err(DynamicsError::ConstraintSolve {
-            time,
-            residual,
-            iterations,
-        })
-    }
-}
-
 /// Applies the multiplier increment `x` along the gradients of the links `old`:
 /// `R_i −= 2w_i(x_{i−1}D_{i−1} − x_iD_i)` (positions, or velocities in the velocity projection).
 fn correct_positions<W: InvMass>(pos: &mut [V3], old: &[V3], w: W, x: &[f64]) {
@@ -234,7 +219,7 @@ pub(crate) fn project_initial<W: InvMass>(
         pos.copy_from_slice(&start);
         relax_links(pos, w, l0sq.sqrt(), sweeps);
         links(pos, &mut old);
-        result = solver.project_positions_checked(pos, &old, w, l0sq, tol, 50, 0.0);
+        result = solver.project_positions_checked(pos, &old, w, l0sq, tol, 50, 0.0, None);
         if result.is_ok() {
             return result;
         }
@@ -338,31 +323,12 @@ impl LinkSolver {
         self.lambda.copy_from_slice(&self.x);
     }
 
-    /// As [`LinkSolver::project_positions_checked`], starting Newton from the multipliers
-    /// `initial` (those of the previous projection, kg) times `scale` (e.g. `(Δt/Δt_prev)²`, since
-    /// `λ = (Δt²/2)μ`) instead of zero: they change little from step to step, so this saves
-    /// iterations.
-    #[allow(clippy::too_many_arguments)]
-    pub(crate) fn project_positions_warm<W: InvMass>(
-        &mut self,
-        pos: &mut [V3],
-        old: &[V3],
-        w: W,
-        l0sq: f64,
-        tol: f64,
-        max_iter: usize,
-        time: f64,
-        initial: &[f64],
-        scale: f64,
-    ) -> Result<usize, DynamicsError> {
-        let outcome =
-            self.project_positions(pos, old, w, l0sq, tol, max_iter, Some((initial, scale)));
-        accept(outcome, time)
-    }
-
     /// [`LinkSolver::project_positions`], failing with [`DynamicsError::ConstraintSolve`] (at
     /// time `time`, s) unless the relative residual ends below [`PROJECTION_TOLERANCE`].
-    /// Returns the Newton iterations done.
+    /// Returns the Newton iterations done. `warm = Some((initial, scale))` starts Newton from
+    /// the multipliers `initial` (those of the previous projection, kg) times `scale` (e.g.
+    /// `(Δt/Δt_prev)²`, since `λ = (Δt²/2)μ`) instead of zero: they change little from step to
+    /// step, so this saves iterations.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn project_positions_checked<W: InvMass>(
         &mut self,
@@ -373,9 +339,19 @@ impl LinkSolver {
         tol: f64,
         max_iter: usize,
         time: f64,
+        warm: Option<(&[f64], f64)>,
     ) -> Result<usize, DynamicsError> {
-        let outcome = self.project_positions(pos, old, w, l0sq, tol, max_iter, None);
-        accept(outcome, time)
+        let (iterations, residual) = self.project_positions(pos, old, w, l0sq, tol, max_iter, warm);
+        // Rejects NaN and infinity as well.
+        if residual < PROJECTION_TOLERANCE {
+            Ok(iterations)
+        } else {
+            Err(DynamicsError::ConstraintSolve {
+                time,
+                residual,
+                iterations,
+            })
+        }
     }
 
     /// Position projection (SHAKE/RATTLE first stage): finds `λ` with

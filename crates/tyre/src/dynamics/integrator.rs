@@ -135,6 +135,7 @@ impl<'m> Rattle<'m> {
             model.newton_tol(),
             self.max_iterations,
             state.time,
+            None,
         );
         match projected {
             Ok(iterations) => self.last_iterations = iterations,

@@ -829,7 +829,7 @@ impl<'m> RigSim<'m> {
         } else {
             0.0
         };
-        self.solver.project_positions_warm(
+        self.solver.project_positions_checked(
             &mut st.pos,
             &self.old_links,
             self.w.as_slice(),
@@ -837,8 +837,7 @@ impl<'m> RigSim<'m> {
             RIG_NEWTON_TOLERANCE.max(model.newton_tol()),
             50,
             st.time,
-            &self.last_lambda,
-            scale,
+            Some((&self.last_lambda, scale)),
         )?;
 
         self.last_lambda.copy_from_slice(self.solver.multipliers());

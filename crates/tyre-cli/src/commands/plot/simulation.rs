@@ -22,8 +22,8 @@ use crate::cli::PlotArgs;
 use crate::commands::simulate::{run_simulation, scenario_of};
 use crate::output::num;
 use crate::plot::simulation::{
-    gain_and_phase, FrequencyResponse, FrequencyRun, ReferenceCurve, RelaxationModel,
-    SteadyReference, TimeHistories, TimeHistory, RELAXATION_SAMPLES,
+    gain_and_phase, FrequencyResponse, FrequencySeries, RelaxationModel, SteadyReference,
+    TimeHistories, TimeHistory, RELAXATION_SAMPLES,
 };
 use crate::Failure;
 
@@ -190,7 +190,7 @@ pub fn response(
             num(load, 4),
             num(speed, 4)
         ),
-        runs: vec![FrequencyRun {
+        runs: vec![FrequencySeries {
             label: format!(
                 "simulation, N = {}, |ε| = {}° ({} runs)",
                 sim.nodes,
@@ -205,7 +205,7 @@ pub fn response(
             length: string.first_order_relaxation_length(),
             speed,
         }),
-        references: vec![ReferenceCurve {
+        references: vec![FrequencySeries {
             label: format!(
                 "stretched string, σ = {} mm, a = {} mm",
                 num(1e3 * string.relaxation_length, 4),

@@ -1,11 +1,12 @@
 //! Real-time factor of the time-domain model, one core, N = 64, 128, 256:
 //!
 //! * `dynamics_rolling`: the benchmark, straight rolling **with contact** in rig mode
-//!   (passenger tyre, 300 N, ε = 1°, 20 m/s, free spin, the D5.24 damping `c_E = 60`), started
-//!   from the steady state, at the step `Δt = min(0.8·2/ω_max, ℓ0/(4c))`: four steps per node
-//!   passage, the coarsest step whose error in the check-1 quantities stays within 0.5 %
-//!   (docs/derivation-dynamics.md D5.25: at 20 m/s 4 steps per passage are within 0.2 % of 16
-//!   for P, F2, M3 and 0.5 % for α2; 2 steps miss M3 by 2.6 %);
+//!   (passenger tyre, 300 N, ε = 1°, 20 m/s, free spin, the check-1 damping `c_E = 240`),
+//!   started from the steady state, at six steps per node passage `Δt = ℓ0/(6c)`: the coarsest
+//!   step whose error in the check-1 quantities (P, F2, M3, α1, α2; time averages) stays within
+//!   0.5 % of 32 steps per passage at N = 128 (docs/derivation-dynamics.md D5.27, the ignored
+//!   test `study_benchmark_time_step`: 4 steps per passage miss α1 and α2 by 0.6 and 0.95 %),
+//!   and, for comparison, at four steps per passage;
 //! * `dynamics_free_spin` (baseline, same run): free spin at 20 m/s from the spin-up state with
 //!   a small lateral m = 2 perturbation, no contact, at `Δt = 0.8·2/ω_max(20 m/s)`.
 //!
@@ -86,7 +87,7 @@ fn bench(c: &mut Criterion) {
                 let steps = (SIMULATED / dt).round() as usize;
                 let start = RigSim::from_steady(&model, &steady, dt)
                     .expect("rig")
-                    .with_damping(60.0);
+                    .with_damping(240.0);
                 let run = || {
                     let mut sim = start.clone();
                     for _ in 0..steps {
@@ -102,8 +103,8 @@ fn bench(c: &mut Criterion) {
                 });
                 (n, dt, steps, median)
             };
-            rolling.push(run_at(4.0, true));
-            coarse.push(run_at(1.0, false));
+            rolling.push(run_at(6.0, true));
+            coarse.push(run_at(4.0, false));
         }
         group.finish();
     }
@@ -131,7 +132,7 @@ fn bench(c: &mut Criterion) {
         summary.push((n, dt, steps, median));
     }
     group.finish();
-    eprintln!("\nstraight rolling with contact, 300 N, 1°, 20 m/s, one core:");
+    eprintln!("\nstraight rolling with contact, 300 N, 1°, 20 m/s, c_E = 240, six steps per node passage, one core:");
     for (&(n, dt, steps, median), &(_, _, steps0, median0)) in rolling.iter().zip(&summary) {
         eprintln!(
             "  N = {n:4}: dt = {:.3} ms, {steps} steps per {SIMULATED} s, median {:.2} ms -> real-time factor {:.1}, {:.1} ns per node-step; cost / free spin = {:.2} per simulated s, {:.2} per step",
@@ -143,7 +144,9 @@ fn bench(c: &mut Criterion) {
             (median / steps as f64) / (median0 / steps0 as f64)
         );
     }
-    eprintln!("  at the stability-limited step 0.8·2/ω_max (about 2 steps per passage, M3 then off by 2.6 %, D5.25), for comparison: more events per step, each redone in pieces, cost more than the steps saved:");
+    eprintln!(
+        "  at four steps per passage (α1, α2 then off by 0.6 and 0.95 %, D5.27), for comparison:"
+    );
     for (n, dt, steps, median) in coarse {
         eprintln!(
             "  N = {n:4}: dt = {:.3} ms, {steps} steps per {SIMULATED} s, median {:.2} ms -> real-time factor {:.1}",

@@ -150,6 +150,13 @@ fn rolling_contact_has_one_touchdown_and_one_release_per_node_passage() {
     let c = sim.event_counts();
     assert_eq!(c.overflows, 0);
     let (touchdowns, releases) = (c.touchdowns - start.touchdowns, c.releases - start.releases);
+    // Touchdowns are predicted (D5.15c) and met within the tolerance, without the full-step
+    // trial that locates the releases.
+    let predicted = c.predicted - start.predicted;
+    assert!(
+        predicted == touchdowns,
+        "{predicted} of {touchdowns} touchdowns predicted: {c:?}"
+    );
     assert!(
         touchdowns.abs_diff(passages) <= 1 && releases.abs_diff(passages) <= 1,
         "{touchdowns} touchdowns, {releases} releases in {passages} passages: {c:?}"
@@ -266,7 +273,7 @@ fn check1(case: Case) -> Outcome {
     let k = 1.0 / steps as f64;
     for _ in 0..steps {
         sim.step().unwrap();
-        let s = sim.sample();
+        let s = sim.step_average();
         mean.loads.p += k * s.loads.p;
         mean.loads.f1 += k * s.loads.f1;
         mean.loads.f2 += k * s.loads.f2;
@@ -324,8 +331,8 @@ fn richardson(coarse: f64, fine: f64) -> (f64, f64) {
 
 /// Check 1, coarse version for CI: 30 N, ε = 0.25°, 5 m/s, N = 1024 and 2048. Measured
 /// (N = 2048): P −0.77 %, F2 −1.04 %, M3 −1.15 % (at 30 N the geometric nonlinearity of D5.25
-/// is about −0.8 % in P and −1 % in F2); the edges converge at first order (α1 +3.79 → +1.87 %,
-/// α2 +9.43 → +4.77 %, ratios 2.03 and 1.98; Richardson −0.05 % and +0.11 %). Energy: the rig's
+/// is about −0.8 % in P and −1 % in F2); the edges converge at first order (α1 +3.91 → +1.92 %,
+/// α2 +9.43 → +4.76 %, ratios 2.04 and 1.98; Richardson −0.07 % and +0.09 %). Energy: the rig's
 /// power equals the damping's (0.19 W; D5.26, the peel-off loss at the trailing kink).
 #[test]
 fn check1_coarse_at_30_n() {
@@ -451,6 +458,42 @@ fn study_standing_tyre() {
             mean.alpha1,
             mean.alpha2,
             st.alpha2
+        );
+    }
+}
+
+/// The time-step error of the speed benchmark's case (benches/dynamics.rs): 300 N, ε = 1°,
+/// 20 m/s, N = 128, c_E = 240, at 2 (≈ 0.8·dt_max), 3, 4, 6, 8, 16 and 32 steps per node
+/// passage, averaged over 1 s (1350 passages) after 1 s. Prints each row against the steady
+/// state, then the difference from 32 steps per passage in per cent of the quantity (D5.27).
+#[test]
+#[ignore]
+fn study_benchmark_time_step() {
+    eprintln!("{HEADER}");
+    let case = |m| Case {
+        load: 300.0,
+        eps_deg: 1.0,
+        speed: 20.0,
+        n: 128,
+        m,
+        c_e: C_E_CHECK1,
+        warm: 20.0,
+        avg: 1.0,
+    };
+    let reference = check1(case(32));
+    for m in [2, 3, 4, 6, 8, 16] {
+        let o = check1(case(m));
+        let d: Vec<String> = (0..5)
+            .map(|k| {
+                format!(
+                    "{:+.2} %",
+                    100.0 * ((1.0 + o.rel[k]) / (1.0 + reference.rel[k]) - 1.0)
+                )
+            })
+            .collect();
+        eprintln!(
+            "m = {m}: P, F2, M3, α1, α2 against m = 32: {}",
+            d.join(", ")
         );
     }
 }

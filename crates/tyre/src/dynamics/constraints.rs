@@ -62,6 +62,10 @@ pub(crate) const PROJECTION_TOLERANCE: f64 = 1e-10;
 /// Scratch space and results of the link solves (no allocation per step). The link matrices
 /// are cyclic tridiagonal; with stuck nodes the couplings through them vanish, so the system
 /// splits into open chains and dropped links.
+///
+/// The symmetric matrix `J W Jᵀ` of the last links and inverse masses it was built for is kept
+/// factorised (`symmetric`): the velocity projection and the multiplier solve of the same
+/// configuration share it.
 #[derive(Debug, Clone)]
 pub(crate) struct LinkSolver {
     sub: Vec<f64>,
@@ -69,11 +73,250 @@ pub(crate) struct LinkSolver {
     sup: Vec<f64>,
     rhs: Vec<f64>,
     x: Vec<f64>,
-    z: Vec<f64>,
-    cp: Vec<f64>,
     lambda: Vec<f64>,
     /// Links of the trial configuration.
     trial: Vec<V3>,
+    /// Factorisation of `J W Jᵀ` at `sym_links`, `sym_w` (valid when `sym_valid`).
+    symmetric: Tridiagonal,
+    sym_links: Vec<V3>,
+    sym_w: Vec<f64>,
+    sym_valid: bool,
+    /// Scratch of the one-shot Newton solves.
+    cp: Vec<f64>,
+    z: Vec<f64>,
+}
+
+/// An LU factorisation of a cyclic tridiagonal matrix with `sub[i]` at `(i, i−1)`, `diag[i]`,
+/// `sup[i]` at `(i, i+1)` (indices mod n), for repeated solves without divisions. When the
+/// matrix is open at some row `s` (`sub[s] = 0`, `sup[s − 1] = 0`: a stuck node) it is a
+/// plain tridiagonal system in the order `s, s + 1, …` (mod n) and is factorised as such (the
+/// Thomas algorithm); otherwise the corner is handled by the Sherman–Morrison correction.
+#[derive(Debug, Clone)]
+struct Tridiagonal {
+    /// First row of the sweep of an open matrix; `None` for a closed (cyclic) one.
+    start: Option<usize>,
+    lower: Vec<f64>,
+    /// `1 / d_i`, the reciprocal pivots.
+    inv: Vec<f64>,
+    /// `c'_i = sup_i / d_i`.
+    cp: Vec<f64>,
+    /// Cyclic case: the solution of `A′z = (γ, 0, …, 0, α)`.
+    z: Vec<f64>,
+    /// Cyclic case: `β/γ` and `1 / (1 + z_0 + βz_{n−1}/γ)`.
+    corner: (f64, f64),
+}
+
+impl Tridiagonal {
+    fn new(n: usize) -> Self {
+        Self {
+            start: None,
+            lower: vec![0.0; n],
+            inv: vec![0.0; n],
+            cp: vec![0.0; n],
+            z: vec![0.0; n],
+            corner: (0.0, 0.0),
+        }
+    }
+
+    /// Factorises the matrix `(sub, diag, sup)`: open at the first row that decouples, if one
+    /// does, else cyclic.
+    fn factor(&mut self, sub: &[f64], diag: &[f64], sup: &[f64]) {
+        let n = diag.len();
+        let start = (0..n).find(|&k| sub[k] == 0.0 && sup[prev(k, n)] == 0.0);
+        self.factor_from(start, sub, diag, sup);
+    }
+
+    /// Factorises `(sub, diag, sup)` as open at row `start` or, for `None`, as cyclic (which is
+    /// also right for an open matrix).
+    fn factor_from(&mut self, start: Option<usize>, sub: &[f64], diag: &[f64], sup: &[f64]) {
+        let n = diag.len();
+        self.lower.copy_from_slice(sub);
+        self.start = start;
+        match start {
+            Some(s) => {
+                let mut cp_prev = 0.0;
+                // sub[s] = 0: the first row needs no special case.
+                let mut k = s;
+                for _ in 0..n {
+                    let d = 1.0 / (diag[k] - sub[k] * cp_prev);
+                    self.inv[k] = d;
+                    cp_prev = sup[k] * d;
+                    self.cp[k] = cp_prev;
+                    k = next(k, n);
+                }
+            }
+            None => {
+                // Sherman–Morrison: A = A′ + u vᵀ, u = (γ, 0, …, 0, α), v = (1, 0, …, 0, β/γ).
+                let alpha = sup[n - 1]; // (n−1, 0)
+                let beta = sub[0]; // (0, n−1)
+                let gamma = -diag[0];
+                let mut cp_prev = 0.0;
+                let mut z_prev = 0.0;
+                for i in 0..n {
+                    let b = if i == 0 {
+                        diag[0] - gamma
+                    } else if i == n - 1 {
+                        diag[n - 1] - alpha * beta / gamma
+                    } else {
+                        diag[i]
+                    };
+                    let s = if i == 0 { 0.0 } else { sub[i] };
+                    let d = 1.0 / (b - s * cp_prev);
+                    self.inv[i] = d;
+                    cp_prev = if i + 1 < n { sup[i] * d } else { 0.0 };
+                    self.cp[i] = cp_prev;
+                    let u = if i == 0 {
+                        gamma
+                    } else if i == n - 1 {
+                        alpha
+                    } else {
+                        0.0
+                    };
+                    z_prev = (u - s * z_prev) * d;
+                    self.z[i] = z_prev;
+                }
+                for i in (0..n - 1).rev() {
+                    self.z[i] -= self.cp[i] * self.z[i + 1];
+                }
+                let bg = beta / gamma;
+                self.corner = (bg, 1.0 / (1.0 + self.z[0] + bg * self.z[n - 1]));
+            }
+        }
+    }
+
+    /// Solves `A x = rhs` with the factorisation.
+    fn solve(&self, rhs: &[f64], x: &mut [f64]) {
+        let n = rhs.len();
+        let (lower, inv, cp) = (&self.lower, &self.inv, &self.cp);
+        match self.start {
+            Some(s) => {
+                let mut y = 0.0;
+                let mut k = s;
+                for _ in 0..n {
+                    y = (rhs[k] - lower[k] * y) * inv[k];
+                    x[k] = y;
+                    k = next(k, n);
+                }
+                // Back substitution from the last row of the sweep (no super-diagonal).
+                let mut x_next = 0.0;
+                for _ in 0..n {
+                    k = prev(k, n);
+                    x_next = x[k] - cp[k] * x_next;
+                    x[k] = x_next;
+                }
+            }
+            None => {
+                let mut y = 0.0;
+                for i in 0..n {
+                    let s = if i == 0 { 0.0 } else { lower[i] };
+                    y = (rhs[i] - s * y) * inv[i];
+                    x[i] = y;
+                }
+                for i in (0..n - 1).rev() {
+                    x[i] -= cp[i] * x[i + 1];
+                }
+                let (bg, inv_sm) = self.corner;
+                let fact = (x[0] + bg * x[n - 1]) * inv_sm;
+                for (xi, zi) in x.iter_mut().zip(&self.z) {
+                    *xi -= fact * zi;
+                }
+            }
+        }
+    }
+}
+
+/// Solves the cyclic tridiagonal system `(sub, diag, sup) x = rhs` once: elimination and
+/// forward substitution in one sweep, so that the substitution overlaps the divisions of the
+/// elimination (open at the first row that decouples, else Sherman–Morrison as in
+/// [`Tridiagonal`]). `cp`, `z` are scratch.
+fn solve_once(
+    sub: &[f64],
+    diag: &[f64],
+    sup: &[f64],
+    rhs: &[f64],
+    x: &mut [f64],
+    cp: &mut [f64],
+    z: &mut [f64],
+) {
+    let n = diag.len();
+    match (0..n).find(|&k| sub[k] == 0.0 && sup[prev(k, n)] == 0.0) {
+        Some(s) => {
+            let (mut c, mut y) = (0.0, 0.0);
+            let mut k = s;
+            for _ in 0..n {
+                let d = 1.0 / (diag[k] - sub[k] * c);
+                c = sup[k] * d;
+                y = (rhs[k] - sub[k] * y) * d;
+                cp[k] = c;
+                x[k] = y;
+                k = next(k, n);
+            }
+            let mut x_next = 0.0;
+            for _ in 0..n {
+                k = prev(k, n);
+                x_next = x[k] - cp[k] * x_next;
+                x[k] = x_next;
+            }
+        }
+        None => {
+            let alpha = sup[n - 1];
+            let beta = sub[0];
+            let gamma = -diag[0];
+            let (mut c, mut y, mut zz) = (0.0, 0.0, 0.0);
+            for i in 0..n {
+                let b = if i == 0 {
+                    diag[0] - gamma
+                } else if i == n - 1 {
+                    diag[n - 1] - alpha * beta / gamma
+                } else {
+                    diag[i]
+                };
+                let s = if i == 0 { 0.0 } else { sub[i] };
+                let d = 1.0 / (b - s * c);
+                c = if i + 1 < n { sup[i] * d } else { 0.0 };
+                let u = if i == 0 {
+                    gamma
+                } else if i == n - 1 {
+                    alpha
+                } else {
+                    0.0
+                };
+                y = (rhs[i] - s * y) * d;
+                zz = (u - s * zz) * d;
+                cp[i] = c;
+                x[i] = y;
+                z[i] = zz;
+            }
+            for i in (0..n - 1).rev() {
+                x[i] -= cp[i] * x[i + 1];
+                z[i] -= cp[i] * z[i + 1];
+            }
+            let bg = beta / gamma;
+            let fact = (x[0] + bg * x[n - 1]) / (1.0 + z[0] + bg * z[n - 1]);
+            for (xi, zi) in x.iter_mut().zip(z.iter()) {
+                *xi -= fact * zi;
+            }
+        }
+    }
+}
+
+/// `k + 1 (mod n)` and `k − 1 (mod n)` without a division.
+#[inline]
+pub(crate) fn next(k: usize, n: usize) -> usize {
+    if k + 1 == n {
+        0
+    } else {
+        k + 1
+    }
+}
+
+#[inline]
+pub(crate) fn prev(k: usize, n: usize) -> usize {
+    if k == 0 {
+        n - 1
+    } else {
+        k - 1
+    }
 }
 
 /// Applies the multiplier increment `x` along the gradients of the links `old`:
@@ -81,7 +324,7 @@ pub(crate) struct LinkSolver {
 fn correct_positions<W: InvMass>(pos: &mut [V3], old: &[V3], w: W, x: &[f64]) {
     let n = pos.len();
     for i in 0..n {
-        let im = (i + n - 1) % n;
+        let im = prev(i, n);
         let a = 2.0 * w.at(i) * x[im];
         let b = 2.0 * w.at(i) * x[i];
         for c in 0..3 {
@@ -90,91 +333,14 @@ fn correct_positions<W: InvMass>(pos: &mut [V3], old: &[V3], w: W, x: &[f64]) {
     }
 }
 
-/// Solves the cyclic tridiagonal system of [`solve_cyclic`] when it is open at `start`
-/// (`sub[start] = 0` and `sup[start − 1] = 0`): a Thomas sweep over `start, start + 1, …` (mod n).
-fn solve_open(
-    start: usize,
-    sub: &[f64],
-    diag: &[f64],
-    sup: &[f64],
-    rhs: &[f64],
-    x: &mut [f64],
-    cp: &mut [f64],
-) {
-    let n = diag.len();
-    // The sweep order start, start + 1, …, n − 1, 0, …, start − 1, without a modulo per entry.
-    let order = (start..n).chain(0..start);
-    let mut prev: Option<usize> = None;
-    for k in order.clone() {
-        match prev {
-            None => {
-                cp[k] = sup[k] / diag[k];
-                x[k] = rhs[k] / diag[k];
-            }
-            Some(km) => {
-                let denom = diag[k] - sub[k] * cp[km];
-                cp[k] = sup[k] / denom;
-                x[k] = (rhs[k] - sub[k] * x[km]) / denom;
-            }
-        }
-        prev = Some(k);
-    }
-    // Back substitution; the last row's super-diagonal is the open corner (0).
-    let mut next: Option<usize> = None;
-    for k in (start..n).chain(0..start).rev() {
-        if let Some(kp) = next {
-            x[k] -= cp[k] * x[kp];
-        }
-        next = Some(k);
-    }
-}
-
 /// Solves the cyclic tridiagonal system with `sub[i]` at `(i, i−1)`, `diag[i]`, `sup[i]` at
-/// `(i, i+1)` (indices mod n) by the Thomas algorithm with the Sherman–Morrison corner
-/// correction. Overwrites `x`; `z`, `cp` are scratch.
-pub(crate) fn solve_cyclic(
-    sub: &[f64],
-    diag: &[f64],
-    sup: &[f64],
-    rhs: &[f64],
-    x: &mut [f64],
-    z: &mut [f64],
-    cp: &mut [f64],
-) {
-    let n = diag.len();
-    let alpha = sup[n - 1]; // (n−1, 0)
-    let beta = sub[0]; // (0, n−1)
-    let gamma = -diag[0];
-    // Modified diagonal: b0 − γ, b_{n−1} − αβ/γ. Forward sweep for both right-hand sides
-    // (rhs, and u = (γ, 0, …, 0, α)).
-    let bb = |i: usize| {
-        if i == 0 {
-            diag[0] - gamma
-        } else if i == n - 1 {
-            diag[n - 1] - alpha * beta / gamma
-        } else {
-            diag[i]
-        }
-    };
-    let mut denom = bb(0);
-    cp[0] = sup[0] / denom;
-    x[0] = rhs[0] / denom;
-    z[0] = gamma / denom;
-    for i in 1..n {
-        denom = bb(i) - sub[i] * cp[i - 1];
-        cp[i] = if i + 1 < n { sup[i] / denom } else { 0.0 };
-        let ui = if i == n - 1 { alpha } else { 0.0 };
-        x[i] = (rhs[i] - sub[i] * x[i - 1]) / denom;
-        z[i] = (ui - sub[i] * z[i - 1]) / denom;
-    }
-    for i in (0..n - 1).rev() {
-        x[i] -= cp[i] * x[i + 1];
-        z[i] -= cp[i] * z[i + 1];
-    }
-    let fact = (x[0] + beta * x[n - 1] / gamma) / (1.0 + z[0] + beta * z[n - 1] / gamma);
-    for i in 0..n {
-        x[i] -= fact * z[i];
-    }
+/// `(i, i+1)` (indices mod n) into `x` (the open case when a row decouples, else Thomas with
+/// the Sherman–Morrison corner correction).
+#[cfg(test)]
+fn solve_tridiagonal(sub: &[f64], diag: &[f64], sup: &[f64], rhs: &[f64], x: &mut [f64]) {
+    let mut t = Tridiagonal::new(diag.len());
+    t.factor(sub, diag, sup);
+    t.solve(rhs, x);
 }
 
 /// Nonlinear Gauss–Seidel sweeps over the links (SHAKE node by node): each link with a free end
@@ -230,9 +396,10 @@ pub(crate) fn project_initial<W: InvMass>(
 /// Fills `links[k] = R_{k+1} − R_k`.
 pub(crate) fn links(pos: &[V3], links: &mut [V3]) {
     let n = pos.len();
-    for k in 0..n {
-        links[k] = sub(pos[(k + 1) % n], pos[k]);
+    for k in 0..n - 1 {
+        links[k] = sub(pos[k + 1], pos[k]);
     }
+    links[n - 1] = sub(pos[0], pos[n - 1]);
 }
 
 /// `max_k |c_k| / ℓ0²`.
@@ -255,10 +422,14 @@ impl LinkSolver {
             sup: vec![0.0; n],
             rhs: vec![0.0; n],
             x: vec![0.0; n],
-            z: vec![0.0; n],
-            cp: vec![0.0; n],
             lambda: vec![0.0; n],
             trial: vec![[0.0; 3]; n],
+            symmetric: Tridiagonal::new(n),
+            sym_links: vec![[0.0; 3]; n],
+            sym_w: vec![0.0; n],
+            sym_valid: false,
+            cp: vec![0.0; n],
+            z: vec![0.0; n],
         }
     }
 
@@ -267,35 +438,41 @@ impl LinkSolver {
         &self.lambda
     }
 
-    fn solve(&mut self) {
-        // A stuck node (inverse mass 0) decouples its two links: the ring is then open there and
-        // a plain Thomas sweep starting at that link solves it, at half the cyclic cost.
-        let n = self.diag.len();
-        match (0..n).find(|&k| self.sub[k] == 0.0 && self.sup[(k + n - 1) % n] == 0.0) {
-            Some(start) => solve_open(
-                start,
-                &self.sub,
-                &self.diag,
-                &self.sup,
-                &self.rhs,
-                &mut self.x,
-                &mut self.cp,
-            ),
-            None => solve_cyclic(
-                &self.sub,
-                &self.diag,
-                &self.sup,
-                &self.rhs,
-                &mut self.x,
-                &mut self.z,
-                &mut self.cp,
-            ),
+    /// Makes `self.symmetric` the factorisation of `J W Jᵀ` at the links `l` (entries
+    /// `4(w_k + w_{k+1})|Δ_k|²`, `−4w_kΔ_k·Δ_{k−1}`, `−4w_{k+1}Δ_k·Δ_{k+1}`; identity rows for
+    /// dropped links), unless it already is.
+    fn ensure_symmetric<W: InvMass>(&mut self, l: &[V3], w: W) {
+        let n = l.len();
+        let same = self.sym_valid
+            && self.sym_links.as_slice() == l
+            && (0..n).all(|i| self.sym_w[i] == w.at(i));
+        if same {
+            return;
         }
+        for k in 0..n {
+            let kp = next(k, n);
+            let km = prev(k, n);
+            let Some(ws) = w.link(k, kp) else {
+                self.diag[k] = 1.0;
+                self.sub[k] = 0.0;
+                self.sup[k] = 0.0;
+                continue;
+            };
+            let d = l[k];
+            self.diag[k] = 4.0 * ws * dot(d, d);
+            self.sub[k] = -4.0 * w.at(k) * dot(d, l[km]);
+            self.sup[k] = -4.0 * w.at(kp) * dot(d, l[kp]);
+        }
+        self.symmetric.factor(&self.sub, &self.diag, &self.sup);
+        self.sym_links.copy_from_slice(l);
+        for i in 0..n {
+            self.sym_w[i] = w.at(i);
+        }
+        self.sym_valid = true;
     }
 
-    /// Solves `J W Jᵀ μ = rhs(k, k + 1)`, the symmetric link matrix of the links `l` (entries
-    /// `4(w_k + w_{k+1})|Δ_k|²`, `−4w_kΔ_k·Δ_{k−1}`, `−4w_{k+1}Δ_k·Δ_{k+1}`; identity rows and
-    /// rhs 0 for dropped links). The result is in `self.multipliers()`.
+    /// Solves `J W Jᵀ μ = rhs(k, k + 1)`, the symmetric link matrix of the links `l` (rhs 0 for
+    /// dropped links). The result is in `self.multipliers()`.
     pub(crate) fn solve_symmetric<W: InvMass>(
         &mut self,
         l: &[V3],
@@ -303,23 +480,16 @@ impl LinkSolver {
         rhs: impl Fn(usize, usize) -> f64,
     ) {
         let n = l.len();
+        self.ensure_symmetric(l, w);
         for k in 0..n {
-            let kp = (k + 1) % n;
-            let km = (k + n - 1) % n;
-            let Some(ws) = w.link(k, kp) else {
-                self.diag[k] = 1.0;
-                self.sub[k] = 0.0;
-                self.sup[k] = 0.0;
-                self.rhs[k] = 0.0;
-                continue;
+            let kp = next(k, n);
+            self.rhs[k] = if w.link(k, kp).is_some() {
+                rhs(k, kp)
+            } else {
+                0.0
             };
-            let d = l[k];
-            self.rhs[k] = rhs(k, kp);
-            self.diag[k] = 4.0 * ws * dot(d, d);
-            self.sub[k] = -4.0 * w.at(k) * dot(d, l[km]);
-            self.sup[k] = -4.0 * w.at(kp) * dot(d, l[kp]);
         }
-        self.solve();
+        self.symmetric.solve(&self.rhs, &mut self.x);
         self.lambda.copy_from_slice(&self.x);
     }
 
@@ -360,6 +530,12 @@ impl LinkSolver {
     /// of the configuration whose constraint gradients are used. Returns
     /// `(iterations, residual)`, the residual over the links that are not dropped; the
     /// multipliers are in `self.multipliers()` (units kg·m⁻²·m² = kg: `λ = (Δt²/2) μ`).
+    ///
+    /// The exact Jacobian is refactorised at every iteration. (A simplified Newton method with
+    /// the symmetric matrix at `old`, or with the first Jacobian, was tried and contracts only
+    /// by 0.01–0.1 per iteration: the uniform-tension mode of the link matrix has an eigenvalue
+    /// `~(2π/N)²` times the largest, so the drift of the link angles in one step perturbs it
+    /// at first order.)
     #[allow(clippy::too_many_arguments)]
     fn project_positions<W: InvMass>(
         &mut self,
@@ -376,7 +552,7 @@ impl LinkSolver {
             Some((initial, scale)) if scale.is_finite() && initial.len() == n => {
                 // Start from the scaled previous multipliers (0 on dropped links).
                 for k in 0..n {
-                    self.x[k] = if w.link(k, (k + 1) % n).is_some() {
+                    self.x[k] = if w.link(k, next(k, n)).is_some() {
                         scale * initial[k]
                     } else {
                         0.0
@@ -394,7 +570,7 @@ impl LinkSolver {
             links(pos, &mut self.trial);
             let mut worst = 0.0_f64;
             for k in 0..n {
-                if w.link(k, (k + 1) % n).is_none() {
+                if w.link(k, next(k, n)).is_none() {
                     self.rhs[k] = 0.0;
                     continue;
                 }
@@ -412,8 +588,8 @@ impl LinkSolver {
             // dc_k/dλ_j = 2Δ'_k · dΔ'_k/dλ_j, dΔ'_k/dλ_k = −2(w_k + w_{k+1})D_k,
             // dΔ'_k/dλ_{k−1} = 2w_kD_{k−1}, dΔ'_k/dλ_{k+1} = 2w_{k+1}D_{k+1}.
             for k in 0..n {
-                let km = (k + n - 1) % n;
-                let kp = (k + 1) % n;
+                let km = prev(k, n);
+                let kp = next(k, n);
                 let Some(ws) = w.link(k, kp) else {
                     self.diag[k] = 1.0;
                     self.sub[k] = 0.0;
@@ -425,7 +601,15 @@ impl LinkSolver {
                 self.sub[k] = 4.0 * w.at(k) * dot(d, old[km]);
                 self.sup[k] = 4.0 * w.at(kp) * dot(d, old[kp]);
             }
-            self.solve();
+            solve_once(
+                &self.sub,
+                &self.diag,
+                &self.sup,
+                &self.rhs,
+                &mut self.x,
+                &mut self.cp,
+                &mut self.z,
+            );
             correct_positions(pos, old, w, &self.x);
             for (l, x) in self.lambda.iter_mut().zip(&self.x) {
                 *l += x;
@@ -459,8 +643,8 @@ mod tests {
         let rhs: Vec<f64> = (0..n)
             .map(|i| sub[i] * xs[(i + n - 1) % n] + diag[i] * xs[i] + sup[i] * xs[(i + 1) % n])
             .collect();
-        let (mut x, mut z, mut cp) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        solve_cyclic(&sub, &diag, &sup, &rhs, &mut x, &mut z, &mut cp);
+        let mut x = vec![0.0; n];
+        solve_tridiagonal(&sub, &diag, &sup, &rhs, &mut x);
         for i in 0..n {
             assert!((x[i] - xs[i]).abs() < 1e-13, "{i}: {} vs {}", x[i], xs[i]);
         }
@@ -479,10 +663,15 @@ mod tests {
         let rhs: Vec<f64> = (0..n)
             .map(|i| sub[i] * xs[(i + n - 1) % n] + diag[i] * xs[i] + sup[i] * xs[(i + 1) % n])
             .collect();
-        let (mut x, mut z, mut cp) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        solve_open(4, &sub, &diag, &sup, &rhs, &mut x, &mut cp);
+        let mut open = Tridiagonal::new(n);
+        open.factor(&sub, &diag, &sup);
+        assert_eq!(open.start, Some(4));
+        let mut x = vec![0.0; n];
+        open.solve(&rhs, &mut x);
+        let mut cyclic = Tridiagonal::new(n);
+        cyclic.factor_from(None, &sub, &diag, &sup);
         let mut y = vec![0.0; n];
-        solve_cyclic(&sub, &diag, &sup, &rhs, &mut y, &mut z, &mut cp);
+        cyclic.solve(&rhs, &mut y);
         for i in 0..n {
             assert!((x[i] - xs[i]).abs() < 1e-13, "{i}: {} vs {}", x[i], xs[i]);
             assert!((x[i] - y[i]).abs() < 1e-13);

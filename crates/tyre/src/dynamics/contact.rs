@@ -80,7 +80,7 @@ pub(crate) fn reactions(
             f[j] = [0.0; 3];
             continue;
         }
-        let jm = (j + n - 1) % n;
+        let jm = super::constraints::prev(j, n);
         for c in 0..3 {
             f[j][c] = -m_node * accel[j][c] + 2.0 * mu[jm] * l[jm][c] - 2.0 * mu[j] * l[j][c];
         }

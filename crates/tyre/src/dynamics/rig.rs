@@ -20,8 +20,8 @@
 
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
-use super::constraints::LinkSolver;
 use super::constraints::{links, V3};
+use super::constraints::{next, prev, LinkSolver};
 use super::contact::{self, ContactSet};
 use super::hub::{self, HubDrive, HubPath, RigCommand, Vertical};
 use super::ring::{DiscState, RingModel, State, TreadField};
@@ -35,6 +35,11 @@ const RIG_NEWTON_TOLERANCE: f64 = 1e-12;
 
 /// At most this many contact events are resolved inside one step.
 pub const MAX_EVENTS: usize = 6;
+
+/// How close, as a fraction of the step Δt, a predicted contact event must be to the end of
+/// the piece integrated up to it for the event to be applied there (D5.15c). The event times
+/// of the full-step detection are linear interpolations, whose error is of the same order.
+const PREDICTION_TOLERANCE: f64 = 0.05;
 
 /// Prescribed hub motion of the rig (straight path, position control).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -140,6 +145,9 @@ pub struct EventCounts {
     pub touchdown_loss: f64,
     /// Steps redone in pieces because the link projection failed at the full step.
     pub split_steps: usize,
+    /// Events applied at a predicted time, without the full-step trial that locates the others
+    /// (D5.15c).
+    pub predicted: usize,
 }
 
 /// Rig-mode simulation of straight rolling with contact.
@@ -158,6 +166,10 @@ pub struct RigSim<'m> {
     backup: State,
     backup_contact: ContactSet,
     backup_f: Vec<V3>,
+    /// Vertical accelerations of the free nodes (links, sidewall and damping), m/s², at the
+    /// current state, and at the start of the trial: the touchdown predictor (D5.15c).
+    z_accel: Vec<f64>,
+    backup_z_accel: Vec<f64>,
     /// The position multipliers of the last projection (kg) and its step (s): Newton's start.
     last_lambda: Vec<f64>,
     last_lambda_dt: f64,
@@ -172,6 +184,8 @@ pub struct RigSim<'m> {
     sv: Vec<f64>,
     sw: Vec<f64>,
     sample: RigSample,
+    /// Time average of the samples over the last step (trapezoid rule over its pieces).
+    step_average: RigSample,
     counts: EventCounts,
     max_link_error: f64,
     release: ReleaseRule,
@@ -236,6 +250,23 @@ fn interp_cubic(alpha: &[f64], y: &[f64], a: f64, lo: usize) -> f64 {
         sum += l * y[k];
     }
     sum
+}
+
+/// The smallest positive root of `aτ² + bτ + c = 0` (`c > 0`), if there is one.
+fn first_root(a: f64, b: f64, c: f64) -> Option<f64> {
+    if a == 0.0 {
+        return (b < 0.0).then(|| -c / b);
+    }
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return None;
+    }
+    // The stable pair of roots q/a and c/q.
+    let q = -0.5 * (b + b.signum() * disc.sqrt());
+    [q / a, c / q]
+        .into_iter()
+        .filter(|t| *t > 0.0 && t.is_finite())
+        .min_by(f64::total_cmp)
 }
 
 fn wrap(a: f64) -> f64 {
@@ -432,6 +463,8 @@ impl<'m> RigSim<'m> {
             backup: state.clone(),
             backup_contact: contact.clone(),
             backup_f: vec![[0.0; 3]; n],
+            z_accel: vec![0.0; n],
+            backup_z_accel: vec![0.0; n],
             last_lambda: vec![0.0; n],
             last_lambda_dt: 0.0,
             step_start: (state.clone(), contact.clone(), vec![[0.0; 3]; n], path),
@@ -446,6 +479,7 @@ impl<'m> RigSim<'m> {
             sv: vec![0.0; n],
             sw: vec![0.0; n],
             sample: RigSample::default(),
+            step_average: RigSample::default(),
             counts: EventCounts::default(),
             max_link_error: 0.0,
             release: ReleaseRule::default(),
@@ -525,6 +559,15 @@ impl<'m> RigSim<'m> {
     pub fn sample(&self) -> RigSample {
         self.sample
     }
+    /// The time average of the samples over the last step, by the trapezoid rule over the
+    /// pieces between its contact events, so that a quantity that jumps at an event (the
+    /// edges) is averaged with its values on either side (D5.15c); `time`, `stuck` and `hub`
+    /// are those at the end of the step. Means of end-of-step samples carry an O(Δt) sampling
+    /// error of those jumps instead.
+    pub fn step_average(&self) -> RigSample {
+        self.step_average
+    }
+
     /// Event counters since the start.
     pub fn event_counts(&self) -> EventCounts {
         self.counts
@@ -579,6 +622,21 @@ impl<'m> RigSim<'m> {
             model.node_mass(),
             &mut self.f,
         );
+        let mu = self.solver.multipliers();
+        let n = st.pos.len();
+        let inv_m = model.inv_node_mass();
+        let damped = self.damping_rate > 0.0;
+        for j in 0..n {
+            self.z_accel[j] = if self.contact.stuck[j] {
+                0.0
+            } else {
+                let jm = prev(j, n);
+                let d = if damped { self.damp[j][2] } else { 0.0 };
+                st.accel[j][2]
+                    + d
+                    + 2.0 * inv_m * (mu[j] * self.links[j][2] - mu[jm] * self.links[jm][2])
+            };
+        }
         let dg = st.disc_grad;
         let mut gf = [0.0; 3];
         let mut gm3 = 0.0;
@@ -727,7 +785,7 @@ impl<'m> RigSim<'m> {
                 self.damp[j] = [0.0; 3];
                 continue;
             }
-            let (jp, jm) = ((j + 1) % n, (j + n - 1) % n);
+            let (jp, jm) = (next(j, n), prev(j, n));
             let arm = [st.pos[j][0] - x[0], st.pos[j][1] - x[1]];
             let yaw_vel = [-yr * arm[1], yr * arm[0], 0.0];
             let (mut rate, mut dr) = ([0.0; 3], [0.0; 3]);
@@ -847,7 +905,7 @@ impl<'m> RigSim<'m> {
             if self.contact.stuck[i] {
                 continue;
             }
-            let im = (i + n - 1) % n;
+            let im = prev(i, n);
             let s = 2.0 * self.w[i] / dt;
             for k in 0..3 {
                 st.vel[i][k] -=
@@ -889,6 +947,7 @@ impl<'m> RigSim<'m> {
         self.backup_path = self.path;
         self.backup_contact.clone_from(&self.contact);
         self.backup_f.copy_from_slice(&self.f);
+        self.backup_z_accel.copy_from_slice(&self.z_accel);
     }
 
     fn restore(&mut self) {
@@ -896,13 +955,75 @@ impl<'m> RigSim<'m> {
         self.path = self.backup_path;
         self.contact.clone_from(&self.backup_contact);
         self.f.copy_from_slice(&self.backup_f);
+        self.z_accel.copy_from_slice(&self.backup_z_accel);
     }
 
-    /// The earliest event of the trial step just taken (fraction of the step, event).
+    /// Whether stuck node `j` of `stuck` may be released (it is at an edge of its patch; see
+    /// [`RigSim::detect`]) in the state `state`.
+    fn releasable(&self, state: &State, contact: &ContactSet, j: usize) -> bool {
+        let n = self.model.nodes();
+        let stuck = &contact.stuck;
+        // Material leaves the plane at the trailing edge of the rolling direction (the +α side
+        // when θ̇ > 0). Under the vertical-reaction rule the leading node may leave too, but
+        // only once it has been down for a node passage: a tensile reaction on a node that has
+        // just landed is the O(h) pull of the first free link, and releasing it would chatter
+        // at coarse N. At rest (tread speed below 1 mm/s) either edge may release. (D5.15b)
+        // is written for θ̇ > 0.
+        let spin_speed = state.disc.spin_rate * self.model.radius();
+        let passage = self.model.spacing() / state.disc.spin_rate.abs();
+        let plus = !stuck[next(j, n)];
+        let minus = !stuck[prev(j, n)];
+        let settled = state.time - contact.landed_at[j] >= passage;
+        if self.release != ReleaseRule::VerticalReaction {
+            plus
+        } else if spin_speed > 1e-3 {
+            plus || (minus && settled)
+        } else if spin_speed < -1e-3 {
+            minus || (plus && settled)
+        } else {
+            plus || minus
+        }
+    }
+
+    /// Whether free node `j` may touch down: it has lifted off since its release and, under
+    /// (D5.15b), is not one of the two nodes behind a stuck one (they dip below the plane by
+    /// O(h²): (D5.15b) releases a node whose last half-node load is still downwards, and a
+    /// touchdown there would chatter: release, fall, land, release …).
+    fn may_land(&self, contact: &ContactSet, j: usize) -> bool {
+        let n = self.model.nodes();
+        let stuck = &contact.stuck;
+        let behind = stuck[prev(j, n)] || stuck[prev(prev(j, n), n)];
+        let guarded = self.release == ReleaseRule::ConcentratedPart && behind;
+        !guarded && contact.lifted[j]
+    }
+
+    /// The earliest touchdown predicted within `span` (s) from the current state (D5.15c): a
+    /// free node's height extrapolated with its velocity and acceleration (sidewall, links and
+    /// damping). Returns its time from now (s) and the node.
+    fn predict_touchdown(&self, span: f64) -> Option<(f64, usize)> {
+        let n = self.model.nodes();
+        let st = &self.state;
+        let mut best: Option<(f64, usize)> = None;
+        for j in 0..n {
+            let z = st.pos[j][2];
+            if self.contact.stuck[j] || z <= 0.0 || !self.may_land(&self.contact, j) {
+                continue;
+            }
+            let Some(tau) = first_root(0.5 * self.z_accel[j], st.vel[j][2], z) else {
+                continue;
+            };
+            if tau < span && best.map_or(true, |(b, _)| tau < b) {
+                best = Some((tau, j));
+            }
+        }
+        best
+    }
+
+    /// The earliest event of the trial step just taken (fraction of the step, event): a stuck
+    /// edge node whose vertical reaction (or, under (D5.15b), its concentrated part) turned
+    /// tensile, or a free node that went below the plane; the time by linear interpolation.
     fn detect(&self) -> Option<(f64, Event)> {
         let n = self.model.nodes();
-        let spin_speed = self.backup.disc.spin_rate * self.model.radius();
-        let passage = self.model.spacing() / self.backup.disc.spin_rate.abs();
         let stuck = &self.backup_contact.stuck;
         let mut best: Option<(f64, Event)> = None;
         let mut consider = |s: f64, e: Event| {
@@ -912,48 +1033,22 @@ impl<'m> RigSim<'m> {
         };
         for j in 0..n {
             if stuck[j] {
-                // Material leaves the plane at the trailing edge of the rolling direction (the
-                // +α side when θ̇ > 0). Under the vertical-reaction rule the leading node may
-                // leave too, but only once it has been down for a node passage: a tensile
-                // reaction on a node that has just landed is the O(h) pull of the first free
-                // link, and releasing it would chatter at coarse N. At rest (tread speed below
-                // 1 mm/s) either edge may release. (D5.15b) is written for θ̇ > 0.
-                let plus = !stuck[(j + 1) % n];
-                let minus = !stuck[(j + n - 1) % n];
-                let vertical = self.release == ReleaseRule::VerticalReaction;
-                let settled = self.backup.time - self.backup_contact.landed_at[j] >= passage;
-                let edge = if !vertical {
-                    plus
-                } else if spin_speed > 1e-3 {
-                    plus || (minus && settled)
-                } else if spin_speed < -1e-3 {
-                    minus || (plus && settled)
-                } else {
-                    plus || minus
-                };
-                if edge {
-                    let rf = |f: &[V3]| {
-                        if self.release == ReleaseRule::VerticalReaction {
-                            f[j][2]
-                        } else {
-                            contact::release_function(f, stuck, j)
-                        }
-                    };
-                    let nu1 = rf(&self.f);
-                    if nu1 < 0.0 {
-                        let nu0 = rf(&self.backup_f);
-                        let s = if nu0 > 0.0 { nu0 / (nu0 - nu1) } else { 0.0 };
-                        consider(s, Event::Release(j));
+                let rf = |f: &[V3]| {
+                    if self.release == ReleaseRule::VerticalReaction {
+                        f[j][2]
+                    } else {
+                        contact::release_function(f, stuck, j)
                     }
+                };
+                let nu1 = rf(&self.f);
+                if nu1 < 0.0 && self.releasable(&self.backup, &self.backup_contact, j) {
+                    let nu0 = rf(&self.backup_f);
+                    let s = if nu0 > 0.0 { nu0 / (nu0 - nu1) } else { 0.0 };
+                    consider(s, Event::Release(j));
                 }
             } else {
-                // The two free nodes behind a trailing edge may dip below the plane by O(h²):
-                // (D5.15b) releases a node whose last half-node load is still downwards, and a
-                // touchdown there would chatter (release, fall, land, release …).
-                let behind = stuck[(j + n - 1) % n] || stuck[(j + n - 2) % n];
                 let z1 = self.state.pos[j][2];
-                let guarded = self.release == ReleaseRule::ConcentratedPart && behind;
-                if z1 < 0.0 && !guarded && self.backup_contact.lifted[j] {
+                if z1 < 0.0 && self.may_land(&self.backup_contact, j) {
                     let z0 = self.backup.pos[j][2];
                     let s = if z0 > 0.0 { z0 / (z0 - z1) } else { 0.0 };
                     consider(s, Event::Touchdown(j));
@@ -1046,6 +1141,7 @@ impl<'m> RigSim<'m> {
         self.step_start.2.copy_from_slice(&self.f);
         self.step_start.3 = self.path;
         let counts = self.counts;
+        self.step_average = RigSample::default();
         let mut result = self.advance(self.dt);
         // A step whose link projection fails (a contact event that leaves a nearly straight
         // free chain between anchors) is redone as two halves, up to three times.
@@ -1056,6 +1152,7 @@ impl<'m> RigSim<'m> {
             self.f.copy_from_slice(&self.step_start.2);
             self.path = self.step_start.3;
             self.counts = counts;
+            self.step_average = RigSample::default();
             pieces *= 2;
             let piece = self.dt / pieces as f64;
             result = (0..pieces).try_for_each(|_| self.advance(piece));
@@ -1063,53 +1160,94 @@ impl<'m> RigSim<'m> {
         if pieces > 1 && result.is_ok() {
             self.counts.split_steps += 1;
         }
+        let end = self.sample;
+        let average = &mut self.step_average;
+        average.time = end.time;
+        average.stuck = end.stuck;
+        average.hub = end.hub;
         result
     }
 
-    /// Advances by `span` (s), resolving the contact events inside it.
+    /// Advances by `span` (s), resolving the contact events inside it (D5.15c). A piece is
+    /// integrated up to the predicted time of the next touchdown, if one is predicted within
+    /// it, and the touchdown is applied there if it is due within [`PREDICTION_TOLERANCE`]·Δt;
+    /// any other event found in a piece (a release, an unpredicted or mispredicted touchdown)
+    /// is located by linear interpolation and the piece is redone up to it.
     fn advance(&mut self, span: f64) -> Result<(), DynamicsError> {
         let mut remaining = span;
         let tiny = 1e-9 * span;
+        let tol = PREDICTION_TOLERANCE * self.dt;
         let mut events = 0;
         loop {
             self.save();
-            self.trial(remaining)?;
-            let Some((s, e)) = self.detect() else {
-                return Ok(());
-            };
-            if events >= MAX_EVENTS {
-                self.counts.overflows += 1;
-                // Resolve what is left at the end of the step.
-                loop {
-                    self.save();
-                    match self.detect() {
-                        Some((_, e)) => self.apply(e),
-                        None => return Ok(()),
+            let start = self.sample;
+            let predicted = self
+                .predict_touchdown(remaining)
+                .filter(|&(tau, _)| tau > tiny && events < MAX_EVENTS);
+            let piece = predicted.map_or(remaining, |(tau, _)| tau);
+            self.trial(piece)?;
+            let mut advanced = piece;
+            let event = match self.detect() {
+                // A predicted touchdown just above the plane.
+                None => predicted
+                    .filter(|&(_, j)| self.state.pos[j][2] + tol * self.state.vel[j][2] <= 0.0)
+                    .map(|(_, j)| Event::Touchdown(j)),
+                Some((s, e)) => {
+                    if events >= MAX_EVENTS {
+                        self.counts.overflows += 1;
+                        let w = 0.5 * piece / self.dt;
+                        self.step_average.accumulate(&start, w);
+                        self.step_average.accumulate(&self.sample, w);
+                        // Resolve what is left at the end of the step.
+                        loop {
+                            self.save();
+                            match self.detect() {
+                                Some((_, e)) => self.apply(e),
+                                None => return Ok(()),
+                            }
+                        }
                     }
+                    // A predicted touchdown just below the plane is applied where it is.
+                    let on_time = predicted.map(|(_, j)| Event::Touchdown(j)) == Some(e)
+                        && (1.0 - s) * piece <= tol;
+                    if !on_time {
+                        self.restore();
+                        advanced = s * piece;
+                        if advanced > tiny {
+                            self.trial(advanced)?;
+                        }
+                    }
+                    Some(e)
                 }
+            };
+            if advanced > tiny {
+                let w = 0.5 * advanced / self.dt;
+                self.step_average.accumulate(&start, w);
+                self.step_average.accumulate(&self.sample, w);
             }
-            self.restore();
-            let dt1 = s * remaining;
-            if dt1 > tiny {
-                self.trial(dt1)?;
+            if let Some(e) = event {
+                if advanced == piece && predicted.is_some() {
+                    self.counts.predicted += 1;
+                }
+                self.apply(e);
+                events += 1;
             }
-            self.apply(e);
-            events += 1;
-            remaining -= dt1;
+            remaining -= advanced;
             if remaining <= tiny {
                 return Ok(());
             }
         }
     }
 
-    /// Runs `steps` steps and returns the mean of the samples at their ends (the mean number
-    /// of stuck nodes is rounded down).
+    /// Runs `steps` steps and returns the mean of their time averages
+    /// ([`RigSim::step_average`]; the mean number of stuck nodes, counted at the step ends, is
+    /// rounded down).
     pub fn run_mean(&mut self, steps: usize) -> Result<RigSample, DynamicsError> {
         let mut acc = RigSample::default();
         let k = 1.0 / steps.max(1) as f64;
         for _ in 0..steps {
             self.step()?;
-            acc.accumulate(&self.sample, k);
+            acc.accumulate(&self.step_average, k);
         }
         acc.stuck /= steps.max(1);
         acc.time = self.state.time;

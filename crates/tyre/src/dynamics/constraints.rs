@@ -81,9 +81,8 @@ pub(crate) struct LinkSolver {
     sym_links: Vec<V3>,
     sym_w: Vec<f64>,
     sym_valid: bool,
-    /// Scratch of the one-shot Newton solves.
-    cp: Vec<f64>,
-    z: Vec<f64>,
+    /// Factorisation of the exact Newton Jacobian.
+    exact: Tridiagonal,
 }
 
 /// An LU factorisation of a cyclic tridiagonal matrix with `sub[i]` at `(i, i−1)`, `diag[i]`,
@@ -225,81 +224,6 @@ impl Tridiagonal {
     }
 }
 
-/// Solves the cyclic tridiagonal system `(sub, diag, sup) x = rhs` once: elimination and
-/// forward substitution in one sweep, so that the substitution overlaps the divisions of the
-/// elimination (open at the first row that decouples, else Sherman–Morrison as in
-/// [`Tridiagonal`]). `cp`, `z` are scratch.
-fn solve_once(
-    sub: &[f64],
-    diag: &[f64],
-    sup: &[f64],
-    rhs: &[f64],
-    x: &mut [f64],
-    cp: &mut [f64],
-    z: &mut [f64],
-) {
-    let n = diag.len();
-    match (0..n).find(|&k| sub[k] == 0.0 && sup[prev(k, n)] == 0.0) {
-        Some(s) => {
-            let (mut c, mut y) = (0.0, 0.0);
-            let mut k = s;
-            for _ in 0..n {
-                let d = 1.0 / (diag[k] - sub[k] * c);
-                c = sup[k] * d;
-                y = (rhs[k] - sub[k] * y) * d;
-                cp[k] = c;
-                x[k] = y;
-                k = next(k, n);
-            }
-            let mut x_next = 0.0;
-            for _ in 0..n {
-                k = prev(k, n);
-                x_next = x[k] - cp[k] * x_next;
-                x[k] = x_next;
-            }
-        }
-        None => {
-            let alpha = sup[n - 1];
-            let beta = sub[0];
-            let gamma = -diag[0];
-            let (mut c, mut y, mut zz) = (0.0, 0.0, 0.0);
-            for i in 0..n {
-                let b = if i == 0 {
-                    diag[0] - gamma
-                } else if i == n - 1 {
-                    diag[n - 1] - alpha * beta / gamma
-                } else {
-                    diag[i]
-                };
-                let s = if i == 0 { 0.0 } else { sub[i] };
-                let d = 1.0 / (b - s * c);
-                c = if i + 1 < n { sup[i] * d } else { 0.0 };
-                let u = if i == 0 {
-                    gamma
-                } else if i == n - 1 {
-                    alpha
-                } else {
-                    0.0
-                };
-                y = (rhs[i] - s * y) * d;
-                zz = (u - s * zz) * d;
-                cp[i] = c;
-                x[i] = y;
-                z[i] = zz;
-            }
-            for i in (0..n - 1).rev() {
-                x[i] -= cp[i] * x[i + 1];
-                z[i] -= cp[i] * z[i + 1];
-            }
-            let bg = beta / gamma;
-            let fact = (x[0] + bg * x[n - 1]) / (1.0 + z[0] + bg * z[n - 1]);
-            for (xi, zi) in x.iter_mut().zip(z.iter()) {
-                *xi -= fact * zi;
-            }
-        }
-    }
-}
-
 /// `k + 1 (mod n)` and `k − 1 (mod n)` without a division.
 #[inline]
 pub(crate) fn next(k: usize, n: usize) -> usize {
@@ -428,8 +352,7 @@ impl LinkSolver {
             sym_links: vec![[0.0; 3]; n],
             sym_w: vec![0.0; n],
             sym_valid: false,
-            cp: vec![0.0; n],
-            z: vec![0.0; n],
+            exact: Tridiagonal::new(n),
         }
     }
 
@@ -601,15 +524,8 @@ impl LinkSolver {
                 self.sub[k] = 4.0 * w.at(k) * dot(d, old[km]);
                 self.sup[k] = 4.0 * w.at(kp) * dot(d, old[kp]);
             }
-            solve_once(
-                &self.sub,
-                &self.diag,
-                &self.sup,
-                &self.rhs,
-                &mut self.x,
-                &mut self.cp,
-                &mut self.z,
-            );
+            self.exact.factor(&self.sub, &self.diag, &self.sup);
+            self.exact.solve(&self.rhs, &mut self.x);
             correct_positions(pos, old, w, &self.x);
             for (l, x) in self.lambda.iter_mut().zip(&self.x) {
                 *l += x;

@@ -224,6 +224,28 @@ impl Tridiagonal {
     }
 }
 
+/// Fills the rows of a link matrix: `σ·4(w_k + w_{k+1}) d_k·a_k` on the diagonal,
+/// `−σ·4w_k d_k·a_{k−1}` and `−σ·4w_{k+1} d_k·a_{k+1}` beside it, and identity rows for the
+/// dropped links. `d = a`, `σ = 1` is the symmetric `J W Jᵀ`; `d` the trial links, `a` the old
+/// ones and `σ = −1` the exact Newton Jacobian of the position projection.
+fn assemble<W: InvMass>([sub, diag, sup]: [&mut [f64]; 3], d: &[V3], a: &[V3], w: W, sign: f64) {
+    let n = d.len();
+    for k in 0..n {
+        let kp = next(k, n);
+        let km = prev(k, n);
+        let Some(ws) = w.link(k, kp) else {
+            diag[k] = 1.0;
+            sub[k] = 0.0;
+            sup[k] = 0.0;
+            continue;
+        };
+        let s4 = 4.0 * sign;
+        diag[k] = s4 * ws * dot(d[k], a[k]);
+        sub[k] = -s4 * w.at(k) * dot(d[k], a[km]);
+        sup[k] = -s4 * w.at(kp) * dot(d[k], a[kp]);
+    }
+}
+
 /// `k + 1 (mod n)` and `k − 1 (mod n)` without a division.
 #[inline]
 pub(crate) fn next(k: usize, n: usize) -> usize {
@@ -372,20 +394,7 @@ impl LinkSolver {
         if same {
             return;
         }
-        for k in 0..n {
-            let kp = next(k, n);
-            let km = prev(k, n);
-            let Some(ws) = w.link(k, kp) else {
-                self.diag[k] = 1.0;
-                self.sub[k] = 0.0;
-                self.sup[k] = 0.0;
-                continue;
-            };
-            let d = l[k];
-            self.diag[k] = 4.0 * ws * dot(d, d);
-            self.sub[k] = -4.0 * w.at(k) * dot(d, l[km]);
-            self.sup[k] = -4.0 * w.at(kp) * dot(d, l[kp]);
-        }
+        assemble([&mut self.sub, &mut self.diag, &mut self.sup], l, l, w, 1.0);
         self.symmetric.factor(&self.sub, &self.diag, &self.sup);
         self.sym_links.copy_from_slice(l);
         for i in 0..n {
@@ -510,20 +519,13 @@ impl LinkSolver {
             previous = res;
             // dc_k/dλ_j = 2Δ'_k · dΔ'_k/dλ_j, dΔ'_k/dλ_k = −2(w_k + w_{k+1})D_k,
             // dΔ'_k/dλ_{k−1} = 2w_kD_{k−1}, dΔ'_k/dλ_{k+1} = 2w_{k+1}D_{k+1}.
-            for k in 0..n {
-                let km = prev(k, n);
-                let kp = next(k, n);
-                let Some(ws) = w.link(k, kp) else {
-                    self.diag[k] = 1.0;
-                    self.sub[k] = 0.0;
-                    self.sup[k] = 0.0;
-                    continue;
-                };
-                let d = self.trial[k];
-                self.diag[k] = -4.0 * ws * dot(d, old[k]);
-                self.sub[k] = 4.0 * w.at(k) * dot(d, old[km]);
-                self.sup[k] = 4.0 * w.at(kp) * dot(d, old[kp]);
-            }
+            assemble(
+                [&mut self.sub, &mut self.diag, &mut self.sup],
+                &self.trial,
+                old,
+                w,
+                -1.0,
+            );
             self.exact.factor(&self.sub, &self.diag, &self.sup);
             self.exact.solve(&self.rhs, &mut self.x);
             correct_positions(pos, old, w, &self.x);

@@ -70,6 +70,13 @@ pub enum HubDrive {
     Free(Arc<dyn LoadSchedule>),
 }
 
+impl HubDrive {
+    /// Rig mode with the same command at all times.
+    pub fn constant(command: RigCommand) -> Self {
+        HubDrive::Rig(Arc::new(move |_t: f64| command))
+    }
+}
+
 impl fmt::Debug for HubDrive {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

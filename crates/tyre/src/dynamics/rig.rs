@@ -174,7 +174,7 @@ pub struct RigSim<'m> {
     last_lambda: Vec<f64>,
     last_lambda_dt: f64,
     /// The state at the start of the current step (to redo it in pieces).
-    step_start: (State, ContactSet, Vec<V3>, HubPath),
+    step_start: (State, ContactSet, HubPath),
     w: Vec<f64>,
     solver: LinkSolver,
     old_links: Vec<V3>,
@@ -296,12 +296,7 @@ impl<'m> RigSim<'m> {
             vertical: Vertical::Height(r * (1.0 - steady.d2)),
             spin_torque: 0.0,
         };
-        Self::start(
-            model,
-            steady,
-            HubDrive::Rig(std::sync::Arc::new(move |_t: f64| command)),
-            dt,
-        )
+        Self::start(model, steady, HubDrive::constant(command), dt)
     }
 
     /// As [`RigSim::from_steady`] with another constant straight drive (the tread still starts
@@ -319,12 +314,7 @@ impl<'m> RigSim<'m> {
             vertical: Vertical::Height(drive.height),
             spin_torque: 0.0,
         };
-        Self::start(
-            model,
-            steady,
-            HubDrive::Rig(std::sync::Arc::new(move |_t: f64| command)),
-            dt,
-        )
+        Self::start(model, steady, HubDrive::constant(command), dt)
     }
 
     /// Starts a simulation driven by `hub` (rig or free mode, D5.22–D5.23) from the steady state
@@ -467,7 +457,7 @@ impl<'m> RigSim<'m> {
             backup_z_accel: vec![0.0; n],
             last_lambda: vec![0.0; n],
             last_lambda_dt: 0.0,
-            step_start: (state.clone(), contact.clone(), vec![[0.0; 3]; n], path),
+            step_start: (state.clone(), contact.clone(), path),
             state,
             contact,
             w: vec![0.0; n],
@@ -1138,8 +1128,7 @@ impl<'m> RigSim<'m> {
         }
         self.step_start.0.clone_from(&self.state);
         self.step_start.1.clone_from(&self.contact);
-        self.step_start.2.copy_from_slice(&self.f);
-        self.step_start.3 = self.path;
+        self.step_start.2 = self.path;
         let counts = self.counts;
         self.step_average = RigSample::default();
         let mut result = self.advance(self.dt);
@@ -1149,9 +1138,13 @@ impl<'m> RigSim<'m> {
         while matches!(result, Err(DynamicsError::ConstraintSolve { .. })) && pieces < 8 {
             self.state.clone_from(&self.step_start.0);
             self.contact.clone_from(&self.step_start.1);
-            self.f.copy_from_slice(&self.step_start.2);
-            self.path = self.step_start.3;
+            self.path = self.step_start.2;
             self.counts = counts;
+            // The reactions, the touchdown predictor's accelerations and the sample of the
+            // step's start, derived again from its state.
+            self.contact
+                .weights(self.model.inv_node_mass(), &mut self.w);
+            self.refresh();
             self.step_average = RigSample::default();
             pieces *= 2;
             let piece = self.dt / pieces as f64;
@@ -1166,6 +1159,14 @@ impl<'m> RigSim<'m> {
         average.stuck = end.stuck;
         average.hub = end.hub;
         result
+    }
+
+    /// Adds a piece of length `piece` (s) from the sample `start` to the current sample to the
+    /// step's time average (the trapezoid rule).
+    fn average_piece(&mut self, start: &RigSample, piece: f64) {
+        let w = 0.5 * piece / self.dt;
+        self.step_average.accumulate(start, w);
+        self.step_average.accumulate(&self.sample, w);
     }
 
     /// Advances by `span` (s), resolving the contact events inside it (D5.15c). A piece is
@@ -1195,9 +1196,7 @@ impl<'m> RigSim<'m> {
                 Some((s, e)) => {
                     if events >= MAX_EVENTS {
                         self.counts.overflows += 1;
-                        let w = 0.5 * piece / self.dt;
-                        self.step_average.accumulate(&start, w);
-                        self.step_average.accumulate(&self.sample, w);
+                        self.average_piece(&start, piece);
                         // Resolve what is left at the end of the step.
                         loop {
                             self.save();
@@ -1221,9 +1220,7 @@ impl<'m> RigSim<'m> {
                 }
             };
             if advanced > tiny {
-                let w = 0.5 * advanced / self.dt;
-                self.step_average.accumulate(&start, w);
-                self.step_average.accumulate(&self.sample, w);
+                self.average_piece(&start, advanced);
             }
             if let Some(e) = event {
                 if advanced == piece && predicted.is_some() {

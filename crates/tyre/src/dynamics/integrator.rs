@@ -39,23 +39,7 @@ impl<'m> Rattle<'m> {
     /// [`RingModel::dt_max`] at rest (the limit at the actual spin speed, which is smaller, is
     /// checked by every [`Rattle::step`]).
     pub fn new(model: &'m RingModel, dt: f64) -> Result<Self, DynamicsError> {
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(DynamicsError::InvalidInput {
-                field: "dt",
-                value: dt,
-                unit: "s",
-                range: "finite, > 0",
-            });
-        }
-        let dt_max = model.dt_max(0.0);
-        if dt > dt_max {
-            return Err(DynamicsError::TimeStepTooLarge {
-                dt,
-                dt_max,
-                nodes: model.nodes(),
-                speed: 0.0,
-            });
-        }
+        model.check_time_step(dt, 0.0)?;
         let n = model.nodes();
         Ok(Self {
             model,
@@ -92,16 +76,7 @@ impl<'m> Rattle<'m> {
                 got: state.pos.len(),
             });
         }
-        let speed = state.disc.spin_rate.abs() * model.radius();
-        let dt_max = model.dt_max(speed);
-        if self.dt > dt_max {
-            return Err(DynamicsError::TimeStepTooLarge {
-                dt: self.dt,
-                dt_max,
-                nodes: n,
-                speed,
-            });
-        }
+        model.check_time_step(self.dt, state.disc.spin_rate.abs() * model.radius())?;
         let dt = self.dt;
         let half = 0.5 * dt;
         if !state.accel_valid {

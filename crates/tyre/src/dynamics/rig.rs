@@ -350,23 +350,7 @@ impl<'m> RigSim<'m> {
             check(&s.command(0.0))?;
             speed_max = speed_max.max(s.command(0.0).speed);
         }
-        if !(dt.is_finite() && dt > 0.0) {
-            return Err(DynamicsError::InvalidInput {
-                field: "dt",
-                value: dt,
-                unit: "s",
-                range: "finite, > 0",
-            });
-        }
-        let dt_max = model.dt_max(speed_max);
-        if dt > dt_max {
-            return Err(DynamicsError::TimeStepTooLarge {
-                dt,
-                dt_max,
-                nodes: model.nodes(),
-                speed: speed_max,
-            });
-        }
+        model.check_time_step(dt, speed_max)?;
         let n = model.nodes();
         let h = model.spacing();
         let l0 = model.link_length();
@@ -1117,15 +1101,7 @@ impl<'m> RigSim<'m> {
         let d = self.state.disc;
         let speed =
             (d.spin_rate.abs() * self.model.radius()).max(d.velocity[0].hypot(d.velocity[1]));
-        let dt_max = self.model.dt_max(speed);
-        if self.dt > dt_max {
-            return Err(DynamicsError::TimeStepTooLarge {
-                dt: self.dt,
-                dt_max,
-                nodes: self.model.nodes(),
-                speed,
-            });
-        }
+        self.model.check_time_step(self.dt, speed)?;
         self.step_start.0.clone_from(&self.state);
         self.step_start.1.clone_from(&self.contact);
         self.step_start.2 = self.path;

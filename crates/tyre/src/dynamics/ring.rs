@@ -392,6 +392,30 @@ impl RingModel {
         2.0 / (1.1 * self.omega_max(speed))
     }
 
+    /// Checks a time step `dt` (s) at tread speed `speed` (m/s): [`DynamicsError::InvalidInput`]
+    /// unless it is finite and > 0, [`DynamicsError::TimeStepTooLarge`] above
+    /// [`RingModel::dt_max`].
+    pub(crate) fn check_time_step(&self, dt: f64, speed: f64) -> Result<(), DynamicsError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            return Err(DynamicsError::InvalidInput {
+                field: "dt",
+                value: dt,
+                unit: "s",
+                range: "finite, > 0",
+            });
+        }
+        let dt_max = self.dt_max(speed);
+        if dt > dt_max {
+            return Err(DynamicsError::TimeStepTooLarge {
+                dt,
+                dt_max,
+                nodes: self.n,
+                speed,
+            });
+        }
+        Ok(())
+    }
+
     /// Builds a state from the disc coordinates and a tread field relative to the disc (D5.1
     /// inverted): `R_j = X + Q r[(1+u_j)e_x − v_j e_z + w_j e_y]`,
     /// `Ṙ_j = Ẋ + ω × (R_j − X) + Q r[u̇_j e_x − v̇_j e_z + ẇ_j e_y]` with

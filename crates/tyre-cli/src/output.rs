@@ -105,9 +105,51 @@ pub fn lowercase_extension(path: &std::path::Path) -> Option<String> {
         .map(str::to_ascii_lowercase)
 }
 
+/// A number for a CSV file: the shortest round-trip representation (`NaN`/`inf` as they are,
+/// −0 as 0).
+pub fn csv_number(x: f64) -> String {
+    // `+ 0.0` turns −0 into 0.
+    format!("{:?}", x + 0.0)
+}
+
+/// Quotes a CSV field when it needs it (RFC 4180).
+pub fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// Escapes the five XML/HTML special characters (`'` as `&#39;`, valid in both): for text and
+/// double-quoted attribute values of the report page and the ParaView collection.
+pub fn esc(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '&' => out.push_str("&amp;"),
+            '<' => out.push_str("&lt;"),
+            '>' => out.push_str("&gt;"),
+            '"' => out.push_str("&quot;"),
+            '\'' => out.push_str("&#39;"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn csv_fields() {
+        assert_eq!(csv_field("a; b"), "a; b");
+        assert_eq!(csv_field("a, \"b\""), "\"a, \"\"b\"\"\"");
+        assert_eq!(csv_number(1.0), "1.0");
+        assert_eq!(csv_number(-0.25), "-0.25");
+        assert_eq!(csv_number(-0.0), "0.0");
+    }
 
     #[test]
     fn numbers() {

@@ -30,7 +30,7 @@ use crate::cli::{
     ScenarioArgs, SimulateArgs, DEFAULT_PVD_FRAMES, DEFAULT_PVD_RESOLUTION, DEFAULT_SHAPE_SCALE,
 };
 use crate::export::pvd::{self, Frame};
-use crate::output::{num, Table};
+use crate::output::{csv_field, csv_number, num, Table};
 use crate::Failure;
 
 /// The CSV header of the time histories: each column with its unit.
@@ -472,25 +472,11 @@ fn list(json: bool) -> Result<(), Failure> {
     Ok(())
 }
 
-/// A number for the CSV: shortest round-trip representation, −0 as 0.
-fn g(x: f64) -> String {
-    format!("{:?}", x + 0.0)
-}
-
-/// Quotes a CSV field when it needs it (RFC 4180).
-fn field(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
 fn write_histories(w: &mut dyn Write, sim: &Simulation) -> std::io::Result<()> {
     writeln!(w, "{HEADER}")?;
     let mut line = String::with_capacity(512);
     for run in &sim.runs {
-        let label = field(&run.label);
+        let label = csv_field(&run.label);
         for s in &run.samples {
             line.clear();
             let h = &s.hub;
@@ -525,16 +511,16 @@ fn write_histories(w: &mut dyn Write, sim: &Simulation) -> std::io::Result<()> {
                 if i > 0 {
                     line.push(',');
                 }
-                line.push_str(&g(*x));
+                line.push_str(&csv_number(*x));
             }
             match s.edges {
                 Some(e) => {
                     let _ = write!(
                         line,
                         ",{},{},{}",
-                        g(e.alpha1),
-                        g(e.alpha2),
-                        g(e.contact_length)
+                        csv_number(e.alpha1),
+                        csv_number(e.alpha2),
+                        csv_number(e.contact_length)
                     );
                 }
                 None => line.push_str(",,,"),
@@ -550,7 +536,7 @@ fn write_tread(w: &mut dyn Write, sim: &Simulation) -> std::io::Result<()> {
     writeln!(w, "{TREAD_HEADER}")?;
     let mut line = String::with_capacity(256);
     for run in &sim.runs {
-        let label = field(&run.label);
+        let label = csv_field(&run.label);
         for snap in &run.snapshots {
             for j in 0..snap.phi.len() {
                 line.clear();
@@ -559,18 +545,18 @@ fn write_tread(w: &mut dyn Write, sim: &Simulation) -> std::io::Result<()> {
                 let _ = writeln!(
                     line,
                     "{},{j},{},{},{},{},{},{},{},{},{},{},{},{label}",
-                    g(snap.time),
-                    g(snap.phi[j]),
-                    g(snap.u[j]),
-                    g(snap.v[j]),
-                    g(snap.w[j]),
-                    g(p[0]),
-                    g(p[1]),
-                    g(p[2]),
+                    csv_number(snap.time),
+                    csv_number(snap.phi[j]),
+                    csv_number(snap.u[j]),
+                    csv_number(snap.v[j]),
+                    csv_number(snap.w[j]),
+                    csv_number(p[0]),
+                    csv_number(p[1]),
+                    csv_number(p[2]),
                     u8::from(snap.stuck[j]),
-                    g(f[0]),
-                    g(f[1]),
-                    g(f[2])
+                    csv_number(f[0]),
+                    csv_number(f[1]),
+                    csv_number(f[2])
                 );
                 w.write_all(line.as_bytes())?;
             }
@@ -586,20 +572,20 @@ fn write_response(w: &mut dyn Write, sim: &Simulation) -> std::io::Result<()> {
         writeln!(
             w,
             "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            field(&run.label),
-            g(p.frequency),
-            p.wavelength.map(g).unwrap_or_default(),
-            g(p.load),
-            g(p.slip_amplitude),
-            g(p.f2_amplitude),
-            g(p.f2_mean),
-            g(p.gain),
-            g(p.cornering_stiffness),
-            g(p.gain_ratio),
-            g(p.phase_deg),
+            csv_field(&run.label),
+            csv_number(p.frequency),
+            p.wavelength.map(csv_number).unwrap_or_default(),
+            csv_number(p.load),
+            csv_number(p.slip_amplitude),
+            csv_number(p.f2_amplitude),
+            csv_number(p.f2_mean),
+            csv_number(p.gain),
+            csv_number(p.cornering_stiffness),
+            csv_number(p.gain_ratio),
+            csv_number(p.phase_deg),
             p.periods,
-            g(p.window[0]),
-            g(p.window[1])
+            csv_number(p.window[0]),
+            csv_number(p.window[1])
         )?;
     }
     Ok(())

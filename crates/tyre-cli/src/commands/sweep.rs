@@ -14,6 +14,7 @@ use tyre::steady::{self, RollingTyre, SteadyError, SteadyMethod, SteadyState};
 use tyre::Reading;
 
 use crate::cli::{SweepArgs, Sweepable};
+use crate::output::{csv_field, csv_number};
 use crate::Failure;
 
 /// Progress bar only for sweeps longer than this (and only on a terminal).
@@ -148,7 +149,13 @@ fn csv_row(
     circle: bool,
 ) -> (String, Option<String>) {
     let mut text = String::with_capacity(320);
-    let _ = write!(text, "{},{},{}", g(e), g(p), g(c));
+    let _ = write!(
+        text,
+        "{},{},{}",
+        csv_number(e),
+        csv_number(p),
+        csv_number(c)
+    );
     match r {
         Ok(s) => {
             let l = &s.loads;
@@ -165,17 +172,24 @@ fn csv_row(
                 l.m2,
                 l.m3,
             ] {
-                let _ = write!(text, ",{}", g(x));
+                let _ = write!(text, ",{}", csv_number(x));
             }
             if circle {
                 for x in [s.delta, s.delta1, s.spin_ratio] {
-                    let _ = write!(text, ",{}", x.map(g).unwrap_or_default());
+                    let _ = write!(text, ",{}", x.map(csv_number).unwrap_or_default());
                 }
             }
             let warnings: Vec<String> = s
                 .warnings
                 .iter()
-                .map(|w| format!("{} = {} > {}", w.quantity, g(w.value), g(w.limit)))
+                .map(|w| {
+                    format!(
+                        "{} = {} > {}",
+                        w.quantity,
+                        csv_number(w.value),
+                        csv_number(w.limit)
+                    )
+                })
                 .collect();
             let _ = writeln!(text, ",{}", csv_field(&warnings.join("; ")));
             (text, None)
@@ -186,34 +200,5 @@ fn csv_row(
             let _ = writeln!(text, ",{}", csv_field(&format!("error: {err}")));
             (text, Some(err.to_string()))
         }
-    }
-}
-
-/// A number for the CSV: shortest round-trip representation (`NaN`/`inf` as they are).
-fn g(x: f64) -> String {
-    // `+ 0.0` turns −0 into 0.
-    format!("{:?}", x + 0.0)
-}
-
-/// Quotes a CSV field when it needs it (RFC 4180).
-fn csv_field(s: &str) -> String {
-    if s.contains([',', '"', '\n', '\r']) {
-        format!("\"{}\"", s.replace('"', "\"\""))
-    } else {
-        s.to_string()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn fields() {
-        assert_eq!(csv_field("a; b"), "a; b");
-        assert_eq!(csv_field("a, \"b\""), "\"a, \"\"b\"\"\"");
-        assert_eq!(g(1.0), "1.0");
-        assert_eq!(g(-0.25), "-0.25");
-        assert_eq!(g(-0.0), "0.0");
     }
 }

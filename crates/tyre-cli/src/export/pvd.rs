@@ -35,6 +35,7 @@ use anyhow::{bail, Context as _};
 use tyre::mesh::SurfaceMesh;
 
 use super::vtu;
+use crate::output::esc;
 
 /// One instant of a simulation.
 #[derive(Debug, Clone, PartialEq)]
@@ -100,22 +101,6 @@ fn check(frames: &[Frame]) -> anyhow::Result<()> {
     Ok(())
 }
 
-/// `text` with the five XML special characters escaped, for an attribute value.
-fn xml_escape(text: &str) -> String {
-    let mut out = String::with_capacity(text.len());
-    for ch in text.chars() {
-        match ch {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&apos;"),
-            c => out.push(c),
-        }
-    }
-    out
-}
-
 /// The `.pvd` collection of `files` (relative paths, `/`-separated) at `times` (s).
 pub fn collection_xml(times: &[f64], files: &[String]) -> String {
     let mut xml = String::from(
@@ -128,7 +113,7 @@ pub fn collection_xml(times: &[f64], files: &[String]) -> String {
         let _ = writeln!(
             xml,
             "    <DataSet timestep=\"{t}\" group=\"\" part=\"0\" file=\"{}\"/>",
-            xml_escape(f)
+            esc(f)
         );
     }
     xml.push_str("  </Collection>\n</VTKFile>\n");

@@ -17,7 +17,7 @@ use tyre::Reading;
 
 use crate::commands::characteristics::{Row, VALIDITY_SLIP_ANGLE_DEG};
 use crate::commands::coeffs;
-use crate::output::{complex, num};
+use crate::output::{complex, esc, num};
 
 /// Significant digits shown.
 const SIG: usize = 6;
@@ -63,22 +63,6 @@ pub struct Page<'a> {
     pub model: Result<Model, String>,
     /// The errata summary.
     pub errata: Vec<errata::Erratum>,
-}
-
-/// HTML-escapes text (also fine inside double-quoted attributes).
-pub fn esc(s: &str) -> String {
-    let mut out = String::with_capacity(s.len());
-    for c in s.chars() {
-        match c {
-            '&' => out.push_str("&amp;"),
-            '<' => out.push_str("&lt;"),
-            '>' => out.push_str("&gt;"),
-            '"' => out.push_str("&quot;"),
-            '\'' => out.push_str("&#39;"),
-            _ => out.push(c),
-        }
-    }
-    out
 }
 
 /// HTML-escapes text and turns Markdown code spans (`` `x` ``) into `<code>x</code>`.

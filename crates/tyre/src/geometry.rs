@@ -8,6 +8,23 @@
 
 use std::f64::consts::PI;
 
+/// The angle `angle` (rad) wrapped to (−π, π] (−π itself maps to π): the contact angle α of the
+/// paper, measured from the downward vertical.
+///
+/// ```
+/// use std::f64::consts::PI;
+/// assert_eq!(tyre::geometry::wrap_angle(-PI), PI);
+/// assert!((tyre::geometry::wrap_angle(3.0 * PI / 2.0) + PI / 2.0).abs() < 1e-15);
+/// ```
+pub fn wrap_angle(angle: f64) -> f64 {
+    let x = (angle + PI).rem_euclid(2.0 * PI) - PI;
+    if x <= -PI {
+        x + 2.0 * PI
+    } else {
+        x
+    }
+}
+
 /// Why a geometry was rejected.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GeometryError {

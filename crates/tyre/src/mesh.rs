@@ -43,7 +43,7 @@
 //! at the beads (the rim is not part of it). Triangles are wound counter-clockwise seen from
 //! outside the tube, so `(p1 − p0) × (p2 − p0)` points along the outward normal `η1`.
 
-use crate::geometry::TorusGeometry;
+use crate::geometry::{wrap_angle, TorusGeometry};
 use crate::sidewall::{point_from_displacement, Sidewall, SidewallDisplacement, TreadDisplacement};
 use crate::steady::{SteadyState, TreadShape};
 
@@ -551,19 +551,10 @@ pub fn tread_shape_from_nodes(
             });
         }
     }
-    // α in (−π, π]: −π itself is mapped to π.
-    let wrap = |a: f64| {
-        let x = (a + PI).rem_euclid(TAU) - PI;
-        if x <= -PI {
-            x + TAU
-        } else {
-            x
-        }
-    };
     let mut order: Vec<(f64, usize)> = phi
         .iter()
         .enumerate()
-        .map(|(j, &p)| (wrap(p + spin - 0.5 * PI), j))
+        .map(|(j, &p)| (wrap_angle(p + spin - 0.5 * PI), j))
         .collect();
     order.sort_by(|a, b| a.0.total_cmp(&b.0));
     // All α lie in (−π, π], so only neighbours after sorting can coincide.

@@ -367,16 +367,12 @@ fn load_sweep(
 
 /// α wrapped to (−π, π], samples sorted by it.
 fn wrapped_order(state: &SteadyState) -> Vec<(f64, usize)> {
-    use std::f64::consts::{PI, TAU};
     let mut order: Vec<(f64, usize)> = state
         .shape
         .alpha
         .iter()
         .enumerate()
-        .map(|(i, &a)| {
-            let w = a - TAU * ((a + PI) / TAU).floor();
-            (if w <= -PI { w + TAU } else { w }, i)
-        })
+        .map(|(i, &a)| (tyre::geometry::wrap_angle(a), i))
         .collect();
     order.sort_by(|a, b| a.0.total_cmp(&b.0));
     order

@@ -18,7 +18,7 @@
 //! contact edges (D5.16). The discrete steady motion is periodic with the node-passage period
 //! `ℓ0/c` ([`RigSim::passage_period`]): average over whole periods.
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_PI_2, TAU};
 
 use super::constraints::{links, V3};
 use super::constraints::{next, prev, LinkSolver};
@@ -26,6 +26,7 @@ use super::contact::{self, ContactSet};
 use super::hub::{self, HubDrive, HubPath, RigCommand, Vertical};
 use super::ring::{DiscState, RingModel, State, TreadField};
 use super::{DiscLoads, DynamicsError};
+use crate::geometry::wrap_angle;
 use crate::steady::SteadyState;
 
 /// Relative link-length tolerance of the rig's position projection. Contact events already
@@ -267,15 +268,6 @@ fn first_root(a: f64, b: f64, c: f64) -> Option<f64> {
         .into_iter()
         .filter(|t| *t > 0.0 && t.is_finite())
         .min_by(f64::total_cmp)
-}
-
-fn wrap(a: f64) -> f64 {
-    let x = (a + PI).rem_euclid(TAU) - PI;
-    if x <= -PI {
-        x + TAU
-    } else {
-        x
-    }
 }
 
 impl<'m> RigSim<'m> {
@@ -666,8 +658,7 @@ impl<'m> RigSim<'m> {
         let v = disc.velocity;
         let speed = v[0].hypot(v[1]);
         let slip_angle = if speed > 0.0 {
-            let x = v[1].atan2(v[0]) - disc.yaw;
-            (x + PI).rem_euclid(TAU) - PI
+            wrap_angle(v[1].atan2(v[0]) - disc.yaw)
         } else {
             0.0
         };
@@ -717,7 +708,7 @@ impl<'m> RigSim<'m> {
         let theta = self.state.disc.spin;
         let alpha = |k: isize| {
             let j = best.0 as isize;
-            wrap(theta + h * j as f64 - FRAC_PI_2) + h * (k - j) as f64
+            wrap_angle(theta + h * j as f64 - FRAC_PI_2) + h * (k - j) as f64
         };
         let idx = |k: isize| k.rem_euclid(n as isize) as usize;
         let z = |k: isize| self.state.pos[idx(k)][2];

@@ -14,6 +14,7 @@
 //! instantaneous state at the end of a step, so they carry the node-passage ripple of period
 //! `ℓ0/c` ([`RigSim::passage_period`]).
 
+use crate::geometry::wrap_angle;
 use crate::toml_span::{backticked, join, key_span, line_of, locate};
 use std::f64::consts::{PI, TAU};
 use std::fmt;
@@ -1660,16 +1661,6 @@ pub fn fit_sinusoid(t: &[f64], y: &[f64], omega: f64) -> Option<[f64; 3]> {
 /// Amplitude `√(a² + b²)` and phase `atan2(b, a)` (rad) of `a sin ωt + b cos ωt`.
 fn amplitude_phase([a, b, _]: [f64; 3]) -> (f64, f64) {
     (a.hypot(b), b.atan2(a))
-}
-
-/// `x` wrapped to (−π, π].
-fn wrap_angle(x: f64) -> f64 {
-    let y = (x + PI).rem_euclid(TAU) - PI;
-    if y <= -PI {
-        y + TAU
-    } else {
-        y
-    }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -4,87 +4,7 @@
 
 mod common;
 
-use std::path::Path;
-
-use common::{tyre, TempDir};
-
-/// Series colours of the plots (crate::plot::style::PALETTE), as SVG writes them.
-const C0: &str = "#0072B2";
-const C1: &str = "#D55E00";
-const C2: &str = "#009E73";
-const C0_RGB: [u8; 3] = [0, 114, 178];
-
-/// One `<polyline>`: stroke colour, stroke width, number of points.
-#[derive(Debug)]
-struct Line {
-    stroke: String,
-    width: String,
-    points: usize,
-}
-
-/// What a parsed SVG holds.
-struct Svg {
-    width: u32,
-    height: u32,
-    lines: Vec<Line>,
-    texts: Vec<String>,
-    rect_fills: Vec<String>,
-}
-
-impl Svg {
-    fn long_lines(&self, stroke: &str, min_points: usize) -> usize {
-        self.lines
-            .iter()
-            .filter(|l| l.stroke == stroke && l.points >= min_points)
-            .count()
-    }
-    fn short_lines(&self, stroke: &str) -> usize {
-        self.lines
-            .iter()
-            .filter(|l| l.stroke == stroke && l.points <= 3)
-            .count()
-    }
-    fn count_text(&self, t: &str) -> usize {
-        self.texts.iter().filter(|x| x.as_str() == t).count()
-    }
-    fn has_text_starting(&self, t: &str) -> bool {
-        self.texts.iter().any(|x| x.starts_with(t))
-    }
-}
-
-fn parse_svg(path: &Path) -> Svg {
-    let text = std::fs::read_to_string(path).unwrap();
-    let doc = roxmltree::Document::parse(&text).expect("the SVG is well-formed XML");
-    let root = doc.root_element();
-    assert_eq!(root.tag_name().name(), "svg");
-    let dim = |a: &str| root.attribute(a).unwrap().parse::<u32>().unwrap();
-    let mut svg = Svg {
-        width: dim("width"),
-        height: dim("height"),
-        lines: Vec::new(),
-        texts: Vec::new(),
-        rect_fills: Vec::new(),
-    };
-    for n in doc.descendants().filter(|n| n.is_element()) {
-        match n.tag_name().name() {
-            "polyline" => svg.lines.push(Line {
-                stroke: n.attribute("stroke").unwrap_or("").to_string(),
-                width: n.attribute("stroke-width").unwrap_or("").to_string(),
-                points: n
-                    .attribute("points")
-                    .unwrap_or("")
-                    .split_whitespace()
-                    .count(),
-            }),
-            "text" => svg.texts.push(n.text().unwrap_or("").trim().to_string()),
-            "rect" => svg
-                .rect_fills
-                .push(n.attribute("fill").unwrap_or("").to_string()),
-            _ => {}
-        }
-    }
-    svg
-}
+use common::{parse_svg, tyre, Png, TempDir, C0, C0_RGB, C1, C2};
 
 /// Runs `tyre plot KIND ARGS --out DIR/NAME` and returns the output path.
 fn plot(dir: &TempDir, kind: &str, name: &str, args: &[&str]) -> std::path::PathBuf {
@@ -113,7 +33,7 @@ fn lateral_force_svg_has_model_and_string_curves_per_load() {
     // Default ε from −5° to 5° in 0.25° steps: 41 points; a model line in each panel
     // (F2 and M3) per load, and the string's dashes (many short polylines).
     for c in [C0, C1, C2] {
-        assert_eq!(svg.long_lines(c, 41), 2, "model lines of {c}");
+        assert_eq!(svg.long_lines(c, 41).len(), 2, "model lines of {c}");
         assert!(svg.short_lines(c) >= 20, "string dashes of {c}");
     }
     for load in ["100", "300", "1000"] {
@@ -135,9 +55,9 @@ fn lateral_force_svg_has_model_and_string_curves_per_load() {
         "lf2.svg",
         &["--loads", "50,200", "--slip-range-deg", "-2:2:0.05"],
     ));
-    assert_eq!(svg.long_lines(C0, 81), 2);
-    assert_eq!(svg.long_lines(C1, 81), 2);
-    assert_eq!(svg.long_lines(C2, 2) + svg.short_lines(C2), 0);
+    assert_eq!(svg.long_lines(C0, 81).len(), 2);
+    assert_eq!(svg.long_lines(C1, 81).len(), 2);
+    assert_eq!(svg.long_lines(C2, 2).len() + svg.short_lines(C2), 0);
     assert!(svg.has_text_starting("P = 50 N"));
     assert!(!svg.has_text_starting("P = 1000 N"));
 }
@@ -149,7 +69,7 @@ fn load_svg_has_three_panels_and_validity_shading() {
     assert_eq!((svg.width, svg.height), (900, 1050));
     // Default load axis: 40 loads; one curve per panel, each in its own colour.
     for c in [C0, C1, C2] {
-        assert_eq!(svg.long_lines(c, 40), 1, "{c}");
+        assert_eq!(svg.long_lines(c, 40).len(), 1, "{c}");
     }
     assert_eq!(svg.count_text("vertical load P (N)"), 3);
     for label in ["contact length (mm)", "r·d₂ (mm)", "k_z (N/mm)"] {
@@ -162,7 +82,7 @@ fn load_svg_has_three_panels_and_validity_shading() {
 
     // Only small loads: inside the validity, nothing shaded.
     let svg = parse_svg(&plot(&dir, "load", "small.svg", &["--loads", "10,12,14"]));
-    assert_eq!(svg.long_lines(C0, 3), 1);
+    assert_eq!(svg.long_lines(C0, 3).len(), 1);
     assert_eq!(svg.count_text("outside the linear validity (D3.15)"), 0);
     assert!(!svg.rect_fills.iter().any(|f| f == "#C8C8C8"));
 }
@@ -178,7 +98,7 @@ fn tread_shape_svg_has_u_v_w_around_the_circumference() {
     ));
     // The library samples the tread at 361 points around the whole circumference.
     for c in [C0, C1, C2] {
-        assert_eq!(svg.long_lines(c, 361), 1, "{c}");
+        assert_eq!(svg.long_lines(c, 361).len(), 1, "{c}");
     }
     for label in ["r·U (mm)", "r·V (mm)", "r·W (mm)"] {
         assert_eq!(svg.count_text(label), 1, "{label}");
@@ -196,12 +116,12 @@ fn contact_top_view_svg_has_tread_contact_plane_and_exaggeration() {
     let svg = parse_svg(&plot(&dir, "contact-top-view", "top.svg", &[]));
     assert_eq!((svg.width, svg.height), (1000, 620));
     // The lower half of the 361 tread samples.
-    assert_eq!(svg.long_lines(C0, 150), 1);
+    assert_eq!(svg.long_lines(C0, 150).len(), 1);
     // The contact line: thick, a handful of samples.
     let contact: Vec<_> = svg
         .lines
         .iter()
-        .filter(|l| l.stroke == C1 && l.width == "6" && l.points >= 5)
+        .filter(|l| l.stroke == C1 && l.width == "6" && l.points.len() >= 5)
         .collect();
     assert_eq!(contact.len(), 1, "{:?}", svg.lines);
     // The direction of travel, dashed.
@@ -232,54 +152,6 @@ fn contact_top_view_svg_has_tread_contact_plane_and_exaggeration() {
         factor > 1.0 && [1.0, 2.0, 5.0].iter().any(|m| (m - mantissa).abs() < 1e-9),
         "{note}"
     );
-}
-
-/// A decoded RGB(A) picture.
-struct Png {
-    width: u32,
-    height: u32,
-    channels: usize,
-    data: Vec<u8>,
-}
-
-impl Png {
-    fn read(path: &Path) -> Self {
-        let decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
-        let mut reader = decoder.read_info().expect("a PNG header");
-        let mut buf = vec![0; reader.output_buffer_size()];
-        let info = reader.next_frame(&mut buf).expect("a decodable PNG frame");
-        let channels = match info.color_type {
-            png::ColorType::Rgb => 3,
-            png::ColorType::Rgba => 4,
-            other => panic!("unexpected colour type {other:?}"),
-        };
-        assert_eq!(info.bit_depth, png::BitDepth::Eight);
-        buf.truncate(info.buffer_size());
-        Self {
-            width: info.width,
-            height: info.height,
-            channels,
-            data: buf,
-        }
-    }
-
-    fn pixel(&self, x: u32, y: u32) -> [u8; 3] {
-        let i = (y as usize * self.width as usize + x as usize) * self.channels;
-        [self.data[i], self.data[i + 1], self.data[i + 2]]
-    }
-
-    /// Pixels in `[x0, x1) × [y0, y1)` that satisfy `f`.
-    fn count(&self, x: (u32, u32), y: (u32, u32), f: impl Fn([u8; 3]) -> bool) -> usize {
-        let mut n = 0;
-        for yy in y.0..y.1.min(self.height) {
-            for xx in x.0..x.1.min(self.width) {
-                if f(self.pixel(xx, yy)) {
-                    n += 1;
-                }
-            }
-        }
-        n
-    }
 }
 
 fn dark(p: [u8; 3]) -> bool {

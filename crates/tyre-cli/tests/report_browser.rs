@@ -17,7 +17,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use common::{tyre, TempDir};
+use common::{tyre, Png, TempDir};
 use scraper::{Html, Selector};
 
 /// Canvas background of the viewer (viewer.js BACKGROUND).
@@ -101,44 +101,6 @@ fn rect(s: &str) -> [u32; 4] {
     [v[0], v[1], v[2], v[3]]
 }
 
-struct Image {
-    width: u32,
-    height: u32,
-    rgb: Vec<[u8; 3]>,
-}
-
-fn decode_png(path: &Path) -> Image {
-    let mut decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
-    decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
-    let mut reader = decoder.read_info().unwrap();
-    let mut buf = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    let channels = info.color_type.samples();
-    assert!(channels >= 3, "{:?}", info.color_type);
-    let rgb = buf[..info.buffer_size()]
-        .chunks(channels)
-        .map(|c| [c[0], c[1], c[2]])
-        .collect();
-    Image {
-        width: info.width,
-        height: info.height,
-        rgb,
-    }
-}
-
-impl Image {
-    /// Pixels of the rectangle `[x, y, w, h]` (inset by 2 px: no borders).
-    fn region(&self, [x, y, w, h]: [u32; 4]) -> Vec<[u8; 3]> {
-        let mut out = Vec::new();
-        for j in (y + 2)..(y + h).saturating_sub(2).min(self.height) {
-            for i in (x + 2)..(x + w).saturating_sub(2).min(self.width) {
-                out.push(self.rgb[(j * self.width + i) as usize]);
-            }
-        }
-        out
-    }
-}
-
 fn distance(a: [u8; 3], b: [u8; 3]) -> u32 {
     (0..3)
         .map(|c| (a[c] as i32 - b[c] as i32).unsigned_abs())
@@ -219,7 +181,7 @@ fn report_page_draws_in_headless_chromium() {
         ],
         &url,
     );
-    let img = decode_png(&shot);
+    let img = Png::read_expanded(&shot);
     assert_eq!((img.width, img.height), (WIDTH, height));
 
     // The 3D canvas: not the uniform background, with the model's colours.

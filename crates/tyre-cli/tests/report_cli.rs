@@ -7,28 +7,12 @@
 mod common;
 
 use base64::Engine as _;
-use common::{tyre, TempDir};
+use common::{json_of, tyre, TempDir, C0, C1, C2};
 use scraper::{ElementRef, Html, Selector};
 use serde_json::Value;
 
-/// Series colours of the plots (crate::plot::style::PALETTE), as SVG writes them.
-const C0: &str = "#0072B2";
-const C1: &str = "#D55E00";
-const C2: &str = "#009E73";
-
 fn sel(s: &str) -> Selector {
     Selector::parse(s).unwrap()
-}
-
-fn json_of(args: &[&str]) -> Value {
-    let out = tyre()
-        .args(args)
-        .assert()
-        .success()
-        .get_output()
-        .stdout
-        .clone();
-    serde_json::from_slice(&out).unwrap()
 }
 
 /// Writes the report of `args` and returns its text.
@@ -103,7 +87,7 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
     }
 
     // Coefficients: the same numbers as `tyre coeffs --json`, displayed to 6 digits.
-    let coeffs = json_of(&["coeffs", "--preset", "passenger", "--json"]);
+    let coeffs = json_of(tyre().args(["coeffs", "--preset", "passenger", "--json"]));
     for k in ["n0", "n1", "n2", "n3", "n12"] {
         let want = coeffs["coefficients"][k].as_f64().unwrap();
         let cell = doc
@@ -162,7 +146,7 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
     assert_eq!(doc.select(&sel("#masses td[data-key]")).count(), 4);
 
     // Characteristics: the rows of `tyre characteristics --json`.
-    let ch = json_of(&["characteristics", "--preset", "passenger", "--json"]);
+    let ch = json_of(tyre().args(["characteristics", "--preset", "passenger", "--json"]));
     let want_rows = ch["rows"].as_array().unwrap();
     let rows: Vec<_> = doc
         .select(&sel("#characteristics-table tr[data-load]"))

@@ -4,22 +4,8 @@
 
 mod common;
 
-use common::{stderr_of_failure, stdout_of, tyre, TempDir};
-use vtkio::model::{Attribute, DataSet, VertexNumbers, Vtk};
-
-/// Tread radius of the passenger preset, m (a + b).
-const R: f64 = 0.3135;
-
-fn point_array(attrs: &[Attribute], name: &str) -> (usize, Vec<f64>) {
-    let a = attrs
-        .iter()
-        .find(|a| a.name() == name)
-        .unwrap_or_else(|| panic!("no point-data array `{name}`"));
-    match a {
-        Attribute::DataArray(d) => (d.num_comp(), d.data.cast_into::<f64>().unwrap()),
-        Attribute::Field { .. } => panic!("`{name}` is a field"),
-    }
-}
+use common::{point_array, stderr_of_failure, stdout_of, tyre, TempDir, R};
+use vtkio::model::{DataSet, VertexNumbers, Vtk};
 
 #[test]
 fn vtu_reads_back_with_the_mesh_and_the_contact_on_the_ground() {

@@ -11,186 +11,18 @@
 
 mod common;
 
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
-use common::{json_of, stderr_of_failure, stdout_of, tyre, TempDir};
-use vtkio::model::{Attribute, DataSet, Vtk};
+use common::{
+    json_of, parse_svg, point_array, stderr_of_failure, stdout_of, tyre, Csv, Line, Png, TempDir,
+    C0, C1, C2, R,
+};
+use vtkio::model::{DataSet, Vtk};
 
-/// Series colours (crate::plot::style::PALETTE) and the relaxation model's grey, as SVG writes
-/// them.
-const C0: &str = "#0072B2";
-const C1: &str = "#D55E00";
-const C2: &str = "#009E73";
+/// The relaxation model's grey, as SVG writes it (the series colours are `common::C0`…).
 const GREY: &str = "#5A5A5A";
 
-/// Tread radius of the passenger preset, m.
-const R: f64 = 0.3135;
-
-// ---- Readers ------------------------------------------------------------------------------
-
-/// A CSV table with a header line.
-struct Csv {
-    index: HashMap<String, usize>,
-    rows: Vec<Vec<String>>,
-}
-
-impl Csv {
-    fn read(path: &Path) -> Csv {
-        let text = std::fs::read_to_string(path).unwrap();
-        let mut lines = text.lines();
-        let index = lines
-            .next()
-            .unwrap()
-            .split(',')
-            .enumerate()
-            .map(|(i, h)| (h.to_string(), i))
-            .collect();
-        let rows = lines
-            .map(|l| l.split(',').map(str::to_string).collect())
-            .collect();
-        Csv { index, rows }
-    }
-
-    /// Column `name` as numbers; an empty cell is NaN.
-    fn col(&self, name: &str) -> Vec<f64> {
-        let i = self.index[name];
-        self.rows
-            .iter()
-            .map(|r| {
-                if r[i].is_empty() {
-                    f64::NAN
-                } else {
-                    r[i].parse().unwrap()
-                }
-            })
-            .collect()
-    }
-}
-
-/// One `<polyline>`: stroke colour and points (px).
-#[derive(Debug)]
-struct Line {
-    stroke: String,
-    points: Vec<(f64, f64)>,
-}
-
-/// What a parsed SVG holds.
-struct Svg {
-    height: f64,
-    lines: Vec<Line>,
-    texts: Vec<String>,
-    /// `(fill, cx, cy)` of every `<circle>`.
-    circles: Vec<(String, f64, f64)>,
-}
-
-fn parse_svg(path: &Path) -> Svg {
-    let text = std::fs::read_to_string(path).unwrap();
-    let doc = roxmltree::Document::parse(&text).expect("the SVG is well-formed XML");
-    let root = doc.root_element();
-    assert_eq!(root.tag_name().name(), "svg");
-    let num = |n: roxmltree::Node, a: &str| -> f64 { n.attribute(a).unwrap().parse().unwrap() };
-    let mut svg = Svg {
-        height: num(root, "height"),
-        lines: Vec::new(),
-        texts: Vec::new(),
-        circles: Vec::new(),
-    };
-    for n in doc.descendants().filter(|n| n.is_element()) {
-        match n.tag_name().name() {
-            "polyline" => svg.lines.push(Line {
-                stroke: n.attribute("stroke").unwrap_or("").into(),
-                points: n
-                    .attribute("points")
-                    .unwrap_or("")
-                    .split_whitespace()
-                    .map(|p| {
-                        let (x, y) = p.split_once(',').unwrap();
-                        (x.parse().unwrap(), y.parse().unwrap())
-                    })
-                    .collect(),
-            }),
-            "text" => svg.texts.push(n.text().unwrap_or("").trim().into()),
-            "circle" => svg.circles.push((
-                n.attribute("fill").unwrap_or("").into(),
-                num(n, "cx"),
-                num(n, "cy"),
-            )),
-            _ => {}
-        }
-    }
-    svg
-}
-
-impl Svg {
-    fn count_text(&self, t: &str) -> usize {
-        self.texts.iter().filter(|x| *x == t).count()
-    }
-
-    fn text_starting(&self, t: &str) -> Option<&str> {
-        self.texts
-            .iter()
-            .find(|x| x.starts_with(t))
-            .map(String::as_str)
-    }
-
-    /// Polylines of `stroke` with at least `min` points, top to bottom.
-    fn long_lines(&self, stroke: &str, min: usize) -> Vec<&Line> {
-        let mut v: Vec<&Line> = self
-            .lines
-            .iter()
-            .filter(|l| l.stroke == stroke && l.points.len() >= min)
-            .collect();
-        v.sort_by(|a, b| a.points[0].1.total_cmp(&b.points[0].1));
-        v
-    }
-
-    /// Horizontal dashed lines of `stroke`: the short horizontal pieces grouped by their y
-    /// (px), with the x extent they cover; only groups of at least `min_dashes` pieces (a
-    /// legend key has two).
-    fn horizontal_dashes(&self, stroke: &str, min_dashes: usize) -> Vec<(f64, usize, f64)> {
-        let mut groups: Vec<(f64, usize, f64, f64)> = Vec::new();
-        for l in self.lines.iter().filter(|l| {
-            l.stroke == stroke
-                && l.points.len() <= 3
-                && l.points.iter().all(|p| p.1 == l.points[0].1)
-        }) {
-            let y = l.points[0].1;
-            let (x0, x1) = l
-                .points
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
-                    (a.min(p.0), b.max(p.0))
-                });
-            match groups.iter_mut().find(|g| g.0 == y) {
-                Some(g) => {
-                    g.1 += 1;
-                    g.2 = g.2.min(x0);
-                    g.3 = g.3.max(x1);
-                }
-                None => groups.push((y, 1, x0, x1)),
-            }
-        }
-        groups
-            .into_iter()
-            .filter(|g| g.1 >= min_dashes)
-            .map(|g| (g.0, g.1, g.3 - g.2))
-            .collect()
-    }
-
-    /// Short pieces (dashes, a few vertices of a dense curve each) of `stroke` in the rows
-    /// `[y0, y1)`, px.
-    fn dashes_in(&self, stroke: &str, y: (f64, f64)) -> usize {
-        self.lines
-            .iter()
-            .filter(|l| {
-                l.stroke == stroke
-                    && l.points.len() <= 6
-                    && l.points.iter().all(|p| (y.0..y.1).contains(&p.1))
-            })
-            .count()
-    }
-}
+// ---- Helpers ------------------------------------------------------------------------------
 
 /// Least-squares `px = a + b·value` of points against values; returns `(a, b)` and the largest
 /// residual (px).
@@ -210,13 +42,6 @@ fn fit(values: &[f64], px: &[f64]) -> ((f64, f64), f64) {
         .map(|(v, p)| (a + b * v - p).abs())
         .fold(0.0, f64::max);
     ((a, b), worst)
-}
-
-fn point_array(attrs: &[Attribute], name: &str) -> Vec<f64> {
-    match attrs.iter().find(|a| a.name() == name) {
-        Some(Attribute::DataArray(d)) => d.data.cast_into::<f64>().unwrap(),
-        _ => panic!("no point-data array `{name}`"),
-    }
 }
 
 /// Runs `tyre ARGS` and asserts success; returns standard output.
@@ -276,8 +101,15 @@ fn history_draws_every_run_in_every_panel_with_the_steady_state_dashed() {
     let n = csv.rows.len();
     assert!((140..=160).contains(&n), "{n} samples");
     let deg = |v: Vec<f64>| -> Vec<f64> { v.iter().map(|a| a.to_degrees()).collect() };
-    let (t, f2, m3) = (csv.col("time_s"), csv.col("f2_N"), csv.col("m3_Nm"));
-    let (a1, a2) = (deg(csv.col("alpha1_rad")), deg(csv.col("alpha2_rad")));
+    let (t, f2, m3) = (
+        csv.col_or_nan("time_s"),
+        csv.col_or_nan("f2_N"),
+        csv.col_or_nan("m3_Nm"),
+    );
+    let (a1, a2) = (
+        deg(csv.col_or_nan("alpha1_rad")),
+        deg(csv.col_or_nan("alpha2_rad")),
+    );
     assert!(
         a1.iter().chain(&a2).all(|a| a.is_finite()),
         "contact throughout"
@@ -297,7 +129,7 @@ fn history_draws_every_run_in_every_panel_with_the_steady_state_dashed() {
         svg.long_lines(C1, 10).is_empty(),
         "a single run, a single colour"
     );
-    let third = svg.height / 3.0;
+    let third = f64::from(svg.height) / 3.0;
     let panel_of =
         |l: &Line| (l.points.iter().map(|p| p.1).sum::<f64>() / n as f64 / third) as usize;
     assert_eq!(
@@ -346,7 +178,7 @@ fn history_draws_every_run_in_every_panel_with_the_steady_state_dashed() {
             *span > 0.95 * width,
             "a dashed line across the panel: {span} of {width} px ({dashes} dashes)"
         );
-        assert!(*y > 0.0 && *y < svg.height);
+        assert!(*y > 0.0 && *y < f64::from(svg.height));
     }
     let at = |map: (f64, f64), v: f64| map.0 + map.1 * v;
     let expected = [
@@ -441,22 +273,10 @@ fn history_of_several_runs_and_as_png() {
         "--out",
         path(&png_path),
     ]);
-    let decoder = png::Decoder::new(std::fs::File::open(&png_path).unwrap());
-    let mut reader = decoder.read_info().unwrap();
-    let mut buf = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    assert_eq!((info.width, info.height), (900, 1050));
-    let ch = info.color_type.samples();
-    let px = |x: u32, y: u32| {
-        let i = (y * info.width + x) as usize * ch;
-        [buf[i], buf[i + 1], buf[i + 2]]
-    };
-    let count = |y0: u32, y1: u32, f: &dyn Fn([u8; 3]) -> bool| {
-        (y0..y1)
-            .flat_map(|y| (0..info.width).map(move |x| (x, y)))
-            .filter(|&(x, y)| f(px(x, y)))
-            .count()
-    };
+    let png = Png::read(&png_path);
+    assert_eq!((png.width, png.height), (900, 1050));
+    let count =
+        |y0: u32, y1: u32, f: &dyn Fn([u8; 3]) -> bool| png.count((0, png.width), (y0, y1), f);
     assert!(count(0, 24, &|p| p.iter().all(|&c| c < 128)) > 100, "title");
     for k in 0..3 {
         let n = count(k * 350, (k + 1) * 350, &|p| p == [0, 114, 178]);
@@ -488,12 +308,12 @@ fn response_has_a_marker_per_run_and_both_models() {
         path(&csv_path),
     ]);
     let resp = Csv::read(&dir.0.join("sine-response.csv"));
-    assert_eq!(resp.col("frequency_hz"), [1.0, 2.0, 4.0]);
+    assert_eq!(resp.col_or_nan("frequency_hz"), [1.0, 2.0, 4.0]);
     let svg = parse_svg(&svg_path);
 
     // A marker on each of the three runs in each panel (gain above, phase below) and one in
     // the legend; one line joins each panel's markers.
-    let half = svg.height / 2.0;
+    let half = f64::from(svg.height) / 2.0;
     let markers: Vec<(f64, f64)> = svg
         .circles
         .iter()
@@ -515,14 +335,14 @@ fn response_has_a_marker_per_run_and_both_models() {
         }
     }
     // The phase markers in the order of the fitted phases (F2 lags more at higher f: lower).
-    let phase = resp.col("phase_deg");
+    let phase = resp.col_or_nan("phase_deg");
     assert!(
         phase.windows(2).all(|w| w[1] < w[0]) && phase[0] < 0.0,
         "{phase:?}"
     );
     assert!(joined[1].points.windows(2).all(|w| w[1].1 > w[0].1));
     // The gain markers are the fitted gain ratios mapped linearly (to the pixel).
-    let gain = resp.col("gain_ratio");
+    let gain = resp.col_or_nan("gain_ratio");
     let ys: Vec<f64> = joined[0].points.iter().map(|q| q.1).collect();
     let (map, worst) = fit(&gain, &ys);
     assert!(worst <= 1.0 && map.1 < 0.0, "{worst} px, {map:?}");
@@ -622,7 +442,7 @@ fn pvd_series_holds_the_deformed_tyre_at_every_snapshot_in_the_world() {
 
     // Frames: one per snapshot of FILE-tread.csv, at its times exactly.
     let tread = Csv::read(&dir.0.join("run-tread.csv"));
-    let mut snap_times = tread.col("time_s");
+    let mut snap_times = tread.col_or_nan("time_s");
     snap_times.dedup();
     assert_eq!(snap_times.len(), 7, "{snap_times:?}");
     let sets = collection(&pvd);
@@ -634,10 +454,10 @@ fn pvd_series_holds_the_deformed_tyre_at_every_snapshot_in_the_world() {
 
     let hist = Csv::read(&csv);
     let (time, x1, x2, yaw) = (
-        hist.col("time_s"),
-        hist.col("x1_m"),
-        hist.col("x2_m"),
-        hist.col("yaw_rad"),
+        hist.col_or_nan("time_s"),
+        hist.col_or_nan("x1_m"),
+        hist.col_or_nan("x2_m"),
+        hist.col_or_nan("yaw_rad"),
     );
     let mut centres = Vec::new();
     for (t, file) in &sets {
@@ -649,8 +469,8 @@ fn pvd_series_holds_the_deformed_tyre_at_every_snapshot_in_the_world() {
         let points: Vec<f64> = piece.points.cast_into().unwrap();
         assert_eq!(points.len(), 3 * n, "t = {t}");
         assert_eq!(piece.cells.types.len(), 2 * n_phi * (n_psi - 1));
-        let undeformed = point_array(&piece.data.point, "undeformed");
-        let contact = point_array(&piece.data.point, "in_contact");
+        let undeformed = point_array(&piece.data.point, "undeformed").1;
+        let contact = point_array(&piece.data.point, "in_contact").1;
         assert_eq!((undeformed.len(), contact.len()), (3 * n, n));
 
         // The hub of the time histories at this instant (a row every step: exact).

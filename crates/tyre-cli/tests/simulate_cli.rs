@@ -6,62 +6,7 @@
 
 mod common;
 
-use std::collections::HashMap;
-
-use common::{json_of, stderr_of_failure, stdout_of, tyre, TempDir};
-
-/// Tread radius of the passenger preset, m.
-const R: f64 = 0.3135;
-
-/// A CSV table: the header and the rows as strings.
-struct Csv {
-    header: Vec<String>,
-    rows: Vec<Vec<String>>,
-}
-
-impl Csv {
-    fn parse(text: &str) -> Csv {
-        let mut lines = text.lines();
-        let header: Vec<String> = lines
-            .next()
-            .expect("a header line")
-            .split(',')
-            .map(str::to_string)
-            .collect();
-        let rows: Vec<Vec<String>> = lines
-            .map(|l| l.split(',').map(str::to_string).collect())
-            .collect();
-        for (i, r) in rows.iter().enumerate() {
-            assert_eq!(r.len(), header.len(), "row {i}: {r:?}");
-        }
-        Csv { header, rows }
-    }
-
-    fn index(&self) -> HashMap<&str, usize> {
-        self.header
-            .iter()
-            .enumerate()
-            .map(|(i, h)| (h.as_str(), i))
-            .collect()
-    }
-
-    /// Column `name` as numbers (panics on an empty or non-numeric cell).
-    fn col(&self, name: &str) -> Vec<f64> {
-        let i = self.index()[name];
-        self.rows
-            .iter()
-            .map(|r| {
-                r[i].parse()
-                    .unwrap_or_else(|_| panic!("{name}: `{}` is not a number", r[i]))
-            })
-            .collect()
-    }
-
-    fn text_col(&self, name: &str) -> Vec<&str> {
-        let i = self.index()[name];
-        self.rows.iter().map(|r| r[i].as_str()).collect()
-    }
-}
+use common::{json_of, stderr_of_failure, stdout_of, tyre, Csv, TempDir, R};
 
 fn mean(v: &[f64]) -> f64 {
     v.iter().sum::<f64>() / v.len() as f64

@@ -118,6 +118,14 @@ pub struct SurfaceMesh {
 }
 
 impl SurfaceMesh {
+    /// The largest displacement magnitude of the mesh, m (true scale; 0 for an empty mesh).
+    pub fn max_displacement(&self) -> f64 {
+        self.displacement_magnitude
+            .iter()
+            .copied()
+            .fold(0.0, f64::max)
+    }
+
     /// Index of point `(i_phi, j_psi)`.
     pub fn index(&self, i_phi: usize, j_psi: usize) -> usize {
         i_phi * self.n_psi + j_psi
@@ -338,33 +346,11 @@ pub fn deformed_sidewall(
     )
 }
 
-/// Builds the deformed sidewall surface of any tread shape: a steady state's, or a snapshot of
-/// a simulation ([`tread_shape_from_nodes`]). The frame, layout and scale are those of the
-/// module docs, with the wheel centre at height `centre_height` (m, finite, > 0; the `X3` of
-/// the disc, `r(1 − d2)` in a steady state) above the ground.
-///
-/// * `shape`: the tread fields `U, V, W` against `α` (see [`TreadInterpolator::new`] for what
-///   is accepted; only `alpha`, `radial`, `circumferential` and `lateral` are read).
-/// * `contact`: the contact edges `(α1, α2)`, rad, which decide
-///   [`SurfaceMesh::in_contact`]: finite with `α1 ≤ α2 ≤ α1 + 2π`, or both NaN for a wheel
-///   without contact (no point in contact; the rig reports NaN edges then).
-/// * `n_phi ≥ 3`, odd `n_psi ≥ 3`, `scale` finite and > 0, as for [`deformed_sidewall`].
-///
-/// Errors name the offending input (`scale`, `n_phi`, `n_psi`, `centre_height`, `alpha1`,
-/// `alpha2`) or say why `shape` cannot be interpolated.
-// The inputs are the independent quantities a mesh is made of; a struct for them would only
-// rename them.
-#[allow(clippy::too_many_arguments)]
-pub fn deformed_sidewall_of(
-    geometry: &TorusGeometry,
-    sidewall: &Sidewall,
-    shape: &TreadShape,
-    contact: (f64, f64),
-    centre_height: f64,
-    n_phi: usize,
-    n_psi: usize,
-    scale: f64,
-) -> Result<SurfaceMesh, MeshError> {
+/// Checks the mesh inputs that do not depend on the state: the displacement scale `scale`
+/// (finite, > 0), `n_phi` ≥ 3 meridians, an odd `n_psi` ≥ 3 parallels (a row on the tread line)
+/// and at most [`MAX_POINTS`] points. [`deformed_sidewall_of`] checks them too; callers that
+/// mesh after a long computation can check them first.
+pub fn check_mesh_inputs(n_phi: usize, n_psi: usize, scale: f64) -> Result<(), MeshError> {
     if !(scale.is_finite() && scale > 0.0) {
         return Err(MeshError::InvalidInput {
             field: "scale",
@@ -393,6 +379,37 @@ pub fn deformed_sidewall_of(
             range: "at most 20000000 points",
         });
     }
+    Ok(())
+}
+
+/// Builds the deformed sidewall surface of any tread shape: a steady state's, or a snapshot of
+/// a simulation ([`tread_shape_from_nodes`]). The frame, layout and scale are those of the
+/// module docs, with the wheel centre at height `centre_height` (m, finite, > 0; the `X3` of
+/// the disc, `r(1 − d2)` in a steady state) above the ground.
+///
+/// * `shape`: the tread fields `U, V, W` against `α` (see [`TreadInterpolator::new`] for what
+///   is accepted; only `alpha`, `radial`, `circumferential` and `lateral` are read).
+/// * `contact`: the contact edges `(α1, α2)`, rad, which decide
+///   [`SurfaceMesh::in_contact`]: finite with `α1 ≤ α2 ≤ α1 + 2π`, or both NaN for a wheel
+///   without contact (no point in contact; the rig reports NaN edges then).
+/// * `n_phi ≥ 3`, odd `n_psi ≥ 3`, `scale` finite and > 0, as for [`deformed_sidewall`].
+///
+/// Errors name the offending input (`scale`, `n_phi`, `n_psi`, `centre_height`, `alpha1`,
+/// `alpha2`) or say why `shape` cannot be interpolated.
+// The inputs are the independent quantities a mesh is made of; a struct for them would only
+// rename them.
+#[allow(clippy::too_many_arguments)]
+pub fn deformed_sidewall_of(
+    geometry: &TorusGeometry,
+    sidewall: &Sidewall,
+    shape: &TreadShape,
+    contact: (f64, f64),
+    centre_height: f64,
+    n_phi: usize,
+    n_psi: usize,
+    scale: f64,
+) -> Result<SurfaceMesh, MeshError> {
+    check_mesh_inputs(n_phi, n_psi, scale)?;
     if !(centre_height.is_finite() && centre_height > 0.0) {
         return Err(MeshError::InvalidInput {
             field: "centre_height",
@@ -816,7 +833,7 @@ mod tests {
         }
         // The largest displacement is at least the centre's deflection r d2 (the bottom of the
         // tread is pushed up by it) and small against the tube radius.
-        let max = m.displacement_magnitude.iter().cloned().fold(0.0, f64::max);
+        let max = m.max_displacement();
         let bottom = m.displacement_magnitude[m.index(180, m.tread_row())];
         assert!(bottom >= r * c.state.d2 * (1.0 - 1e-9), "{bottom}");
         assert!(max >= bottom && max < 0.5 * g.tube_radius(), "{max}");

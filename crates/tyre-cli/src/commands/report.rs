@@ -205,11 +205,7 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
             num(VIEW_SLIP_DEG, 4),
             num(DEFAULT_SHAPE_SCALE, 4),
             num(
-                surface
-                    .displacement_magnitude
-                    .iter()
-                    .copied()
-                    .fold(0.0, f64::max)
+                surface.max_displacement()
                     * 1e3,
                 4
             ),

@@ -47,28 +47,20 @@ pub fn run(args: &ShapeArgs) -> Result<(), Failure> {
         Some(k) => (k, false),
         None => (DEFAULT_SHAPE_SCALE, true),
     };
-    if !(scale.is_finite() && scale > 0.0) {
-        return Err(Failure::Usage(format!(
-            "--scale = {scale} is not valid: finite, > 0"
-        )));
-    }
+    let (n_phi, n_psi) = args.resolution;
+    mesh::check_mesh_inputs(n_phi, n_psi, scale).map_err(mesh_failure)?;
     let tyre = super::load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
     let point = super::steady::point_of(&args.state)?;
     let method = SteadyMethod::from(args.state.point.method);
     let state = steady::solve(&RollingTyre::new(&tyre, reading), &point, method)?;
     let sidewall = Sidewall::new(tyre.geometry(), reading);
-    let (n_phi, n_psi) = args.resolution;
     let surface = mesh::deformed_sidewall(tyre.geometry(), &sidewall, &state, n_phi, n_psi, scale)
         .map_err(mesh_failure)?;
     export::write(&surface, format, &args.out).map_err(Failure::Other)?;
 
     let r = tyre.geometry().tread_radius();
-    let max = surface
-        .displacement_magnitude
-        .iter()
-        .copied()
-        .fold(0.0, f64::max);
+    let max = surface.max_displacement();
     let contact_points = surface.in_contact.iter().filter(|&&c| c).count();
     let mut out = std::io::stdout().lock();
     writeln!(

@@ -168,9 +168,9 @@ struct PvdOutput {
 }
 
 impl PvdOutput {
-    /// Checks `--pvd`, `--scale` and `--resolution` before any simulation: the extension, and
-    /// the mesh inputs by building the mesh of the undeformed tread with them.
-    fn of(args: &SimulateArgs, tyre: &Tyre, reading: Reading) -> Result<Option<Self>, Failure> {
+    /// Checks `--pvd`, `--scale` and `--resolution` before any simulation: the extension and
+    /// the mesh inputs.
+    fn of(args: &SimulateArgs) -> Result<Option<Self>, Failure> {
         let Some(path) = &args.pvd else {
             return Ok(None);
         };
@@ -189,20 +189,8 @@ impl PvdOutput {
             },
             resolution: args.resolution.unwrap_or(DEFAULT_PVD_RESOLUTION),
         };
-        let nodes = 8;
-        let phi: Vec<f64> = (0..nodes)
-            .map(|j| std::f64::consts::TAU * j as f64 / nodes as f64)
-            .collect();
-        let zero = vec![0.0; nodes];
-        let shape = mesh::tread_shape_from_nodes(&phi, 0.0, &zero, &zero, &zero)
-            .map_err(|e| Failure::Other(anyhow::Error::new(e)))?;
-        out.mesh(
-            tyre,
-            &Sidewall::new(tyre.geometry(), reading),
-            &shape,
-            (f64::NAN, f64::NAN),
-            tyre.geometry().tread_radius(),
-        )?;
+        let (n_phi, n_psi) = out.resolution;
+        mesh::check_mesh_inputs(n_phi, n_psi, out.scale.0).map_err(super::shape::mesh_failure)?;
         Ok(Some(out))
     }
 
@@ -345,7 +333,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
     let tyre = super::load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
-    let pvd_out = PvdOutput::of(args, &tyre, reading)?;
+    let pvd_out = PvdOutput::of(args)?;
     // Snapshots: --snapshots, else the scenario's; --pvd needs some, by default
     // DEFAULT_PVD_FRAMES over the run.
     let snapshot_interval = args.snapshots.or(scenario.snapshot_interval()).or_else(|| {

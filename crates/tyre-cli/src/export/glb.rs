@@ -178,11 +178,7 @@ pub fn encode(mesh: &SurfaceMesh) -> anyhow::Result<Vec<u8>> {
             })
             .collect()
     };
-    let max_disp = mesh
-        .displacement_magnitude
-        .iter()
-        .copied()
-        .fold(0.0, f64::max);
+    let max_disp = mesh.max_displacement();
     let colours: Vec<[f32; 3]> = mesh
         .displacement_magnitude
         .iter()

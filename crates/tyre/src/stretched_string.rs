@@ -113,6 +113,14 @@ impl StretchedString {
         2.0 * self.lateral_stiffness * l * l
     }
 
+    /// `C_Mα = 2c_y a(σ² + σa + a²/3)`, N·m/rad: the aligning stiffness, `M3 = −C_Mα ε` about
+    /// the contact centre. The steady deflection is `v = ε(σ + a − x)` on the contact, with the
+    /// free tails carrying `c_y σ v` at the arms `±(σ + a)`.
+    pub fn aligning_stiffness(&self) -> f64 {
+        let (a, sg) = (self.half_length, self.relaxation_length);
+        2.0 * self.lateral_stiffness * a * (sg * sg + sg * a + a * a / 3.0)
+    }
+
     /// `C_Fy = 2c_y(σ + a)`, N/m: force per unit lateral shift of the wheel at rest.
     pub fn lateral_shift_stiffness(&self) -> f64 {
         2.0 * self.lateral_stiffness * (self.relaxation_length + self.half_length)
@@ -215,6 +223,29 @@ mod tests {
             assert!(f >= last - 1e-15, "{k}: {f} < {last}");
             last = f;
         }
+    }
+
+    #[test]
+    fn aligning_stiffness_agrees_with_a_quadrature_of_the_steady_deflection() {
+        // Independent route: −M3/ε = c_y[∫ v x dx over the contact + the tails' σv at ±(σ + a)]
+        // with v = σ + a − x (unit ε), by the midpoint rule.
+        let s = passenger_300n();
+        let (a, sg, c) = (s.half_length, s.relaxation_length, s.lateral_stiffness);
+        let n = 20_000;
+        let dx = 2.0 * a / n as f64;
+        let v = |x: f64| sg + a - x;
+        let contact: f64 = (0..n)
+            .map(|i| {
+                let x = -a + (i as f64 + 0.5) * dx;
+                v(x) * x * dx
+            })
+            .sum();
+        let tails = sg * v(a) * (a + sg) - sg * v(-a) * (a + sg);
+        let moment = -c * (contact + tails);
+        assert!(
+            (moment / s.aligning_stiffness() - 1.0).abs() < 1e-8,
+            "{moment}"
+        );
     }
 
     #[test]

@@ -6,6 +6,7 @@ mod simulation;
 
 use clap::ValueEnum as _;
 use tyre::steady::{self, OperatingPoint, RollingTyre, SteadyMethod, SteadyState};
+use tyre::stretched_string::StretchedString;
 use tyre::{Reading, Tyre};
 
 use crate::cli::{PlotArgs, PlotKind, Sweepable};
@@ -33,10 +34,7 @@ const LOAD_STEP: f64 = 1e-3;
 
 /// The default load axis of `load`: 40 loads from 10 to 3000 N, evenly spaced on a log scale.
 pub fn default_load_axis() -> Vec<f64> {
-    let n = 40;
-    (0..n)
-        .map(|i| 10.0 * 300f64.powf(i as f64 / (n - 1) as f64))
-        .collect()
+    plot::style::log_spaced(10.0, 3000.0, 40)
 }
 
 /// One picture of `tyre plot`, computed and ready to draw.
@@ -282,15 +280,15 @@ fn lateral_force(
             eps.len()
         )));
     }
-    let d = rolling.derived();
-    let (cy, sigma) = (d.lateral_stiffness, d.relaxation_length);
     let mut curves = Vec::new();
     for &p in &loads {
         // The string uses the model's own contact half-length a at this load (ε = 0).
         let reference = steady::solve(rolling, &point(args, p, 0.0)?, method)?;
-        let a = 0.5 * reference.contact_length;
-        let cf = 2.0 * cy * (sigma + a).powi(2);
-        let cm = 2.0 * cy * a * (sigma * sigma + sigma * a + a * a / 3.0);
+        let string =
+            StretchedString::of_tyre(rolling, 0.5 * reference.contact_length).map_err(|e| {
+                Failure::Other(anyhow::Error::new(e).context("the stretched string of this tyre"))
+            })?;
+        let (cf, cm) = (string.cornering_stiffness(), string.aligning_stiffness());
         let mut c = LoadCurve {
             load: p,
             slip_angle_deg: eps.clone(),

@@ -13,7 +13,7 @@ use num_complex::Complex64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::style::{self, colour};
+use super::style::{self, colour, finite_range, log_spaced};
 use super::{Figure, PlotError};
 
 /// Colour of the first-order relaxation model in [`FrequencyResponse`].
@@ -88,18 +88,6 @@ fn finite_runs(x: &[f64], y: &[f64]) -> Vec<Vec<(f64, f64)>> {
         out.push(current);
     }
     out
-}
-
-/// `[lo, hi]` of the finite values of `values` (`None` if there is none).
-fn finite_range<'a>(values: impl IntoIterator<Item = &'a f64>) -> Option<(f64, f64)> {
-    let mut r: Option<(f64, f64)> = None;
-    for &v in values.into_iter().filter(|v| v.is_finite()) {
-        r = Some(match r {
-            None => (v, v),
-            Some((lo, hi)) => (lo.min(v), hi.max(v)),
-        });
-    }
-    r
 }
 
 impl TimeHistories {
@@ -224,8 +212,7 @@ pub struct RelaxationModel {
 impl RelaxationModel {
     /// `F2/ε / C_Fα` at `frequency_hz`.
     pub fn response(&self, frequency_hz: f64) -> Complex64 {
-        let x = TAU * frequency_hz * self.length / self.speed;
-        Complex64::new(1.0, x).inv()
+        tyre::stretched_string::first_order_lag(TAU * frequency_hz / self.speed, self.length)
     }
 
     /// Legend text.
@@ -314,11 +301,9 @@ impl FrequencyResponse {
         let Some(model) = self.relaxation else {
             return (Vec::new(), Vec::new());
         };
-        let (a, b) = (range.start.ln(), range.end.ln());
-        let n = RELAXATION_SAMPLES;
-        (0..n)
-            .map(|k| {
-                let f = (a + (b - a) * k as f64 / (n - 1) as f64).exp();
+        log_spaced(range.start, range.end, RELAXATION_SAMPLES)
+            .into_iter()
+            .map(|f| {
                 let h = model.response(f);
                 ((f, h.norm()), (f, h.arg().to_degrees()))
             })

@@ -211,19 +211,32 @@ where
     DashedLineSeries::new(points, DASH.0, DASH.1, c.stroke_width(LINE_WIDTH))
 }
 
+/// `[lo, hi]` of the finite values of `values` (`None` if there is none).
+pub fn finite_range<'a>(values: impl IntoIterator<Item = &'a f64>) -> Option<(f64, f64)> {
+    let mut r: Option<(f64, f64)> = None;
+    for &v in values.into_iter().filter(|v| v.is_finite()) {
+        r = Some(match r {
+            None => (v, v),
+            Some((lo, hi)) => (lo.min(v), hi.max(v)),
+        });
+    }
+    r
+}
+
+/// `n` (≥ 2) values evenly spaced on a log scale from `lo` to `hi` (both > 0).
+pub fn log_spaced(lo: f64, hi: f64, n: usize) -> Vec<f64> {
+    let (a, b) = (lo.ln(), hi.ln());
+    (0..n)
+        .map(|k| (a + (b - a) * k as f64 / (n - 1) as f64).exp())
+        .collect()
+}
+
 /// `[min, max]` of the finite values of all `series`, widened by `pad` of the span on each
 /// side (and to a unit span around a constant); `(-1, 1)` when there is no finite value.
 pub fn span<'a>(series: impl IntoIterator<Item = &'a [f64]>, pad: f64) -> Range<f64> {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for s in series {
-        for &v in s.iter().filter(|v| v.is_finite()) {
-            lo = lo.min(v);
-            hi = hi.max(v);
-        }
-    }
-    if !lo.is_finite() {
+    let Some((lo, hi)) = finite_range(series.into_iter().flatten()) else {
         return -1.0..1.0;
-    }
+    };
     let w = hi - lo;
     if w <= 1e-12 * lo.abs().max(hi.abs()).max(1e-300) {
         let d = if lo == 0.0 { 1.0 } else { 0.5 * lo.abs() };

@@ -25,6 +25,7 @@ use crate::plot::simulation::{
     gain_and_phase, FrequencyResponse, FrequencySeries, RelaxationModel, SteadyReference,
     TimeHistories, TimeHistory, RELAXATION_SAMPLES,
 };
+use crate::plot::style::log_spaced;
 use crate::Failure;
 
 /// The value of `channel` at the end `t_end` (s) of a run, if it is held there: a constant, or
@@ -116,14 +117,6 @@ pub fn history(
         ),
         runs: sim.runs.iter().map(|r| history_of(r, steady)).collect(),
     })
-}
-
-/// `n` frequencies evenly spaced on a log scale from `lo` to `hi` (Hz).
-fn log_spaced(lo: f64, hi: f64, n: usize) -> Vec<f64> {
-    let (a, b) = (lo.ln(), hi.ln());
-    (0..n)
-        .map(|k| (a + (b - a) * k as f64 / (n - 1) as f64).exp())
-        .collect()
 }
 
 /// `tyre plot response`. Exit status 2 (before any simulation) when the scenario has no

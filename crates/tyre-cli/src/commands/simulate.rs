@@ -762,7 +762,7 @@ fn summary_table(
         ]);
     }
     text.push_str(&t.render());
-    if let Some(points) = sim.frequency_response() {
+    if sim.frequency_response().is_some() {
         let mut t = Table::new(
             "Frequency response of F2 to the slip angle (whole periods of the last half of each run)",
         );
@@ -775,7 +775,8 @@ fn summary_table(
             "phase (deg)",
             "periods",
         ]);
-        for (r, p) in sim.runs.iter().zip(&points) {
+        // Runs without a sine steer have no point: pair each point with its own run.
+        for (r, p) in sim.runs.iter().filter_map(|r| r.response.map(|p| (r, p))) {
             t.row([
                 r.label.clone(),
                 num(p.frequency, SIG),

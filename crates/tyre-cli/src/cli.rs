@@ -124,6 +124,18 @@ pub struct PointArgs {
     pub method: MethodArg,
 }
 
+impl Default for PointArgs {
+    /// The command line's defaults (the `default_value_t`s above).
+    fn default() -> Self {
+        #[derive(Parser)]
+        struct Defaults {
+            #[command(flatten)]
+            point: PointArgs,
+        }
+        Defaults::parse_from(["tyre"]).point
+    }
+}
+
 /// The steady operating point shared by `tyre steady` and `tyre shape`.
 #[derive(Debug, Args, Clone)]
 pub struct SteadyPointArgs {

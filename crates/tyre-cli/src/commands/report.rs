@@ -11,9 +11,9 @@ use tyre::mesh;
 use tyre::steady::{self, RollingTyre, SteadyMethod};
 use tyre::{Reading, Sidewall};
 
+use super::plot::DEFAULT_SPEED;
 use crate::cli::{
-    ClosureArg, DirectionArg, MethodArg, PlotArgs, PlotKind, PointArgs, ReportArgs, ScenarioArgs,
-    TyreArgs, DEFAULT_SHAPE_SCALE,
+    PlotArgs, PlotKind, PointArgs, ReportArgs, ScenarioArgs, TyreArgs, DEFAULT_SHAPE_SCALE,
 };
 use crate::export::glb;
 use crate::output::num;
@@ -39,18 +39,6 @@ pub const SIM_DURATION: f64 = 0.3;
 /// and keeps the page small.
 pub const SIM_OUTPUT_INTERVAL: f64 = 1e-3;
 
-/// The defaults of `tyre steady` for the rest of the operating point.
-fn default_point() -> PointArgs {
-    PointArgs {
-        longitudinal_force: 0.0,
-        path_radius: None,
-        direction: DirectionArg::Forward,
-        closure: ClosureArg::LeadingEdge,
-        lateral_force: None,
-        method: MethodArg::Exact,
-    }
-}
-
 /// `tyre plot KIND` with its defaults.
 fn plot_args(kind: PlotKind, tyre: &TyreArgs) -> PlotArgs {
     PlotArgs {
@@ -59,7 +47,7 @@ fn plot_args(kind: PlotKind, tyre: &TyreArgs) -> PlotArgs {
         load: None,
         slip_angle_deg: None,
         speed: None,
-        point: default_point(),
+        point: PointArgs::default(),
         sim: ScenarioArgs::default(),
         loads: None,
         slip_range_deg: None,
@@ -85,9 +73,10 @@ fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plo
         .map(|p| num(*p, 4))
         .collect();
     let shape_point = format!(
-        "P = {} N, ε = {}°, c = 10 m/s",
+        "P = {} N, ε = {}°, c = {} m/s",
         num(VIEW_LOAD, 4),
-        num(VIEW_SLIP_DEG, 4)
+        num(VIEW_SLIP_DEG, 4),
+        num(DEFAULT_SPEED, 4)
     );
     [
         (
@@ -175,8 +164,13 @@ fn simulation(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Pl
 
 /// The deformed tyre at the default operating point, as GLB.
 fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<Model, String> {
-    let point = super::steady::operating_point(VIEW_LOAD, VIEW_SLIP_DEG, 10.0, &default_point())
-        .map_err(message)?;
+    let point = super::steady::operating_point(
+        VIEW_LOAD,
+        VIEW_SLIP_DEG,
+        DEFAULT_SPEED,
+        &PointArgs::default(),
+    )
+    .map_err(message)?;
     let state = steady::solve(rolling, &point, SteadyMethod::Exact).map_err(|e| e.to_string())?;
     let sidewall = Sidewall::new(tyre.geometry(), reading);
     let (n_phi, n_psi) = VIEW_RESOLUTION;
@@ -194,13 +188,14 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
     Ok(Model {
         glb,
         description: format!(
-            "Default operating point: straight rolling at P = {} N, ε = {}°, c = 10 m/s, F1 = 0 \
+            "Default operating point: straight rolling at P = {} N, ε = {}°, c = {} m/s, F1 = 0 \
              (exact solution, as `tyre shape --load {} --slip-angle-deg {}`). Displacements drawn \
              {}× enlarged (true scale in the colours: dark blue = 0 to yellow = the largest, {} mm); \
              the contact arc (α1 = {}° to α2 = {}°, deflection r·d2 = {} mm) is tinted red, the \
              undeformed tyre is grey and transparent. Mesh {n_phi} × {n_psi} points, {} triangles.",
             num(VIEW_LOAD, 4),
             num(VIEW_SLIP_DEG, 4),
+            num(DEFAULT_SPEED, 4),
             num(VIEW_LOAD, 4),
             num(VIEW_SLIP_DEG, 4),
             num(DEFAULT_SHAPE_SCALE, 4),

@@ -29,6 +29,18 @@ pub enum Failure {
     Other(anyhow::Error),
 }
 
+impl std::fmt::Display for Failure {
+    /// The message printed after `error: ` (an `Other` error with its chain of causes).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Failure::User(e) => write!(f, "{e}"),
+            Failure::Usage(message) => f.write_str(message),
+            Failure::Steady(e) => write!(f, "{e}"),
+            Failure::Other(e) => write!(f, "{e:#}"),
+        }
+    }
+}
+
 impl From<tyre::steady::SteadyError> for Failure {
     fn from(e: tyre::steady::SteadyError) -> Self {
         Failure::Steady(e)
@@ -71,21 +83,13 @@ fn run(cli: cli::Cli) -> Result<(), Failure> {
 fn main() -> ExitCode {
     // clap prints usage errors itself and exits with status 2 (0 for --help/--version).
     let cli = cli::Cli::parse();
-    match run(cli) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(Failure::User(e)) => {
-            eprintln!("error: {e}");
-            ExitCode::from(2)
-        }
-        Err(Failure::Usage(message)) => {
-            eprintln!("error: {message}");
-            ExitCode::from(2)
-        }
-        Err(Failure::Steady(e)) => {
-            eprintln!("error: {e}");
-            ExitCode::from(commands::steady::exit_status(&e))
-        }
-        Err(Failure::Other(e)) => {
+    let Err(failure) = run(cli) else {
+        return ExitCode::SUCCESS;
+    };
+    let status = match &failure {
+        Failure::User(_) | Failure::Usage(_) => 2,
+        Failure::Steady(e) => commands::steady::exit_status(e),
+        Failure::Other(e) => {
             // A closed pipe (`tyre | head`) is not worth a message.
             let broken_pipe = e
                 .chain()
@@ -94,8 +98,9 @@ fn main() -> ExitCode {
             if broken_pipe {
                 return ExitCode::SUCCESS;
             }
-            eprintln!("error: {e:#}");
-            ExitCode::from(1)
+            1
         }
-    }
+    };
+    eprintln!("error: {failure}");
+    ExitCode::from(status)
 }

@@ -56,15 +56,6 @@ fn plot_args(kind: PlotKind, tyre: &TyreArgs) -> PlotArgs {
     }
 }
 
-fn message(e: Failure) -> String {
-    match e {
-        Failure::User(e) => e.to_string(),
-        Failure::Usage(m) => m,
-        Failure::Steady(e) => e.to_string(),
-        Failure::Other(e) => format!("{e:#}"),
-    }
-}
-
 /// The four pictures, each with its caption.
 fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plot> {
     let (a, b, s) = super::plot::DEFAULT_SLIP_RANGE_DEG;
@@ -120,7 +111,7 @@ fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plo
     .into_iter()
     .map(|(kind, id, heading, caption)| {
         let svg = super::plot::picture(&plot_args(kind, &args.tyre), tyre, rolling)
-            .map_err(message)
+            .map_err(|e| e.to_string())
             .and_then(|p| p.to_svg(None).map_err(|e| e.to_string()));
         Plot {
             id,
@@ -143,7 +134,7 @@ fn simulation(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Pl
         ..ScenarioArgs::default()
     };
     let svg = super::plot::picture(&plot, tyre, rolling)
-        .map_err(message)
+        .map_err(|e| e.to_string())
         .and_then(|p| p.to_svg(None).map_err(|e| e.to_string()));
     Plot {
         id: "plot-slip-step",
@@ -170,7 +161,7 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
         DEFAULT_SPEED,
         &PointArgs::default(),
     )
-    .map_err(message)?;
+    .map_err(|e| e.to_string())?;
     let state = steady::solve(rolling, &point, SteadyMethod::Exact).map_err(|e| e.to_string())?;
     let sidewall = Sidewall::new(tyre.geometry(), reading);
     let (n_phi, n_psi) = VIEW_RESOLUTION;

@@ -40,7 +40,7 @@
 //! Every error is a [`TyreFileError`] that names the file, the dotted key (`geometry.psi0_deg`),
 //! the offending value and the valid range.
 
-use crate::toml_span::{backticked, join, key_span, line_of, locate};
+use crate::toml_span::{self, OutOfRange, Stage1};
 use std::fmt;
 use std::path::Path;
 
@@ -315,106 +315,63 @@ fn expectation(key: &str) -> &'static str {
     }
 }
 
-/// Turns a serde error of stage 1 into a structured [`TyreFileError`] naming file and key.
-fn classify(
-    err: &toml::de::Error,
-    text: &str,
-    doc: &toml::de::DeTable<'_>,
-    origin: &str,
-) -> TyreFileError {
-    let message = err.message().trim().to_string();
-    let span = err.span();
-    let line = span.as_ref().map(|s| line_of(text, s.start));
-    let mut path = Vec::new();
-    if let Some(span) = &span {
-        if span.end > span.start {
-            locate(doc, span, &mut path);
-        }
-    }
+/// Serde messages of a value of the wrong type (the rest, but unknown and missing keys, are
+/// reported as syntax errors).
+const WRONG_TYPE: [&str; 2] = ["invalid type", "invalid value"];
+
+/// A stage-1 error of the file `origin` as a [`TyreFileError`].
+fn stage1_error(origin: &str, (line, kind): (Option<usize>, Stage1)) -> TyreFileError {
     let location = Location {
         origin: origin.to_string(),
         line,
     };
-    if message.starts_with("unknown field") {
-        let expected = message
-            .split_once("expected ")
-            .map(|(_, e)| e.to_string())
-            .unwrap_or_else(|| "see the tyre-file format".into());
-        // `locate` already ends at the unknown key itself.
-        let key = if path.is_empty() {
-            backticked(&message).unwrap_or("?").to_string()
-        } else {
-            join(&path, None)
-        };
-        return TyreFileError::UnknownKey {
+    match kind {
+        Stage1::UnknownKey { key, expected } => TyreFileError::UnknownKey {
             location,
             key,
-            expected,
-        };
-    }
-    if message.starts_with("missing field") {
-        let key = join(&path, backticked(&message));
-        let line = key_span(doc, &path.iter().map(String::as_str).collect::<Vec<_>>())
-            .map(|s| line_of(text, s.start));
-        return TyreFileError::MissingKey {
-            location: Location {
-                origin: origin.to_string(),
-                line,
-            },
+            expected: expected.unwrap_or_else(|| "see the tyre-file format".into()),
+        },
+        Stage1::MissingKey { key } => TyreFileError::MissingKey {
+            location,
             expected: expectation(&key).to_string(),
             key,
-        };
-    }
-    if message.starts_with("invalid type") || message.starts_with("invalid value") {
-        let key = join(&path, None);
-        return TyreFileError::WrongType {
+        },
+        Stage1::WrongType { key, message } => TyreFileError::WrongType {
             location,
             expected: expectation(&key).to_string(),
             key,
             message,
-        };
+        },
+        Stage1::Syntax { message } => TyreFileError::Syntax { location, message },
     }
-    TyreFileError::Syntax { location, message }
 }
 
 // ---------------------------------------------------------------------------------------------
 // Stage 2: values.
 
-/// Checks one value, producing an [`TyreFileError::OutOfRange`] naming `key`.
-struct Checker<'a> {
-    origin: &'a str,
-    line: &'a dyn Fn(&str) -> Option<usize>,
-}
-
-impl Checker<'_> {
-    fn location(&self, key: &str) -> Location {
-        Location {
-            origin: self.origin.to_string(),
-            line: (self.line)(key),
-        }
-    }
-
-    fn check(
-        &self,
+impl OutOfRange for TyreFileError {
+    type Range = &'static str;
+    fn out_of_range(
+        location: Location,
         key: &str,
         value: f64,
         unit: &'static str,
         range: &'static str,
-        ok: impl Fn(f64) -> bool,
-    ) -> Result<f64, TyreFileError> {
-        if value.is_finite() && ok(value) {
-            Ok(value)
-        } else {
-            Err(TyreFileError::OutOfRange {
-                location: self.location(key),
-                key: key.to_string(),
-                value,
-                unit,
-                range,
-            })
+    ) -> Self {
+        TyreFileError::OutOfRange {
+            location,
+            key: key.to_string(),
+            value,
+            unit,
+            range,
         }
     }
+}
 
+/// Checks the values of a tyre, with errors naming their keys.
+type Checker<'a> = toml_span::Checker<'a, TyreFileError>;
+
+impl Checker<'_> {
     fn positive(&self, key: &str, value: f64, unit: &'static str) -> Result<f64, TyreFileError> {
         let range = match unit {
             "m" => "finite, > 0 m",
@@ -481,10 +438,7 @@ impl Tyre {
     ) -> Result<Tyre, TyreFileError> {
         let name = name.into();
         let origin = format!("Tyre::new({name})");
-        let checker = Checker {
-            origin: &origin,
-            line: &|_| None,
-        };
+        let checker = Checker::new(&origin, &|_| None);
         checker.positive("inflation.pressure", pressure, "Pa")?;
         checker.mass(&mass)?;
         Ok(Tyre {
@@ -503,11 +457,7 @@ impl Tyre {
     /// positive definite mode by mode ([`derived::stability`]).
     pub fn with_coefficients(self, c: Coefficients) -> Result<Tyre, TyreFileError> {
         let origin = format!("Tyre::with_coefficients({})", self.name);
-        Checker {
-            origin: &origin,
-            line: &|_| None,
-        }
-        .coefficients(&c)?;
+        Checker::new(&origin, &|_| None).coefficients(&c)?;
         Ok(Tyre {
             coefficients_override: Some(c),
             ..self
@@ -525,23 +475,10 @@ impl Tyre {
     /// Parses and validates a tyre file. `origin` names the file in error messages (a path, or
     /// e.g. `preset `truck``); it is also the default name (its file stem).
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Tyre, TyreFileError> {
-        let doc = toml::de::DeTable::parse(text).map_err(|e| TyreFileError::Syntax {
-            location: Location {
-                origin: origin.to_string(),
-                line: e.span().map(|s| line_of(text, s.start)),
-            },
-            message: e.message().trim().to_string(),
-        })?;
-        let doc = doc.get_ref();
-        let raw: RawFile = toml::from_str(text).map_err(|e| classify(&e, text, doc, origin))?;
-        let line = |key: &str| {
-            let path: Vec<&str> = key.split('.').collect();
-            key_span(doc, &path).map(|s| line_of(text, s.start))
-        };
-        let checker = Checker {
-            origin,
-            line: &line,
-        };
+        let (raw, doc): (RawFile, _) =
+            toml_span::parse(text, &WRONG_TYPE).map_err(|e| stage1_error(origin, e))?;
+        let line = |key: &str| doc.key_line(key);
+        let checker = Checker::new(origin, &line);
 
         let g = &raw.geometry;
         let a = checker.positive("geometry.a", g.a, "m")?;
@@ -590,12 +527,7 @@ impl Tyre {
                 Some(c)
             }
         };
-        let name = raw.name.unwrap_or_else(|| {
-            Path::new(origin)
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| origin.to_string())
-        });
+        let name = raw.name.unwrap_or_else(|| toml_span::default_name(origin));
         Ok(Tyre {
             name,
             description: raw.description.unwrap_or_default(),

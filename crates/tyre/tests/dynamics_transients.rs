@@ -14,7 +14,7 @@
 use std::f64::consts::TAU;
 use std::sync::Arc;
 
-use tyre::dynamics::{HubDrive, RigCommand, RigSample, RigSim, RingModel, Vertical};
+use tyre::dynamics::{fit_sinusoid, HubDrive, RigCommand, RigSample, RigSim, RingModel, Vertical};
 use tyre::steady::{solve, OperatingPoint, RollingTyre, SteadyMethod, SteadyState};
 use tyre::stretched_string::StretchedString;
 use tyre::{Reading, Tyre};
@@ -189,40 +189,16 @@ fn sine_response(n: usize, speed: f64, c_e: f64, wavelength: f64, c_fa: f64) -> 
     let r = run(n, speed, c_e, periods * period, move |t| {
         eps0 * (omega * t).sin()
     });
-    // Normal equations of the 3-parameter fit over t ∈ [period, 3 period].
-    let mut m = [[0.0; 3]; 3];
-    let mut rhs = [0.0; 3];
-    for s in r.samples.iter().filter(|s| s.time >= period) {
-        let b = [(omega * s.time).sin(), (omega * s.time).cos(), 1.0];
-        for i in 0..3 {
-            for j in 0..3 {
-                m[i][j] += b[i] * b[j];
-            }
-            rhs[i] += b[i] * s.loads.f2;
-        }
-    }
-    let x = solve3(m, rhs);
+    // The 3-parameter fit over t ∈ [period, 3 period].
+    let (t, f2): (Vec<f64>, Vec<f64>) = r
+        .samples
+        .iter()
+        .filter(|s| s.time >= period)
+        .map(|s| (s.time, s.loads.f2))
+        .unzip();
+    let x = fit_sinusoid(&t, &f2, omega).unwrap();
     let gain = x[0].hypot(x[1]) / (c_fa * eps0);
     (gain, x[1].atan2(x[0]).to_degrees())
-}
-
-/// Cramer's rule for a 3×3 system.
-fn solve3(m: [[f64; 3]; 3], b: [f64; 3]) -> [f64; 3] {
-    let det = |a: [[f64; 3]; 3]| {
-        a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1])
-            - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0])
-            + a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0])
-    };
-    let d = det(m);
-    let mut x = [0.0; 3];
-    for k in 0..3 {
-        let mut a = m;
-        for i in 0..3 {
-            a[i][k] = b[i];
-        }
-        x[k] = det(a) / d;
-    }
-    x
 }
 
 /// The simulation's steady F2/ε and contact half-length at constant ε = 1°, mean over the last

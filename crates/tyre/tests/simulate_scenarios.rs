@@ -34,13 +34,20 @@ fn run(scenario: &Scenario, options: SimOptions) -> Simulation {
     simulate(&t, &m, scenario, &options, &mut |_| {}).unwrap()
 }
 
-fn builtin(name: &str, nodes: usize, duration: Option<f64>) -> Simulation {
-    let options = SimOptions {
+/// `nodes` tread nodes, a sample after every step: the passage means below need the ripple
+/// resolved.
+fn every_step(nodes: usize) -> SimOptions {
+    SimOptions {
         nodes: Some(nodes),
-        duration,
-        // Every step: the passage means below need the ripple resolved.
         output_interval: Some(1e-9),
         ..SimOptions::default()
+    }
+}
+
+fn builtin(name: &str, nodes: usize, duration: Option<f64>) -> Simulation {
+    let options = SimOptions {
+        duration,
+        ..every_step(nodes)
     };
     run(&Scenario::builtin(name).unwrap(), options)
 }
@@ -49,6 +56,14 @@ fn from_text(text: &str, options: SimOptions) -> Simulation {
     run(
         &Scenario::from_toml_str(text, "test.toml").unwrap(),
         options,
+    )
+}
+
+/// The model's own constant state at ε = 1°, 2 m/s, 300 N (0.3 s, from the steady state).
+fn constant_state(nodes: usize) -> Simulation {
+    from_text(
+        "duration = 0.3\n[rig]\nspeed = 2.0\nload = 300.0\nslip_angle_deg = 1.0\n",
+        every_step(nodes),
     )
 }
 
@@ -140,14 +155,7 @@ fn slip_step_relaxes_to_the_constant_state() {
     let n = 128;
     let sim = builtin("slip-step", n, None);
     let s = &sim.runs[0].samples;
-    let constant = from_text(
-        "duration = 0.3\n[rig]\nspeed = 2.0\nload = 300.0\nslip_angle_deg = 1.0\n",
-        SimOptions {
-            nodes: Some(n),
-            output_interval: Some(1e-9),
-            ..SimOptions::default()
-        },
-    );
+    let constant = constant_state(n);
     let c = &constant.runs[0].samples;
     let tp = passage(n, 2.0);
     let f_constant = mean(c, 0.1, 0.3, |x| x.loads.f2);
@@ -223,11 +231,9 @@ fn curve_entry_follows_the_path_and_builds_the_circle_force() {
     let sim = run(
         &Scenario::builtin("curve-entry").unwrap(),
         SimOptions {
-            nodes: Some(n),
             dt: Some(0.1 / 300.0),
             duration: Some(0.45),
-            output_interval: Some(1e-9),
-            ..SimOptions::default()
+            ..every_step(n)
         },
     );
     let s = &sim.runs[0].samples;
@@ -277,11 +283,7 @@ fn free_wheel_under_its_steady_load_keeps_rolling() {
     let n = 64;
     let sim = from_text(
         "mode = \"free\"\nduration = 0.3\n[free]\ninitial_speed = 10.0\nload = 300.0\n",
-        SimOptions {
-            nodes: Some(n),
-            output_interval: Some(1e-9),
-            ..SimOptions::default()
-        },
+        every_step(n),
     );
     let s = &sim.runs[0].samples;
     let st = steady_at(300.0, 0.0, 10.0, None);
@@ -297,7 +299,6 @@ fn free_wheel_under_its_steady_load_keeps_rolling() {
         .fold(0.0, f64::max);
     eprintln!("max |Δc|/c {dv:e}, max |ΔX3|/X3 {dx:e}");
     assert!(dv < 0.01);
-    assert!(dx < 0.1);
     assert!(dx < 0.01);
     // The reported loads are the applied ones; straight ahead, nothing lateral.
     for x in s {
@@ -363,14 +364,7 @@ fn sine_steer_lags_like_the_stretched_string() {
     let c_f = characteristics(&t, 300.0).unwrap().cornering_stiffness;
     assert!((p.cornering_stiffness / c_f - 1.0).abs() < 1e-12);
     assert!((p.gain_ratio - p.gain / c_f).abs() < 1e-12);
-    let constant = from_text(
-        "duration = 0.3\n[rig]\nspeed = 2.0\nload = 300.0\nslip_angle_deg = 1.0\n",
-        SimOptions {
-            nodes: Some(n),
-            output_interval: Some(1e-9),
-            ..SimOptions::default()
-        },
-    );
+    let constant = constant_state(n);
     let static_gain = mean(&constant.runs[0].samples, 0.1, 0.3, |x| x.loads.f2) / 1f64.to_radians();
     eprintln!(
         "phase {:.2}°, gain/static {:.4}, gain/C_Fα {:.4}, mean F2 {:.3} N",
@@ -444,7 +438,6 @@ fn snapshots_and_progress() {
 #[test]
 #[ignore]
 fn study_builtins() {
-    let (t, _) = passenger();
     for n in [64usize, 128] {
         for name in Scenario::builtin_names() {
             let start = std::time::Instant::now();
@@ -479,5 +472,4 @@ fn study_builtins() {
             }
         }
     }
-    let _ = t;
 }

@@ -15,7 +15,7 @@
 //! `ℓ0/c` ([`RigSim::passage_period`]).
 
 use crate::geometry::wrap_angle;
-use crate::toml_span::{backticked, join, key_span, line_of, locate};
+use crate::toml_span::{self, OutOfRange, Stage1};
 use std::f64::consts::{PI, TAU};
 use std::fmt;
 use std::path::Path;
@@ -45,6 +45,31 @@ pub const DEFAULT_SAMPLES: f64 = 1000.0;
 pub const MAX_RUNS: usize = 100;
 /// Largest number of tread nodes accepted.
 pub const MAX_NODES: usize = 65_536;
+
+/// Whether `nodes` is a valid number of tread nodes (the file's `numerics.nodes`, the option).
+fn valid_nodes(nodes: usize) -> bool {
+    (8..=MAX_NODES).contains(&nodes) && nodes % 2 == 0
+}
+
+/// The valid range of [`valid_nodes`].
+fn nodes_range() -> String {
+    format!("even, 8 ≤ nodes ≤ {MAX_NODES}")
+}
+
+/// Whether a run of `duration` (s) holds the 2 periods of the lowest drive frequency `f_min`
+/// (Hz) that the response fit needs, up to round-off (a duration of exactly 2/f_min, or
+/// 2λ/c for wavelengths, may give `duration · f_min` a little below 2).
+fn covers_two_periods(duration: f64, f_min: f64) -> bool {
+    duration * f_min >= 2.0 - 1e-12
+}
+
+/// The valid range of [`covers_two_periods`].
+fn two_periods_range(f_min: f64) -> String {
+    format!(
+        "≥ 2 periods of the lowest drive frequency, {} s (the response is fitted over whole periods of the last half of each run)",
+        2.0 / f_min
+    )
+}
 
 /// The built-in scenarios: `(name, TOML text)`, one file each in `crates/tyre/scenarios/`.
 const BUILTINS: [(&str, &str); 6] = [
@@ -493,28 +518,10 @@ impl Scenario {
     /// Parses and validates a scenario. `origin` names the file in error messages; its stem is
     /// the default name.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Scenario, ScenarioError> {
-        let doc = toml::de::DeTable::parse(text).map_err(|e| ScenarioError::Syntax {
-            location: Location {
-                origin: origin.to_string(),
-                line: e.span().map(|s| line_of(text, s.start)),
-            },
-            message: e.message().trim().to_string(),
-        })?;
-        let doc = doc.get_ref();
-        let raw: RawScenario = toml::from_str(text).map_err(|e| classify(&e, text, doc, origin))?;
-        let line = |key: &str| {
-            let path: Vec<&str> = key.split('.').collect();
-            // The deepest existing key on the path.
-            (1..=path.len())
-                .rev()
-                .find_map(|k| key_span(doc, &path[..k]))
-                .map(|s| line_of(text, s.start))
-        };
-        let c = Checker {
-            origin,
-            line: &line,
-        };
-        c.validate(raw)
+        let (raw, doc): (RawScenario, _) =
+            toml_span::parse(text, &WRONG_TYPE).map_err(|e| stage1_error(origin, e))?;
+        let line = |key: &str| doc.nearest_key_line(key);
+        Checker::new(origin, &line).validate(raw)
     }
 }
 
@@ -858,75 +865,40 @@ fn expectation(key: &str) -> String {
     s.to_string()
 }
 
-/// Turns a serde error of stage 1 into a structured [`ScenarioError`].
-fn classify(
-    err: &toml::de::Error,
-    text: &str,
-    doc: &toml::de::DeTable<'_>,
-    origin: &str,
-) -> ScenarioError {
-    let message = err.message().trim().to_string();
-    let span = err.span();
-    let line = span.as_ref().map(|s| line_of(text, s.start));
-    let mut path = Vec::new();
-    if let Some(span) = &span {
-        if span.end > span.start {
-            locate(doc, span, &mut path);
-        }
-    }
+/// Serde messages of a value of the wrong type or shape (the rest, but unknown and missing keys,
+/// are reported as syntax errors).
+const WRONG_TYPE: [&str; 4] = [
+    "invalid type",
+    "invalid value",
+    "invalid length",
+    "unknown variant",
+];
+
+/// A stage-1 error of the file `origin` as a [`ScenarioError`].
+fn stage1_error(origin: &str, (line, kind): (Option<usize>, Stage1)) -> ScenarioError {
     let location = Location {
         origin: origin.to_string(),
         line,
     };
-    if message.starts_with("unknown field") {
-        let expected = message
-            .split_once("expected ")
-            .map(|(_, e)| e.to_string())
-            .unwrap_or_else(|| "see the scenario format".into());
-        let unknown = backticked(&message).unwrap_or("?");
-        // `locate` ends at the unknown key itself, or at the table holding it.
-        let key = if path.last().map(String::as_str) == Some(unknown) {
-            join(&path, None)
-        } else {
-            join(&path, Some(unknown))
-        };
-        return ScenarioError::UnknownKey {
+    match kind {
+        Stage1::UnknownKey { key, expected } => ScenarioError::UnknownKey {
             location,
             key,
-            expected,
-        };
-    }
-    if message.starts_with("missing field") {
-        let key = join(&path, backticked(&message));
-        let line = key_span(doc, &path.iter().map(String::as_str).collect::<Vec<_>>())
-            .map(|s| line_of(text, s.start));
-        return ScenarioError::MissingKey {
-            location: Location {
-                origin: origin.to_string(),
-                line,
-            },
+            expected: expected.unwrap_or_else(|| "see the scenario format".into()),
+        },
+        Stage1::MissingKey { key } => ScenarioError::MissingKey {
+            location,
             expected: expectation(&key),
             key,
-        };
-    }
-    if [
-        "invalid type",
-        "invalid value",
-        "invalid length",
-        "unknown variant",
-    ]
-    .iter()
-    .any(|p| message.starts_with(p))
-    {
-        let key = join(&path, None);
-        return ScenarioError::WrongType {
+        },
+        Stage1::WrongType { key, message } => ScenarioError::WrongType {
             location,
             expected: expectation(&key),
             key,
             message,
-        };
+        },
+        Stage1::Syntax { message } => ScenarioError::Syntax { location, message },
     }
-    ScenarioError::Syntax { location, message }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -976,38 +948,41 @@ const CURVATURE: ChannelSpec = ChannelSpec {
     ok: |_| true,
 };
 
-struct Checker<'a> {
-    origin: &'a str,
-    line: &'a dyn Fn(&str) -> Option<usize>,
-}
-
-impl Checker<'_> {
-    fn location(&self, key: &str) -> Location {
-        Location {
-            origin: self.origin.to_string(),
-            line: (self.line)(key),
-        }
-    }
-
-    fn range(
-        &self,
+impl OutOfRange for ScenarioError {
+    type Range = String;
+    fn out_of_range(
+        location: Location,
         key: &str,
         value: f64,
         unit: &'static str,
-        range: &str,
-        ok: impl Fn(f64) -> bool,
-    ) -> Result<f64, ScenarioError> {
-        if value.is_finite() && ok(value) {
-            Ok(value)
-        } else {
-            Err(ScenarioError::OutOfRange {
-                location: self.location(key),
-                key: key.to_string(),
-                value,
-                unit,
-                range: range.to_string(),
-            })
+        range: String,
+    ) -> Self {
+        ScenarioError::OutOfRange {
+            location,
+            key: key.to_string(),
+            value,
+            unit,
+            range,
         }
+    }
+}
+
+/// Checks the values of a scenario, with errors naming their keys.
+type Checker<'a> = toml_span::Checker<'a, ScenarioError>;
+
+impl Checker<'_> {
+    /// Fails unless the load `channel` at `key` is > 0 at t = 0.
+    fn positive_at_start(&self, key: &str, channel: &Channel) -> Result<(), ScenarioError> {
+        let p = channel.value(0.0);
+        if p <= 0.0 {
+            return Err(self.out_of_range(
+                key,
+                p,
+                "N",
+                "> 0 N at t = 0 (the initial steady state needs contact)",
+            ));
+        }
+        Ok(())
     }
 
     fn inconsistent(&self, key: &str, message: impl Into<String>) -> ScenarioError {
@@ -1027,7 +1002,7 @@ impl Checker<'_> {
     ) -> Result<Channel, ScenarioError> {
         match raw {
             RawChannel::Number(v) => {
-                self.range(key, v, spec.unit, spec.range, spec.ok)?;
+                self.check(key, v, spec.unit, spec.range, spec.ok)?;
                 Ok(Channel::Constant(v))
             }
             RawChannel::Map(m) => {
@@ -1074,10 +1049,8 @@ impl Checker<'_> {
         let points: Vec<[f64; 2]> = rows.iter().map(|r| [r[0], r[1]]).collect();
         for (i, [t, v]) in points.iter().enumerate() {
             let k = format!("{tkey}[{i}]");
-            self.range(&format!("{k}.time"), *t, "s", "finite", |_| true)
-                .map_err(|e| self.relocate(e, &tkey))?;
-            self.range(&format!("{k}.value"), *v, spec.unit, spec.range, spec.ok)
-                .map_err(|e| self.relocate(e, &tkey))?;
+            self.check(&format!("{k}.time"), *t, "s", "finite", |_| true)?;
+            self.check(&format!("{k}.value"), *v, spec.unit, spec.range, spec.ok)?;
             if i > 0 && *t < points[i - 1][0] {
                 return Err(self.inconsistent(
                     &tkey,
@@ -1097,31 +1070,10 @@ impl Checker<'_> {
         Ok(Channel::Table(points))
     }
 
-    /// An out-of-range error located at `key` (for the breakpoints, which have no key of
-    /// their own).
-    fn relocate(&self, e: ScenarioError, key: &str) -> ScenarioError {
-        match e {
-            ScenarioError::OutOfRange {
-                key: k,
-                value,
-                unit,
-                range,
-                ..
-            } => ScenarioError::OutOfRange {
-                location: self.location(key),
-                key: k,
-                value,
-                unit,
-                range,
-            },
-            other => other,
-        }
-    }
-
     fn validate(&self, raw: RawScenario) -> Result<Scenario, ScenarioError> {
-        let duration = self.range("duration", raw.duration, "s", "finite, > 0 s", |v| v > 0.0)?;
+        let duration = self.check("duration", raw.duration, "s", "finite, > 0 s", |v| v > 0.0)?;
         let positive_s = |key: &str, v: Option<f64>| -> Result<Option<f64>, ScenarioError> {
-            v.map(|v| self.range(key, v, "s", "finite, > 0 s", |v| v > 0.0))
+            v.map(|v| self.check(key, v, "s", "finite, > 0 s", |v| v > 0.0))
                 .transpose()
         };
         let output_interval = positive_s("output_interval", raw.output_interval)?;
@@ -1129,20 +1081,14 @@ impl Checker<'_> {
         let (mut nodes, mut dt, mut damping) = (DEFAULT_NODES, None, DEFAULT_DAMPING);
         if let Some(n) = raw.numerics {
             if let Some(k) = n.nodes {
-                if !(8..=MAX_NODES as i64).contains(&k) || k % 2 != 0 {
-                    return Err(ScenarioError::OutOfRange {
-                        location: self.location("numerics.nodes"),
-                        key: "numerics.nodes".into(),
-                        value: k as f64,
-                        unit: "",
-                        range: format!("even, 8 ≤ nodes ≤ {MAX_NODES}"),
-                    });
+                if !usize::try_from(k).is_ok_and(valid_nodes) {
+                    return Err(self.out_of_range("numerics.nodes", k as f64, "", nodes_range()));
                 }
                 nodes = k as usize;
             }
             dt = positive_s("numerics.dt", n.dt)?;
             if let Some(c) = n.damping {
-                damping = self.range(
+                damping = self.check(
                     "numerics.damping",
                     c,
                     "N·s/(m·rad)",
@@ -1182,12 +1128,9 @@ impl Checker<'_> {
                 })
             }
         };
-        let name = raw.name.unwrap_or_else(|| {
-            Path::new(self.origin)
-                .file_stem()
-                .map(|s| s.to_string_lossy().into_owned())
-                .unwrap_or_else(|| self.origin.to_string())
-        });
+        let name = raw
+            .name
+            .unwrap_or_else(|| toml_span::default_name(self.origin));
         Ok(Scenario {
             name,
             description: raw.description.unwrap_or_default(),
@@ -1216,7 +1159,7 @@ impl Checker<'_> {
             }
             (Some(k), None) => self.channel("rig.path_curvature", k, CURVATURE)?,
             (None, Some(r)) => {
-                let r = self.range("rig.path_radius", r, "m", "finite, ≠ 0 m", |v| v != 0.0)?;
+                let r = self.check("rig.path_radius", r, "m", "finite, ≠ 0 m", |v| v != 0.0)?;
                 Channel::Constant(1.0 / r)
             }
             (None, None) => Channel::Constant(0.0),
@@ -1229,17 +1172,7 @@ impl Checker<'_> {
                 )),
                 (Some(p), None) => {
                     let p = self.channel("rig.load", p, LOAD)?;
-                    if p.value(0.0) <= 0.0 {
-                        return Err(self
-                            .range(
-                                "rig.load",
-                                p.value(0.0),
-                                "N",
-                                "> 0 N at t = 0 (the initial steady state needs contact)",
-                                |v| v > 0.0,
-                            )
-                            .unwrap_err());
-                    }
+                    self.positive_at_start("rig.load", &p)?;
                     VerticalInput::Load(p)
                 }
                 (None, Some(z)) => VerticalInput::Height(self.channel("rig.height", z, HEIGHT)?),
@@ -1303,7 +1236,7 @@ impl Checker<'_> {
                 "give either a table or a sine (amplitude_deg with frequency_hz or wavelength_m), not both",
             ));
         }
-        let a = self.range(
+        let a = self.check(
             &format!("{key}.amplitude_deg"),
             m.amplitude_deg.unwrap_or(f64::NAN),
             "degrees",
@@ -1322,14 +1255,13 @@ impl Checker<'_> {
                 ));
             }
             for (i, x) in v.0.iter().enumerate() {
-                self.range(
+                self.check(
                     &format!("{k}[{i}]"),
                     *x,
                     unit,
-                    &format!("finite, > 0 {unit}"),
+                    format!("finite, > 0 {unit}"),
                     |x| x > 0.0,
-                )
-                .map_err(|e| self.relocate(e, &k))?;
+                )?;
             }
             Ok(v.0)
         };
@@ -1354,17 +1286,8 @@ impl Checker<'_> {
             }
         };
         let f_min = frequencies.iter().copied().fold(f64::INFINITY, f64::min);
-        if duration * f_min < 2.0 {
-            return Err(ScenarioError::OutOfRange {
-                location: self.location("duration"),
-                key: "duration".into(),
-                value: duration,
-                unit: "s",
-                range: format!(
-                    "≥ 2 periods of the lowest drive frequency, {} s (the response is fitted over whole periods of the last half of each run)",
-                    2.0 / f_min
-                ),
-            });
+        if !covers_two_periods(duration, f_min) {
+            return Err(self.out_of_range("duration", duration, "s", two_periods_range(f_min)));
         }
         Ok(SlipAngleInput::Sine(SineSteer {
             amplitude: a.to_radians(),
@@ -1374,7 +1297,7 @@ impl Checker<'_> {
     }
 
     fn free(&self, raw: RawFree) -> Result<FreeInputs, ScenarioError> {
-        let initial_speed = self.range(
+        let initial_speed = self.check(
             "free.initial_speed",
             raw.initial_speed,
             "m/s",
@@ -1382,7 +1305,7 @@ impl Checker<'_> {
             |v| v >= 0.0,
         )?;
         let initial_slip_angle = self
-            .range(
+            .check(
                 "free.initial_slip_angle_deg",
                 raw.initial_slip_angle_deg.unwrap_or(0.0),
                 "degrees",
@@ -1391,17 +1314,7 @@ impl Checker<'_> {
             )?
             .to_radians();
         let load = self.channel("free.load", raw.load, FINITE_N)?;
-        if load.value(0.0) <= 0.0 {
-            return Err(self
-                .range(
-                    "free.load",
-                    load.value(0.0),
-                    "N",
-                    "> 0 N at t = 0 (the initial steady state needs contact)",
-                    |v| v > 0.0,
-                )
-                .unwrap_err());
-        }
+        self.positive_at_start("free.load", &load)?;
         let opt = |key: &str, c: Option<RawChannel>, spec| match c {
             Some(c) => self.channel(key, c, spec),
             None => Ok(Channel::Constant(0.0)),
@@ -1626,26 +1539,7 @@ impl SineFit {
         if self.count < 3 {
             return None;
         }
-        let m = &self.m;
-        let det3 = |m: &[[f64; 3]; 3]| {
-            m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-                - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-                + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-        };
-        let d = det3(m);
-        let scale = m[0][0].max(m[1][1]).max(m[2][2]);
-        if d.is_nan() || d.abs() <= 1e-12 * scale.powi(3) {
-            return None;
-        }
-        let mut x = [0.0; 3];
-        for k in 0..3 {
-            let mut mk = *m;
-            for i in 0..3 {
-                mk[i][k] = self.rhs[i];
-            }
-            x[k] = det3(&mk) / d;
-        }
-        x.iter().all(|v| v.is_finite()).then_some(x)
+        steady::linalg::solve(self.m, self.rhs)
     }
 }
 
@@ -1670,15 +1564,15 @@ fn amplitude_phase([a, b, _]: [f64; 3]) -> (f64, f64) {
 #[derive(Debug, Clone)]
 struct RunRig {
     inputs: RigInputs,
+    /// `(A, f)` of a sine; `None` when the slip angle is a channel.
     sine: Option<(f64, f64)>,
 }
 
 impl RunRig {
     fn slip_angle(&self, t: f64) -> f64 {
-        match (&self.inputs.slip_angle, self.sine) {
-            (_, Some((a, f))) => a * (TAU * f * t).sin(),
-            (SlipAngleInput::Channel(c), None) => c.value(t),
-            (SlipAngleInput::Sine(s), None) => s.value(t),
+        match self.sine {
+            Some((a, f)) => a * (TAU * f * t).sin(),
+            None => self.inputs.slip_angle.value(t),
         }
     }
 }
@@ -1791,65 +1685,68 @@ fn load_at_deflection(
     })
 }
 
-/// The steady state at the scenario's inputs at `t = 0` (D5.24), forward. `run` is the rig
-/// schedule of the run (rig mode).
-fn initial_steady(
-    tyre: &RollingTyre,
-    scenario: &Scenario,
-    run: Option<&RunRig>,
-    label: &str,
-) -> Result<SteadyState, SimulateError> {
-    let steady_error = |source| SimulateError::Steady {
-        run: label.to_string(),
-        source,
-    };
+/// The forward operating point of the steady state at `t = 0` (D5.24), closed at the leading
+/// edge; load, speed, slip angle and path to be set.
+fn start_point() -> OperatingPoint {
     let mut point = OperatingPoint::straight(1.0, 0.0);
     point.closure = LateralClosure::LeadingEdge;
-    match (&scenario.inputs, run) {
-        (Inputs::Free(f), _) => {
-            point.speed = f.initial_speed;
-            point.slip_angle = f.initial_slip_angle;
-            point.load = f.load.value(0.0);
-            point.longitudinal_force = f.longitudinal_force.value(0.0);
-            steady::solve(tyre, &point, SteadyMethod::Exact).map_err(steady_error)
+    point
+}
+
+/// The error of the steady state at `t = 0` of run `label`.
+fn steady_error(label: &str) -> impl Fn(SteadyError) -> SimulateError + '_ {
+    move |source| SimulateError::Steady {
+        run: label.to_string(),
+        source,
+    }
+}
+
+/// The steady state at `t = 0` of a free-mode run: the initial motion under the applied loads.
+fn free_steady(
+    tyre: &RollingTyre,
+    free: &FreeInputs,
+    label: &str,
+) -> Result<SteadyState, SimulateError> {
+    let mut point = start_point();
+    point.speed = free.initial_speed;
+    point.slip_angle = free.initial_slip_angle;
+    point.load = free.load.value(0.0);
+    point.longitudinal_force = free.longitudinal_force.value(0.0);
+    steady::solve(tyre, &point, SteadyMethod::Exact).map_err(steady_error(label))
+}
+
+/// The steady state at `t = 0` of the rig run `run` of `scenario`: at its command at `t = 0`
+/// (under height control, at the load whose steady deflection is the commanded height).
+fn rig_steady(
+    tyre: &RollingTyre,
+    scenario: &Scenario,
+    run: &RunRig,
+    label: &str,
+) -> Result<SteadyState, SimulateError> {
+    let c = run.command(0.0);
+    let mut point = start_point();
+    point.speed = c.speed;
+    point.slip_angle = c.slip_angle;
+    point.path_radius = (c.path_curvature != 0.0).then(|| 1.0 / c.path_curvature);
+    match c.vertical {
+        Vertical::Load(p) => {
+            point.load = p;
+            steady::solve(tyre, &point, SteadyMethod::Exact).map_err(steady_error(label))
         }
-        (Inputs::Rig(rig), run) => {
-            let default_run;
-            let run = match run {
-                Some(r) => r,
-                None => {
-                    default_run = RunRig {
-                        inputs: rig.clone(),
-                        sine: None,
-                    };
-                    &default_run
-                }
-            };
-            let c = run.command(0.0);
-            point.speed = c.speed;
-            point.slip_angle = c.slip_angle;
-            point.path_radius = (c.path_curvature != 0.0).then(|| 1.0 / c.path_curvature);
-            match c.vertical {
-                Vertical::Load(p) => {
-                    point.load = p;
-                    steady::solve(tyre, &point, SteadyMethod::Exact).map_err(steady_error)
-                }
-                Vertical::Height(z) => {
-                    let r = tyre.tread_radius;
-                    if !(z > 0.0 && z < r) {
-                        return Err(SimulateError::ScenarioValue {
-                            location: scenario.location("rig.height"),
-                            key: "rig.height",
-                            value: z,
-                            unit: "m",
-                            range: format!(
-                                "0 < height < r = {r} m at t = 0 (the tyre must touch the plane)"
-                            ),
-                        });
-                    }
-                    load_at_deflection(tyre, &point, 1.0 - z / r).map_err(steady_error)
-                }
+        Vertical::Height(z) => {
+            let r = tyre.tread_radius;
+            if !(z > 0.0 && z < r) {
+                return Err(SimulateError::ScenarioValue {
+                    location: scenario.location("rig.height"),
+                    key: "rig.height",
+                    value: z,
+                    unit: "m",
+                    range: format!(
+                        "0 < height < r = {r} m at t = 0 (the tyre must touch the plane)"
+                    ),
+                });
             }
+            load_at_deflection(tyre, &point, 1.0 - z / r).map_err(steady_error(label))
         }
     }
 }
@@ -1896,49 +1793,36 @@ pub fn simulate(
     options: &SimOptions,
     progress: &mut dyn FnMut(f64),
 ) -> Result<Simulation, SimulateError> {
-    // Errors name the SimOptions field when the value came from there, else the scenario key.
-    let key = |given: bool, field: &'static str, scenario_key: &'static str| {
-        if given {
-            field
-        } else {
-            scenario_key
-        }
-    };
-    let nodes = options.nodes.unwrap_or(scenario.nodes);
-    if nodes < 8 || nodes % 2 != 0 || nodes > MAX_NODES {
-        return Err(SimulateError::InvalidOption {
-            option: key(options.nodes.is_some(), "nodes", "numerics.nodes"),
-            value: nodes as f64,
-            unit: "",
-            range: format!("even, 8 ≤ nodes ≤ {MAX_NODES}"),
-        });
+    // The scenario's own values were checked when it was read: only the options are here.
+    if let Some(n) = options.nodes {
+        check_option("nodes", n as f64, "", &nodes_range(), valid_nodes(n))?;
     }
-    let duration = check_option(
-        "duration",
-        options.duration.unwrap_or(scenario.duration),
-        "s",
-        "finite, > 0 s",
-        options.duration.unwrap_or(scenario.duration) > 0.0,
-    )?;
-    let damping = options.damping.unwrap_or(scenario.damping);
-    check_option(
-        key(options.damping.is_some(), "damping", "numerics.damping"),
-        damping,
-        "N·s/(m·rad)",
-        "finite, ≥ 0 N·s/(m·rad)",
-        damping >= 0.0,
-    )?;
+    let nodes = options.nodes.unwrap_or(scenario.nodes);
+    let duration = match options.duration {
+        Some(d) => check_option("duration", d, "s", "finite, > 0 s", d > 0.0)?,
+        None => scenario.duration,
+    };
+    let damping = match options.damping {
+        Some(c) => check_option(
+            "damping",
+            c,
+            "N·s/(m·rad)",
+            "finite, ≥ 0 N·s/(m·rad)",
+            c >= 0.0,
+        )?,
+        None => scenario.damping,
+    };
     let frequencies = scenario.run_frequencies();
-    if let Some(f_min) = frequencies.iter().flatten().copied().reduce(f64::min) {
+    if let (Some(_), Some(f_min)) = (
+        options.duration,
+        frequencies.iter().flatten().copied().reduce(f64::min),
+    ) {
         check_option(
             "duration",
             duration,
             "s",
-            &format!(
-                "≥ 2 periods of the lowest drive frequency, {} s (the response is fitted over whole periods of the last half of each run)",
-                2.0 / f_min
-            ),
-            duration * f_min >= 2.0 - 1e-12,
+            &two_periods_range(f_min),
+            covers_two_periods(duration, f_min),
         )?;
     }
     let dynamics = |run: &str, time: f64| {
@@ -1996,18 +1880,19 @@ pub fn simulate(
         interval > 0.0,
     )?;
     let output_every = ((interval / dt).round() as usize).clamp(1, steps);
-    let snapshot_interval = options.snapshot_interval.or(scenario.snapshot_interval);
-    if let Some(s) = snapshot_interval {
+    if let Some(s) = options.snapshot_interval {
         check_option("snapshot_interval", s, "s", "finite, > 0 s", s > 0.0)?;
     }
+    let snapshot_interval = options.snapshot_interval.or(scenario.snapshot_interval);
 
+    let free_mode = matches!(scenario.inputs, Inputs::Free(_));
     let total = (steps * frequencies.len()) as f64;
     let report_every = (steps / 200).max(1);
     let mut runs = Vec::with_capacity(frequencies.len());
     progress(0.0);
     for (k, f) in frequencies.iter().enumerate() {
         let label = run_label(scenario, k, *f);
-        let (run_rig, drive) = match &scenario.inputs {
+        let (run_rig, drive, steady) = match &scenario.inputs {
             Inputs::Rig(rig) => {
                 let rr = RunRig {
                     inputs: rig.clone(),
@@ -2016,12 +1901,15 @@ pub fn simulate(
                         _ => None,
                     },
                 };
+                let steady = rig_steady(tyre, scenario, &rr, &label)?;
                 let drive = HubDrive::Rig(Arc::new(rr.clone()));
-                (Some(rr), drive)
+                (Some(rr), drive, steady)
             }
-            Inputs::Free(free) => (None, HubDrive::Free(Arc::new(free.clone()))),
+            Inputs::Free(free) => {
+                let steady = free_steady(tyre, free, &label)?;
+                (None, HubDrive::Free(Arc::new(free.clone())), steady)
+            }
         };
-        let steady = initial_steady(tyre, scenario, run_rig.as_ref(), &label)?;
         let mut sim = RigSim::start(&model, &steady, drive, dt)
             .map_err(dynamics(&label, 0.0))?
             .with_damping(damping);
@@ -2061,19 +1949,11 @@ pub fn simulate(
             let t0 = sim.state().time();
             sim.step().map_err(dynamics(&label, t0))?;
             let rs = sim.sample();
-            if matches!(scenario.inputs, Inputs::Free(_)) {
+            if free_mode {
+                // The step was chosen for `c_max`; the tread may have outrun it.
                 let speed = rs.spin_rate.abs() * r;
-                if dt > model.dt_max(speed) {
-                    return Err(SimulateError::Dynamics {
-                        run: label.clone(),
-                        time: rs.time,
-                        source: DynamicsError::TimeStepTooLarge {
-                            dt,
-                            dt_max: model.dt_max(speed),
-                            nodes,
-                            speed,
-                        },
-                    });
+                if let Err(source) = model.check_time_step(dt, speed) {
+                    return Err(dynamics(&label, rs.time)(source));
                 }
             }
             if let (Some((_, _, t_start)), Some(ff), Some(fe), Some(rr)) =

@@ -5,7 +5,7 @@
 /// a pivot is zero or not finite (relative to the largest entry of its column), i.e. when the
 /// system is singular to working precision.
 #[allow(clippy::needless_range_loop)] // index loops are the clearest form of elimination
-pub(super) fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
+pub(crate) fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
     let scale = a
         .iter()
         .flat_map(|row| row.iter())

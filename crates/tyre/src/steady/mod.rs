@@ -27,7 +27,7 @@ mod circle;
 mod closed_form;
 mod contact;
 mod free_arc;
-mod linalg;
+pub(crate) mod linalg;
 mod straight;
 
 /// Rolling direction.

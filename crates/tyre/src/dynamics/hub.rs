@@ -5,7 +5,7 @@ use std::fmt;
 use std::sync::Arc;
 
 use super::ring::DiscState;
-use super::DiscLoads;
+use super::{DiscLoads, DynamicsError};
 
 /// Vertical control of the rig (D5.22).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -160,14 +160,13 @@ pub(crate) fn set_orientation(
     time: f64,
 ) {
     let c = schedule.command(time);
-    let d = |f: &dyn Fn(&RigCommand) -> f64| {
-        let (a, b) = (
-            schedule.command(time + SCHEDULE_DT),
-            schedule.command((time - SCHEDULE_DT).max(0.0)),
-        );
-        let span = time + SCHEDULE_DT - (time - SCHEDULE_DT).max(0.0);
-        (f(&a) - f(&b)) / span
-    };
+    let before = (time - SCHEDULE_DT).max(0.0);
+    let (a, b) = (
+        schedule.command(time + SCHEDULE_DT),
+        schedule.command(before),
+    );
+    let span = time + SCHEDULE_DT - before;
+    let d = |f: &dyn Fn(&RigCommand) -> f64| (f(&a) - f(&b)) / span;
     disc.yaw = heading - c.slip_angle;
     disc.yaw_rate = heading_rate - d(&|c| c.slip_angle);
     if let Vertical::Height(x3) = c.vertical {
@@ -224,27 +223,31 @@ pub(crate) fn prescribed_accelerations(
     [ax, ay, az, heading_acc - eps_acc]
 }
 
-/// Checks a command's numbers: the first invalid field as `(name, value, unit, range)`.
-pub(crate) fn invalid_command(
-    c: &RigCommand,
-) -> Option<(&'static str, f64, &'static str, &'static str)> {
+/// Checks a command's numbers: [`DynamicsError::InvalidInput`] naming the first invalid field.
+pub(crate) fn check_command(c: &RigCommand) -> Result<(), DynamicsError> {
+    let bad = |field, value, unit, range| {
+        Err(DynamicsError::InvalidInput {
+            field,
+            value,
+            unit,
+            range,
+        })
+    };
     if !(c.speed.is_finite() && c.speed >= 0.0) {
-        return Some(("speed", c.speed, "m/s", "finite, ≥ 0"));
+        return bad("speed", c.speed, "m/s", "finite, ≥ 0");
     }
     if !(c.slip_angle.is_finite() && c.slip_angle.abs() < std::f64::consts::FRAC_PI_2) {
-        return Some(("slip_angle", c.slip_angle, "rad", "|ε| < π/2"));
+        return bad("slip_angle", c.slip_angle, "rad", "|ε| < π/2");
     }
     if !c.path_curvature.is_finite() {
-        return Some(("path_curvature", c.path_curvature, "1/m", "finite"));
+        return bad("path_curvature", c.path_curvature, "1/m", "finite");
     }
     if !c.spin_torque.is_finite() {
-        return Some(("spin_torque", c.spin_torque, "N·m", "finite"));
+        return bad("spin_torque", c.spin_torque, "N·m", "finite");
     }
     match c.vertical {
-        Vertical::Height(z) if !(z.is_finite() && z > 0.0) => {
-            Some(("height", z, "m", "finite, > 0"))
-        }
-        Vertical::Load(p) if !p.is_finite() => Some(("load", p, "N", "finite")),
-        _ => None,
+        Vertical::Height(z) if !(z.is_finite() && z > 0.0) => bad("height", z, "m", "finite, > 0"),
+        Vertical::Load(p) if !p.is_finite() => bad("load", p, "N", "finite"),
+        _ => Ok(()),
     }
 }

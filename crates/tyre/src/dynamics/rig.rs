@@ -328,19 +328,11 @@ impl<'m> RigSim<'m> {
             slip_angle: op.slip_angle,
             height: r * (1.0 - steady.d2),
         };
-        let check = |c: &RigCommand| match hub::invalid_command(c) {
-            Some((field, value, unit, range)) => Err(DynamicsError::InvalidInput {
-                field,
-                value,
-                unit,
-                range,
-            }),
-            None => Ok(()),
-        };
         let mut speed_max = drive.speed;
         if let HubDrive::Rig(s) = &hub {
-            check(&s.command(0.0))?;
-            speed_max = speed_max.max(s.command(0.0).speed);
+            let first = s.command(0.0);
+            hub::check_command(&first)?;
+            speed_max = speed_max.max(first.speed);
         }
         model.check_time_step(dt, speed_max)?;
         let n = model.nodes();

@@ -533,19 +533,29 @@ pub struct ScenarioArgs {
 }
 
 impl ScenarioArgs {
+    /// Each flag as `(the field of tyre::dynamics::SimOptions it sets, the flag, whether it is
+    /// given)`.
+    pub fn flags(&self) -> [(&'static str, &'static str, bool); 6] {
+        [
+            ("scenario", "--scenario", self.scenario.is_some()),
+            ("nodes", "--nodes", self.nodes.is_some()),
+            ("dt", "--dt", self.dt.is_some()),
+            ("damping", "--damping", self.damping.is_some()),
+            ("duration", "--duration", self.duration.is_some()),
+            (
+                "output_interval",
+                "--output-interval",
+                self.output_interval.is_some(),
+            ),
+        ]
+    }
+
     /// The flags given, by their command-line names (empty when none is).
     pub fn given(&self) -> Vec<&'static str> {
-        [
-            ("--scenario", self.scenario.is_some()),
-            ("--nodes", self.nodes.is_some()),
-            ("--dt", self.dt.is_some()),
-            ("--damping", self.damping.is_some()),
-            ("--duration", self.duration.is_some()),
-            ("--output-interval", self.output_interval.is_some()),
-        ]
-        .into_iter()
-        .filter_map(|(flag, given)| given.then_some(flag))
-        .collect()
+        self.flags()
+            .into_iter()
+            .filter_map(|(_, flag, given)| given.then_some(flag))
+            .collect()
     }
 }
 

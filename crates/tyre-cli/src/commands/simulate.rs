@@ -117,15 +117,15 @@ pub fn run_simulation(
         } = &e
         {
             // The library names the SimOptions field; the user typed a flag.
-            let flag = match *option {
-                "nodes" if flags.nodes.is_some() => Some("--nodes"),
-                "dt" if flags.dt.is_some() => Some("--dt"),
-                "damping" if flags.damping.is_some() => Some("--damping"),
-                "duration" if flags.duration.is_some() => Some("--duration"),
-                "output_interval" if flags.output_interval.is_some() => Some("--output-interval"),
-                "snapshot_interval" if snapshot_interval.is_some() => Some("--snapshots"),
-                _ => None,
-            };
+            let flag = flags
+                .flags()
+                .into_iter()
+                .find(|&(field, _, given)| given && field == *option)
+                .map(|(_, flag, _)| flag)
+                .or(
+                    (*option == "snapshot_interval" && snapshot_interval.is_some())
+                        .then_some("--snapshots"),
+                );
             if let Some(flag) = flag {
                 let unit = if unit.is_empty() {
                     String::new()

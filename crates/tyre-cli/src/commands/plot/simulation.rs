@@ -31,12 +31,8 @@ use crate::Failure;
 /// The value of `channel` at the end `t_end` (s) of a run, if it is held there: a constant, or
 /// a table whose last breakpoint lies before `t_end`.
 fn held(channel: &Channel, t_end: f64) -> Option<f64> {
-    let settled = match channel {
-        Channel::Constant(_) => true,
-        Channel::Table(points) => {
-            channel.is_constant() || points.last().is_some_and(|p| p[0] < t_end)
-        }
-    };
+    let settled = channel.is_constant()
+        || matches!(channel, Channel::Table(points) if points.last().is_some_and(|p| p[0] < t_end));
     settled.then(|| channel.value(t_end))
 }
 

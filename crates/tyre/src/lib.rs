@@ -54,6 +54,7 @@ pub mod stiffness;
 pub mod stretched_string;
 mod toml_span;
 mod trig_poly;
+mod vec3;
 
 pub use derived::{Derived, Stability};
 pub use geometry::{GeometryError, TorusGeometry};

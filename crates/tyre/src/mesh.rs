@@ -46,6 +46,7 @@
 use crate::geometry::{wrap_angle, TorusGeometry};
 use crate::sidewall::{point_from_displacement, Sidewall, SidewallDisplacement, TreadDisplacement};
 use crate::steady::{SteadyState, TreadShape};
+use crate::vec3::{cross, dot, sub};
 
 use std::f64::consts::{PI, TAU};
 
@@ -198,22 +199,6 @@ impl SurfaceMesh {
         }
         (lo, hi)
     }
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 /// Periodic interpolation of the tread fields of a [`TreadShape`].

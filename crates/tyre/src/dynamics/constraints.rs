@@ -7,17 +7,7 @@
 
 use super::DynamicsError;
 
-pub(crate) type V3 = [f64; 3];
-
-#[inline]
-pub(crate) fn sub(a: V3, b: V3) -> V3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-#[inline]
-pub(crate) fn dot(a: V3, b: V3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
+pub(crate) use crate::vec3::{dot, sub, V3};
 
 /// Per-node inverse masses `w_i` of the link solves: the same for every node of the free ring
 /// ([`Uniform`]), `0` on the stuck nodes of the contact case (a slice, see `contact`).

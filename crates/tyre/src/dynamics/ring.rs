@@ -7,6 +7,7 @@ use super::{DiscLoads, DynamicsError};
 use crate::derived::stability;
 use crate::steady::RollingTyre;
 use crate::stiffness::Coefficients;
+use crate::vec3::cross;
 use crate::MassProperties;
 
 /// Rigid-body coordinates of the disc and their rates (D5.1). Inertial axes: `l1, l2` horizontal,
@@ -195,15 +196,6 @@ fn mul_t(q: &[V3; 3], d: V3) -> V3 {
         q[0][0] * d[0] + q[1][0] * d[1] + q[2][0] * d[2],
         q[0][1] * d[0] + q[1][1] * d[1] + q[2][1] * d[2],
         q[0][2] * d[0] + q[1][2] * d[1] + q[2][2] * d[2],
-    ]
-}
-
-#[inline]
-fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
     ]
 }
 

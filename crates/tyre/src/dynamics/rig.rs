@@ -53,6 +53,31 @@ pub struct RigDrive {
     pub height: f64,
 }
 
+impl RigDrive {
+    /// The drive of the steady state `steady` of a tread of radius `radius` (m): its speed and
+    /// slip angle, at the height `X3 = r(1 − d2)`.
+    fn of_steady(steady: &SteadyState, radius: f64) -> Self {
+        let op = steady.operating_point;
+        Self {
+            speed: op.speed,
+            slip_angle: op.slip_angle,
+            height: radius * (1.0 - steady.d2),
+        }
+    }
+
+    /// The rig command of this drive on a path of curvature `path_curvature` (1/m), at free
+    /// spin.
+    fn command(self, path_curvature: f64) -> RigCommand {
+        RigCommand {
+            speed: self.speed,
+            slip_angle: self.slip_angle,
+            path_curvature,
+            vertical: Vertical::Height(self.height),
+            spin_torque: 0.0,
+        }
+    }
+}
+
 /// One output sample of the rig.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct RigSample {
@@ -279,15 +304,11 @@ impl<'m> RigSim<'m> {
         steady: &SteadyState,
         dt: f64,
     ) -> Result<Self, DynamicsError> {
-        let op = steady.operating_point;
-        let r = model.radius();
-        let command = RigCommand {
-            speed: op.speed,
-            slip_angle: op.slip_angle,
-            path_curvature: op.path_radius.map_or(0.0, |radius| 1.0 / radius),
-            vertical: Vertical::Height(r * (1.0 - steady.d2)),
-            spin_torque: 0.0,
-        };
+        let curvature = steady
+            .operating_point
+            .path_radius
+            .map_or(0.0, |radius| 1.0 / radius);
+        let command = RigDrive::of_steady(steady, model.radius()).command(curvature);
         Self::start(model, steady, HubDrive::constant(command), dt)
     }
 
@@ -299,14 +320,7 @@ impl<'m> RigSim<'m> {
         steady: &SteadyState,
         dt: f64,
     ) -> Result<Self, DynamicsError> {
-        let command = RigCommand {
-            speed: drive.speed,
-            slip_angle: drive.slip_angle,
-            path_curvature: 0.0,
-            vertical: Vertical::Height(drive.height),
-            spin_torque: 0.0,
-        };
-        Self::start(model, steady, HubDrive::constant(command), dt)
+        Self::start(model, steady, HubDrive::constant(drive.command(0.0)), dt)
     }
 
     /// Starts a simulation driven by `hub` (rig or free mode, D5.22–D5.23) from the steady state
@@ -322,12 +336,7 @@ impl<'m> RigSim<'m> {
         dt: f64,
     ) -> Result<Self, DynamicsError> {
         let op = steady.operating_point;
-        let r = model.radius();
-        let drive = RigDrive {
-            speed: op.speed,
-            slip_angle: op.slip_angle,
-            height: r * (1.0 - steady.d2),
-        };
+        let drive = RigDrive::of_steady(steady, model.radius());
         let mut speed_max = drive.speed;
         if let HubDrive::Rig(s) = &hub {
             let first = s.command(0.0);

@@ -48,12 +48,13 @@ fn model(n: usize) -> RingModel {
 }
 
 /// `m` steps per node passage `ℓ0/c`.
-fn rig<'m>(model: &'m RingModel, st: &SteadyState, m: usize) -> RigSim<'m> {
-    let dt = model.link_length() / st.operating_point.speed / m as f64;
+fn rig<'m>(model: &'m RingModel, st: &SteadyState, m: f64) -> RigSim<'m> {
+    let dt = model.link_length() / st.operating_point.speed / m;
     RigSim::from_steady(model, st, dt).unwrap()
 }
 
-/// Largest relative length error of the links with at least one free end.
+/// Largest relative link residual `|c_k|/ℓ0²` (about twice the relative length error) of the
+/// links with at least one free end; the rig projects to 1e-9.
 fn free_link_residual(sim: &RigSim<'_>, model: &RingModel) -> f64 {
     let pos = sim.state().positions();
     let stuck = sim.stuck();
@@ -127,7 +128,7 @@ fn rolling_contact_has_one_touchdown_and_one_release_per_node_passage() {
     // 39 landings and 37 releases).
     let model = model(64);
     let st = steady(300.0, 1.0, 5.0);
-    let mut sim = rig(&model, &st, 16).with_damping(C_E);
+    let mut sim = rig(&model, &st, 16.0).with_damping(C_E);
     // The first 10 passages settle the start (D5.24); then count 30.
     sim.run_mean(10 * 16).unwrap();
     let start = sim.event_counts();
@@ -145,7 +146,7 @@ fn rolling_contact_has_one_touchdown_and_one_release_per_node_passage() {
                 assert_eq!(s.velocities()[j], [0.0; 3]);
             }
         }
-        assert!(free_link_residual(&sim, &model) < 1e-10);
+        assert!(free_link_residual(&sim, &model) < 1e-9);
     }
     let c = sim.event_counts();
     assert_eq!(c.overflows, 0);
@@ -177,7 +178,7 @@ fn damped_rolling_settles_to_a_periodic_state() {
     let model = model(64);
     let st = steady(300.0, 1.0, 5.0);
     let m = 16;
-    let mut sim = rig(&model, &st, m).with_damping(C_E);
+    let mut sim = rig(&model, &st, m as f64).with_damping(C_E);
     sim.run_mean(150 * m).unwrap();
     let a = sim.run_mean(10 * m).unwrap();
     let b = sim.run_mean(10 * m).unwrap();
@@ -185,7 +186,7 @@ fn damped_rolling_settles_to_a_periodic_state() {
     assert!(close(a.loads.p, b.loads.p, 1e-4), "{a:?} {b:?}");
     assert!(close(a.loads.f2, b.loads.f2, 1e-3), "{a:?} {b:?}");
     assert!(close(a.loads.m3, b.loads.m3, 1e-2), "{a:?} {b:?}");
-    assert!(free_link_residual(&sim, &model) < 1e-10);
+    assert!(free_link_residual(&sim, &model) < 1e-9);
 }
 
 #[test]
@@ -199,7 +200,7 @@ fn rig_starts_from_the_steady_state_at_large_n() {
     let n = 2560;
     let model = model(n);
     let st = steady(30.0, 1.0, 5.0);
-    let sim = rig(&model, &st, 16);
+    let sim = rig(&model, &st, 16.0);
     assert!(free_link_residual(&sim, &model) < 1e-10);
     let stuck = sim.stuck().iter().filter(|s| **s).count();
     let h = model.spacing();
@@ -215,9 +216,16 @@ fn rig_starts_from_the_steady_state_at_large_n() {
     assert!((p0 / st.loads.p - 1.0).abs() < 0.25, "P at t = 0: {p0} N");
 }
 
+/// The fractional part of the steps per node passage in the check-1 runs: `2 − φ`, the golden
+/// rotation. At a whole number of steps per passage every touchdown and release falls at the
+/// same phase of its step, so a time average samples one phase of the event error and wanders
+/// slowly as the phase drifts (±0.17 % in F2 at 10 N, N = 2048, 16 steps; D5.15c). With this
+/// fraction the event phases spread evenly over the step.
+const PHASE: f64 = 0.381_966;
+
 /// One check-1 run: straight rolling at `load` (N) and slip angle `eps_deg` (degrees), `speed`
-/// (m/s), `n` nodes, `m` steps per node passage, damping `c_e`, position control at the steady
-/// X3, free spin; `warm` metres of warm-up travel, then the mean over `avg` seconds.
+/// (m/s), `n` nodes, `m + PHASE` steps per node passage, damping `c_e`, position control at
+/// the steady X3, free spin; `warm` metres of warm-up travel, then the mean over `avg` seconds.
 #[derive(Debug, Clone, Copy)]
 struct Case {
     load: f64,
@@ -263,7 +271,7 @@ struct Outcome {
 fn check1(case: Case) -> Outcome {
     let model = model(case.n);
     let at_height = steady(case.load, case.eps_deg, case.speed);
-    let mut sim = rig(&model, &at_height, case.m).with_damping(case.c_e);
+    let mut sim = rig(&model, &at_height, case.m as f64 + PHASE).with_damping(case.c_e);
     let warm_steps = (case.warm / case.speed / sim.dt()).ceil() as usize;
     sim.run_mean(warm_steps).unwrap();
     let steps = (case.avg / sim.dt()).ceil() as usize;
@@ -303,12 +311,12 @@ fn check1(case: Case) -> Outcome {
         touchdown_power: (after.touchdown_loss - before.touchdown_loss) / elapsed,
     };
     eprintln!(
-        "| {} N | {}° | {} m/s | {} | {} | {} | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {:.3} W | {:.3} W |",
+        "| {} N | {}° | {} m/s | {} | {:.2} | {} | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % | {:.3} W | {:.3} W |",
         case.load,
         case.eps_deg,
         case.speed,
         case.n,
-        case.m,
+        case.m as f64 + PHASE,
         case.c_e,
         100.0 * rel[0],
         100.0 * rel[1],

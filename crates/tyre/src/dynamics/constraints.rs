@@ -78,16 +78,21 @@ pub(crate) struct LinkSolver {
 /// An LU factorisation of a cyclic tridiagonal matrix with `sub[i]` at `(i, i−1)`, `diag[i]`,
 /// `sup[i]` at `(i, i+1)` (indices mod n), for repeated solves without divisions. When the
 /// matrix is open at some row `s` (`sub[s] = 0`, `sup[s − 1] = 0`: a stuck node) it is a
-/// plain tridiagonal system in the order `s, s + 1, …` (mod n) and is factorised as such (the
-/// Thomas algorithm); otherwise the corner is handled by the Sherman–Morrison correction.
+/// plain tridiagonal system in the order `s, s + 1, …` (mod n) and is factorised as such, by
+/// the twisted (two-ended) form of the Thomas algorithm: the elimination runs from both ends
+/// towards the middle row at once, so the two recurrences overlap and the chain of dependent
+/// divisions is half as long. Otherwise the corner is handled by the Sherman–Morrison
+/// correction.
 #[derive(Debug, Clone)]
 struct Tridiagonal {
     /// First row of the sweep of an open matrix; `None` for a closed (cyclic) one.
     start: Option<usize>,
     lower: Vec<f64>,
+    upper: Vec<f64>,
     /// `1 / d_i`, the reciprocal pivots.
     inv: Vec<f64>,
-    /// `c'_i = sup_i / d_i`.
+    /// `c'_i = sup_i / d_i` (in an open matrix: above the middle row of the sweep; below it,
+    /// `a'_i = sub_i / d_i` of the elimination from the bottom).
     cp: Vec<f64>,
     /// Cyclic case: the solution of `A′z = (γ, 0, …, 0, α)`.
     z: Vec<f64>,
@@ -100,6 +105,7 @@ impl Tridiagonal {
         Self {
             start: None,
             lower: vec![0.0; n],
+            upper: vec![0.0; n],
             inv: vec![0.0; n],
             cp: vec![0.0; n],
             z: vec![0.0; n],
@@ -120,19 +126,38 @@ impl Tridiagonal {
     fn factor_from(&mut self, start: Option<usize>, sub: &[f64], diag: &[f64], sup: &[f64]) {
         let n = diag.len();
         self.lower.copy_from_slice(sub);
+        self.upper.copy_from_slice(sup);
         self.start = start;
         match start {
             Some(s) => {
-                let mut cp_prev = 0.0;
-                // sub[s] = 0: the first row needs no special case.
-                let mut k = s;
-                for _ in 0..n {
-                    let d = 1.0 / (diag[k] - sub[k] * cp_prev);
-                    self.inv[k] = d;
-                    cp_prev = sup[k] * d;
-                    self.cp[k] = cp_prev;
-                    k = next(k, n);
+                // Rows of the sweep `i = 0 … n−1` are nodes `s + i (mod n)`; sub[s] = 0 and
+                // sup[s − 1] = 0, so neither end needs a special case. The top recurrence
+                // covers rows 0 … t−1, the bottom one rows n−1 … t+1; they meet at row t.
+                let t = (n - 1) / 2;
+                let row = |i: usize| if s + i >= n { s + i - n } else { s + i };
+                let (mut cp_top, mut ap_bottom) = (0.0, 0.0);
+                for i in 0..t {
+                    let (kt, kb) = (row(i), row(n - 1 - i));
+                    let dt = 1.0 / (diag[kt] - sub[kt] * cp_top);
+                    let db = 1.0 / (diag[kb] - sup[kb] * ap_bottom);
+                    self.inv[kt] = dt;
+                    self.inv[kb] = db;
+                    cp_top = sup[kt] * dt;
+                    ap_bottom = sub[kb] * db;
+                    self.cp[kt] = cp_top;
+                    self.cp[kb] = ap_bottom;
                 }
+                if n - 1 - t > t {
+                    // Even n: one more row from the bottom, t + 1.
+                    let kb = row(t + 1);
+                    let db = 1.0 / (diag[kb] - sup[kb] * ap_bottom);
+                    self.inv[kb] = db;
+                    ap_bottom = sub[kb] * db;
+                    self.cp[kb] = ap_bottom;
+                }
+                let km = row(t);
+                self.inv[km] = 1.0 / (diag[km] - sub[km] * cp_top - sup[km] * ap_bottom);
+                self.cp[km] = 0.0;
             }
             None => {
                 // Sherman–Morrison: A = A′ + u vᵀ, u = (γ, 0, …, 0, α), v = (1, 0, …, 0, β/γ).
@@ -179,19 +204,41 @@ impl Tridiagonal {
         let (lower, inv, cp) = (&self.lower, &self.inv, &self.cp);
         match self.start {
             Some(s) => {
-                let mut y = 0.0;
-                let mut k = s;
-                for _ in 0..n {
-                    y = (rhs[k] - lower[k] * y) * inv[k];
-                    x[k] = y;
-                    k = next(k, n);
+                // The twisted sweep of `factor_from`: eliminate from both ends to row t, solve
+                // it, substitute back outwards.
+                let upper = &self.upper;
+                let t = (n - 1) / 2;
+                let row = |i: usize| if s + i >= n { s + i - n } else { s + i };
+                let (mut y_top, mut z_bottom) = (0.0, 0.0);
+                for i in 0..t {
+                    let (kt, kb) = (row(i), row(n - 1 - i));
+                    y_top = (rhs[kt] - lower[kt] * y_top) * inv[kt];
+                    z_bottom = (rhs[kb] - upper[kb] * z_bottom) * inv[kb];
+                    x[kt] = y_top;
+                    x[kb] = z_bottom;
                 }
-                // Back substitution from the last row of the sweep (no super-diagonal).
-                let mut x_next = 0.0;
-                for _ in 0..n {
-                    k = prev(k, n);
-                    x_next = x[k] - cp[k] * x_next;
-                    x[k] = x_next;
+                let even = n - 1 - t > t;
+                if even {
+                    let kb = row(t + 1);
+                    z_bottom = (rhs[kb] - upper[kb] * z_bottom) * inv[kb];
+                    x[kb] = z_bottom;
+                }
+                let km = row(t);
+                let x_mid = (rhs[km] - lower[km] * y_top - upper[km] * z_bottom) * inv[km];
+                x[km] = x_mid;
+                let (mut above, mut below) = (x_mid, x_mid);
+                if even {
+                    let kb = row(t + 1);
+                    below = x[kb] - cp[kb] * below;
+                    x[kb] = below;
+                }
+                let first_below = if even { t + 2 } else { t + 1 };
+                for i in 0..t {
+                    let (kt, kb) = (row(t - 1 - i), row(first_below + i));
+                    above = x[kt] - cp[kt] * above;
+                    x[kt] = above;
+                    below = x[kb] - cp[kb] * below;
+                    x[kb] = below;
                 }
             }
             None => {
@@ -416,11 +463,12 @@ impl LinkSolver {
     }
 
     /// [`LinkSolver::project_positions`], failing with [`DynamicsError::ConstraintSolve`] (at
-    /// time `time`, s) unless the relative residual ends below [`PROJECTION_TOLERANCE`].
+    /// time `time`, s) unless the relative residual ends below `tol` or
+    /// [`PROJECTION_TOLERANCE`], whichever is larger.
     /// Returns the Newton iterations done. `warm = Some((initial, scale))` starts Newton from
-    /// the multipliers `initial` (those of the previous projection, kg) times `scale` (e.g.
-    /// `(Δt/Δt_prev)²`, since `λ = (Δt²/2)μ`) instead of zero: they change little from step to
-    /// step, so this saves iterations.
+    /// the multipliers `initial` times `scale` instead of zero: the rig passes the index-1
+    /// multipliers `μ` of the step's start (kg/s²) and `Δt²/2`, since RATTLE's
+    /// `λ = (Δt²/2)μ + O(Δt³)`; this saves iterations.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn project_positions_checked<W: InvMass>(
         &mut self,
@@ -435,7 +483,7 @@ impl LinkSolver {
     ) -> Result<usize, DynamicsError> {
         let (iterations, residual) = self.project_positions(pos, old, w, l0sq, tol, max_iter, warm);
         // Rejects NaN and infinity as well.
-        if residual < PROJECTION_TOLERANCE {
+        if residual < PROJECTION_TOLERANCE.max(tol) {
             Ok(iterations)
         } else {
             Err(DynamicsError::ConstraintSolve {
@@ -555,6 +603,36 @@ mod tests {
         solve_tridiagonal(&sub, &diag, &sup, &rhs, &mut x);
         for i in 0..n {
             assert!((x[i] - xs[i]).abs() < 1e-13, "{i}: {} vs {}", x[i], xs[i]);
+        }
+    }
+
+    #[test]
+    fn twisted_open_solver_matches_the_product_at_every_size_and_opening() {
+        // Both parities of n (the twisted sweep meets at a middle row, with one extra bottom
+        // row for even n) and every row at which the matrix opens.
+        for n in 1..=12 {
+            for s in 0..n {
+                let mut sub: Vec<f64> = (0..n).map(|i| 0.3 + 0.07 * i as f64).collect();
+                let mut sup: Vec<f64> = (0..n).map(|i| -0.4 + 0.05 * i as f64).collect();
+                sub[s] = 0.0;
+                sup[prev(s, n)] = 0.0;
+                let diag: Vec<f64> = (0..n).map(|i| 2.5 + 0.3 * (i as f64).sin()).collect();
+                let xs: Vec<f64> = (0..n).map(|i| (1.7 * i as f64).cos() + 0.1).collect();
+                let rhs: Vec<f64> = (0..n)
+                    .map(|i| {
+                        let (im, ip) = (prev(i, n), next(i, n));
+                        let (a, c) = if n == 1 { (0.0, 0.0) } else { (sub[i], sup[i]) };
+                        a * xs[im] + diag[i] * xs[i] + c * xs[ip]
+                    })
+                    .collect();
+                let mut t = Tridiagonal::new(n);
+                t.factor_from(Some(s), &sub, &diag, &sup);
+                let mut x = vec![0.0; n];
+                t.solve(&rhs, &mut x);
+                for i in 0..n {
+                    assert!((x[i] - xs[i]).abs() < 1e-13, "n {n}, s {s}, {i}: {}", x[i]);
+                }
+            }
         }
     }
 

@@ -29,10 +29,12 @@ use super::{DiscLoads, DynamicsError};
 use crate::geometry::wrap_angle;
 use crate::steady::SteadyState;
 
-/// Relative link-length tolerance of the rig's position projection. Contact events already
-/// remove energy, so the round-off tolerance of the free ring (which conserves energy to
-/// O(Δt²)) buys nothing here; 1e-12 of ℓ0² saves a Newton iteration per step.
-const RIG_NEWTON_TOLERANCE: f64 = 1e-12;
+/// Relative link-length tolerance `max|c_k|/ℓ0²` of the rig's position projection (a length
+/// error of 5e-10·ℓ0). Contact events already remove energy, so the round-off tolerance of
+/// the free ring (which conserves energy to O(Δt²)) buys nothing here. The check-1 means at
+/// N = 128 agree with those at 1e-12 to all printed digits (1e-5 relative, D5.15c), and most
+/// projections then take one Newton iteration instead of two.
+const RIG_NEWTON_TOLERANCE: f64 = 1e-9;
 
 /// At most this many contact events are resolved inside one step.
 pub const MAX_EVENTS: usize = 6;
@@ -196,9 +198,10 @@ pub struct RigSim<'m> {
     /// current state, and at the start of the trial: the touchdown predictor (D5.15c).
     z_accel: Vec<f64>,
     backup_z_accel: Vec<f64>,
-    /// The position multipliers of the last projection (kg) and its step (s): Newton's start.
-    last_lambda: Vec<f64>,
-    last_lambda_dt: f64,
+    /// The link multipliers `μ` of the index-1 form (kg/s², D5.6) at the current state, and at
+    /// the start of the trial: the link projection starts from `λ = ½Δt²μ` (D5.15c).
+    mu: Vec<f64>,
+    backup_mu: Vec<f64>,
     /// The state at the start of the current step (to redo it in pieces).
     step_start: (State, ContactSet, HubPath),
     w: Vec<f64>,
@@ -432,8 +435,8 @@ impl<'m> RigSim<'m> {
             backup_f: vec![[0.0; 3]; n],
             z_accel: vec![0.0; n],
             backup_z_accel: vec![0.0; n],
-            last_lambda: vec![0.0; n],
-            last_lambda_dt: 0.0,
+            mu: vec![0.0; n],
+            backup_mu: vec![0.0; n],
             step_start: (state.clone(), contact.clone(), path),
             state,
             contact,
@@ -590,6 +593,7 @@ impl<'m> RigSim<'m> {
             &mut self.f,
         );
         let mu = self.solver.multipliers();
+        self.mu.copy_from_slice(mu);
         let n = st.pos.len();
         let inv_m = model.inv_node_mass();
         let damped = self.damping_rate > 0.0;
@@ -845,14 +849,6 @@ impl<'m> RigSim<'m> {
         }
         let st = &mut self.state;
         self.contact.weights(model.inv_node_mass(), &mut self.w);
-        // Warm start only from a step of similar length: after a sliver of a step up to an event,
-        // the scaled multipliers of the sliver would throw the nodes far off.
-        let ratio = dt / self.last_lambda_dt;
-        let scale = if (0.5..=2.0).contains(&ratio) {
-            ratio * ratio
-        } else {
-            0.0
-        };
         self.solver.project_positions_checked(
             &mut st.pos,
             &self.old_links,
@@ -861,11 +857,10 @@ impl<'m> RigSim<'m> {
             RIG_NEWTON_TOLERANCE.max(model.newton_tol()),
             50,
             st.time,
-            Some((&self.last_lambda, scale)),
+            // RATTLE's position multipliers are `λ = ½Δt²μ(t0) + O(Δt³)`: a start that also
+            // holds after an event, since μ is that of the current contact set.
+            Some((&self.mu, 0.5 * dt * dt)),
         )?;
-
-        self.last_lambda.copy_from_slice(self.solver.multipliers());
-        self.last_lambda_dt = dt;
         let lam = self.solver.multipliers();
         for i in 0..n {
             if self.contact.stuck[i] {
@@ -914,6 +909,7 @@ impl<'m> RigSim<'m> {
         self.backup_contact.clone_from(&self.contact);
         self.backup_f.copy_from_slice(&self.f);
         self.backup_z_accel.copy_from_slice(&self.z_accel);
+        self.backup_mu.copy_from_slice(&self.mu);
     }
 
     fn restore(&mut self) {
@@ -922,6 +918,7 @@ impl<'m> RigSim<'m> {
         self.contact.clone_from(&self.backup_contact);
         self.f.copy_from_slice(&self.backup_f);
         self.z_accel.copy_from_slice(&self.backup_z_accel);
+        self.mu.copy_from_slice(&self.backup_mu);
     }
 
     /// Whether stuck node `j` of `stuck` may be released (it is at an edge of its patch; see

@@ -465,7 +465,7 @@ impl<'m> RigSim<'m> {
             model.l0sq(),
             model.newton_tol(),
         )?;
-        sim.after_change();
+        sim.after_change(true);
         sim.max_link_error = 0.0;
         Ok(sim)
     }
@@ -557,15 +557,19 @@ impl<'m> RigSim<'m> {
         &self.f
     }
 
-    /// Re-projects the velocities, recomputes accelerations, reactions and the sample.
-    fn after_change(&mut self) {
+    /// After a touchdown (`moved`: the landing nodes were put on the plane and stopped)
+    /// re-projects the velocities and recomputes the accelerations; after either event,
+    /// recomputes the reactions and the sample. A release moves nothing, and its node was at
+    /// rest, so the velocities still satisfy `J q̇ = 0` with the new link set.
+    fn after_change(&mut self, moved: bool) {
         let model = self.model;
-        // An event may have moved a node (a landing node is put on the plane).
-        self.state.accel_valid = false;
         self.contact.weights(model.inv_node_mass(), &mut self.w);
-        links(&self.state.pos, &mut self.links);
-        self.solver
-            .project_velocities(&mut self.state.vel, &self.links, self.w.as_slice());
+        if moved {
+            self.state.accel_valid = false;
+            links(&self.state.pos, &mut self.links);
+            self.solver
+                .project_velocities(&mut self.state.vel, &self.links, self.w.as_slice());
+        }
         self.refresh();
     }
 
@@ -1065,7 +1069,7 @@ impl<'m> RigSim<'m> {
                 self.counts.releases += 1;
             }
         }
-        self.after_change();
+        self.after_change(matches!(e, Event::Touchdown(_)));
     }
 
     /// Sticks node `j` where it is, on the plane (height 0), at rest (D5.14), counting the

@@ -19,12 +19,13 @@ fn circle(load: f64, radius: f64, speed: f64) -> SteadyState {
     solve(&t, &point, SteadyMethod::Exact).unwrap()
 }
 
-/// Mean sample over the second half of `travel` metres.
-fn simulate(n: usize, st: &SteadyState, c_e: f64, travel: f64) -> RigSample {
+/// Mean sample over the second half of `travel` metres, at `stability` times the stability
+/// limit of the free ring (D5.20) or 16.38 steps per node passage, whichever is shorter.
+fn simulate(n: usize, st: &SteadyState, c_e: f64, travel: f64, stability: f64) -> RigSample {
     let (t, mass) = rolling();
     let model = RingModel::new(&t, &mass, n).unwrap();
     let speed = st.operating_point.speed;
-    let dt = (0.8 * model.dt_max(speed)).min(model.link_length() / speed / 16.0);
+    let dt = (stability * model.dt_max(speed)).min(model.link_length() / speed / 16.38);
     let mut sim = RigSim::from_steady(&model, st, dt)
         .unwrap()
         .with_damping(c_e);
@@ -45,7 +46,7 @@ fn circle_turn_force_and_centripetal_bookkeeping() {
     let (radius, n) = (30.0, 256);
     let turn = |speed: f64| {
         let st = circle(300.0, radius, speed);
-        let m = simulate(n, &st, 240.0, 1.0);
+        let m = simulate(n, &st, 240.0, 1.0, 0.8);
         let centripetal = t.wheel_mass * speed * speed / radius;
         (
             m.loads.f2,
@@ -71,24 +72,32 @@ fn circle_turn_force_and_centripetal_bookkeeping() {
 }
 
 /// Check 1b (issue 4) on a circle at a load where the linearised model holds: 10 N, R = 5 m,
-/// 2 m/s, c_E = 240, 1 m of travel (the mean over the second half), N = 4096 and 8192.
-/// Compared with the steady circle solver: P at the same X3, the turn force `F2 − mRω²` (the
-/// lateral force beyond the wheel's centripetal force, `C_Fφ/R` at low speed, D4.9) at the
-/// simulated P, and the edges. Measured: P −0.34/−0.33 %; α2 +5.31/+2.27 % (first order,
-/// Richardson −0.8 %); α1 +3.67/+2.97 % (slower than first order); the turn force −1.6/+5.5 %:
-/// it is 0.6 N, a difference of two 16 N forces, and scatters by a few per cent between runs.
-/// **Check 1 is not met to 0.5 % on the circle** for α1 and the turn force; asserted are the
-/// measured levels with margin. About three minutes in release.
+/// 0.5 m/s, c_E = 240, 1 m of travel (the mean over the second half), N = 1024, 2048 and 4096,
+/// at half the free ring's stability limit (at N = 4096 with contact, 0.8 of it is unstable,
+/// 0.72 marginal and 0.65 stable: D5.25). Compared with the steady circle solver: P at the same
+/// X3, and at the simulated P the turn force `F2 − mRω²` (the lateral force beyond the wheel's
+/// centripetal force, `C_Fφ/R`, D4.9), the edges and M3 (0 by symmetry).
+///
+/// The speed is low so that the turn force (0.62 N) is not the small difference of two large
+/// forces: at 0.5 m/s `mRω²` is 1.0 N. At 2 m/s (16.6 N) the simulated F2 wanders slowly by
+/// ±0.001 N at 16.37 steps per passage and ±0.02 N at 16 (D5.15c); at 0.5 m/s the means over
+/// successive quarter metres agree to 1e-5 N.
+///
+/// Measured (N = 1024 / 2048 / 4096): P −0.51 / −0.33 / −0.29 %; turn force −0.61 / −0.49 /
+/// −0.45 % (the geometric nonlinearity of D5.25 at 10 N is −0.3 to −0.4 %); α1 +17.27 / +8.63
+/// / +4.31 % and α2 +18.81 / +9.42 / +4.71 % (first order, ratios 2.00; Richardson −0.007 % and
+/// −0.001 %); |M3| ≤ 3e-6 N·m against the turn force times the contact half-length, 1.2e-3 N·m.
+/// About 100 s in release.
 #[test]
 #[ignore]
 fn check1b_circle_converges_to_the_steady_state() {
     let (t, _) = rolling();
-    let (load, radius, speed) = (10.0, 5.0, 2.0);
+    let (load, radius, speed) = (10.0, 5.0, 0.5);
     let st = circle(load, radius, speed);
     let centripetal = t.wheel_mass * speed * speed / radius;
     let mut rels = Vec::new();
-    for n in [4096, 8192] {
-        let m = simulate(n, &st, 240.0, 1.0);
+    for n in [1024, 2048, 4096] {
+        let m = simulate(n, &st, 240.0, 1.0, 0.5);
         let at_load = circle(m.loads.p, radius, speed);
         let rel = [
             m.loads.p / st.loads.p - 1.0,
@@ -97,27 +106,36 @@ fn check1b_circle_converges_to_the_steady_state() {
             m.alpha2 / at_load.alpha2 - 1.0,
         ];
         eprintln!(
-            "| {load} N | R = {radius} m | {speed} m/s | {n} | {:+.2} % | {:+.2} % | {:+.2} % | {:+.2} % |",
+            "| {load} N | R = {radius} m | {speed} m/s | {n} | {:+.3} % | {:+.3} % | {:+.3} % | {:+.3} % |",
             100.0 * rel[0],
             100.0 * rel[1],
             100.0 * rel[2],
             100.0 * rel[3]
         );
         rels.push(rel);
+        let half_length = t.tread_radius * 0.5 * (at_load.alpha2 - at_load.alpha1);
+        let moment_scale = (at_load.loads.f2 - centripetal) * half_length;
+        assert!(
+            m.loads.m3.abs() < 5e-3 * moment_scale,
+            "M3 {} N·m against {moment_scale} N·m",
+            m.loads.m3
+        );
     }
-    for r in &rels {
-        assert!(r[0].abs() < 5e-3 && r[1].abs() < 0.08, "{r:?}");
+    let fine = rels[2];
+    assert!(fine[0].abs() < 5e-3, "P: {:+.4}", fine[0]);
+    assert!(fine[1].abs() < 5e-3, "turn force: {:+.4}", fine[1]);
+    // The turn force converges: each halving of h shrinks its difference.
+    assert!(rels[0][1].abs() > rels[1][1].abs() && rels[1][1].abs() > fine[1].abs());
+    for k in 2..4 {
+        let ratio = rels[1][k] / fine[k];
+        let extrapolated = 2.0 * fine[k] - rels[1][k];
+        eprintln!(
+            "edge {k}: ratio {ratio:.3}, Richardson {:+.3} %",
+            100.0 * extrapolated
+        );
+        assert!((1.6..2.5).contains(&ratio), "edge {k}: ratio {ratio}");
+        assert!(extrapolated.abs() < 5e-3, "edge {k}: {extrapolated:+.4}");
     }
-    let extrapolated = |k: usize| 2.0 * rels[1][k] - rels[0][k];
-    assert!(
-        extrapolated(3).abs() < 1.5e-2,
-        "α2: {:+.4}",
-        extrapolated(3)
-    );
-    assert!(
-        rels[1][2] > 0.0 && rels[1][2] < rels[0][2] && rels[1][2] < 0.04,
-        "α1"
-    );
 }
 
 #[test]
@@ -130,7 +148,7 @@ fn study_circle() {
             st.loads.p, st.loads.f2, st.loads.m3, st.alpha1, st.alpha2, st.d2
         );
         for n in [256, 512] {
-            let m = simulate(n, &st, 240.0, 1.0);
+            let m = simulate(n, &st, 240.0, 1.0, 0.8);
             eprintln!(
                 "N = {n}, R = {radius} m, c = {speed}: P {:.3}, F2 {:.4}, M3 {:.5}, α1 {:.5}, α2 {:.5}, yaw rate {:.5} (c/R {:.5})",
                 m.loads.p, m.loads.f2, m.loads.m3, m.alpha1, m.alpha2, m.hub.yaw_rate, speed / radius

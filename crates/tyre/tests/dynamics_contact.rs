@@ -339,9 +339,9 @@ fn richardson(coarse: f64, fine: f64) -> (f64, f64) {
 
 /// Check 1, coarse version for CI: 30 N, ε = 0.25°, 5 m/s, N = 1024 and 2048. Measured
 /// (N = 2048): P −0.77 %, F2 −1.04 %, M3 −1.15 % (at 30 N the geometric nonlinearity of D5.25
-/// is about −0.8 % in P and −1 % in F2); the edges converge at first order (α1 +3.91 → +1.92 %,
-/// α2 +9.43 → +4.76 %, ratios 2.04 and 1.98; Richardson −0.07 % and +0.09 %). Energy: the rig's
-/// power equals the damping's (0.19 W; D5.26, the peel-off loss at the trailing kink).
+/// is about −0.8 % in P and −1 % in F2); the edges converge at first order (α1 +3.92 → +1.92 %,
+/// α2 +9.43 → +4.76 %, ratios 2.04 and 1.98; Richardson −0.08 % and +0.09 %). Energy: the rig's
+/// power equals the damping's (0.22 W; D5.26, the peel-off loss at the trailing kink).
 #[test]
 fn check1_coarse_at_30_n() {
     eprintln!("{HEADER}");
@@ -372,12 +372,12 @@ fn check1_coarse_at_30_n() {
 /// Check 1 (issue 4): straight rolling at 10 N (where the linearised model holds: the
 /// geometric nonlinearity is −0.27 % in P, D5.25), ε = 0.25° (the peel-off loss of D5.26 grows
 /// as ε²), 5 m/s, c_E = 240, N = 2048, 4096, 8192 (3, 4 and 8 nodes per half contact).
-/// P, F2 and M3 within 0.5 % at N = 4096 and 8192 (measured −0.38/−0.38/−0.20 % and
-/// −0.37/−0.38/−0.35 %); the edges converge at first order in h (α2 +13.3 → +6.75 → +3.42 %,
-/// ratios 1.97–2.04) and their Richardson extrapolation is within 0.5 % (α1 −0.06 %,
-/// α2 +0.09 % from N = 4096 and 8192). The time step is not what limits: 32 steps per passage
-/// instead of 16 change the differences by < 0.2 % (of the quantity). About two minutes in
-/// release.
+/// P, F2 and M3 within 0.5 % at N = 4096 and 8192 (measured −0.38/−0.37/−0.20 % and
+/// −0.37/−0.38/−0.36 %); the edges converge at first order in h (α2 +13.3 → +6.74 → +3.40 %,
+/// ratios 1.97–2.01) and their Richardson extrapolation is within 0.5 % (α1 −0.02 %,
+/// α2 +0.06 % from N = 4096 and 8192). The time step is not what limits: 32.38 steps per
+/// passage instead of 16.38 change the differences by < 0.2 % (of the quantity). About one
+/// minute in release.
 #[test]
 #[ignore]
 fn check1_straight_rolling_converges_to_the_steady_state() {
@@ -471,9 +471,10 @@ fn study_standing_tyre() {
 }
 
 /// The time-step error of the speed benchmark's case (benches/dynamics.rs): 300 N, ε = 1°,
-/// 20 m/s, N = 128, c_E = 240, at 2 (≈ 0.8·dt_max), 3, 4, 6, 8, 16 and 32 steps per node
-/// passage, averaged over 1 s (1350 passages) after 1 s. Prints each row against the steady
-/// state, then the difference from 32 steps per passage in per cent of the quantity (D5.27).
+/// 20 m/s, N = 128, c_E = 240, at 2, 3, 4, 6, 8, 16 and 32 steps per node passage plus
+/// `PHASE` (2.38 is ≈ 0.7·dt_max), averaged over 1 s (1350 passages) after 1 s. Prints each row
+/// against the steady state, then the difference from 32.38 steps per passage in per cent of
+/// the quantity (D5.27).
 #[test]
 #[ignore]
 fn study_benchmark_time_step() {
@@ -500,14 +501,15 @@ fn study_benchmark_time_step() {
             })
             .collect();
         eprintln!(
-            "m = {m}: P, F2, M3, α1, α2 against m = 32: {}",
+            "m = {:.2}: P, F2, M3, α1, α2 against m = 32.38: {}",
+            m as f64 + PHASE,
             d.join(", ")
         );
     }
 }
 
-/// The time-step error at 20 m/s, 30 N, ε = 0.25°, N = 2048: 2 (≈ 0.8·dt_max), 4, 8 and 16
-/// steps per node passage (D5.20: at 20 m/s the stability limit is 1.6 steps per passage).
+/// The time-step error at 20 m/s, 30 N, ε = 0.25°, N = 2048: 2, 4, 8 and 16 steps per node
+/// passage plus `PHASE` (D5.20: at 20 m/s the stability limit is 1.6 steps per passage).
 #[test]
 #[ignore]
 fn study_time_step() {

@@ -415,3 +415,41 @@ fn free_mode_from_a_file_keeps_the_speed() {
         x1.last().unwrap()
     );
 }
+
+#[test]
+fn contact_chatter_is_reported_in_the_summary_and_the_json() {
+    // N = 4096 at 0.8 of the free ring's stability limit (1.746e-5 s at 2 m/s): the contact
+    // chatters (D5.25), and the run says so; at half the limit it does not.
+    let dir = TempDir::new();
+    let scenario = dir.write(
+        "slow.toml",
+        "name = \"slow\"\nduration = 0.01\n[rig]\nspeed = 2.0\nload = 10.0\nslip_angle_deg = 0.25\n",
+    );
+    let out = dir.0.join("slow.csv");
+    let args = |dt: &str| {
+        let mut c = tyre();
+        c.args(["simulate", "--scenario"])
+            .arg(&scenario)
+            .args(["--nodes", "4096", "--damping", "240", "--dt", dt, "--out"])
+            .arg(&out);
+        c
+    };
+    let text = stdout_of(&mut args("1.746e-5"));
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("WARNING (run slow)"))
+        .unwrap_or_else(|| panic!("no warning: {text}"));
+    assert!(
+        line.contains("touchdowns per node passage") && line.contains("reduce the time step"),
+        "{line}"
+    );
+    let v = json_of(args("1.746e-5").arg("--json"));
+    let run = &v["runs"][0];
+    assert_eq!(run["warnings"].as_array().unwrap().len(), 1);
+    let per_passage =
+        run["events"]["touchdowns"].as_f64().unwrap() / run["node_passages"].as_f64().unwrap();
+    assert!(per_passage > 3.0, "{per_passage}");
+    let clean = json_of(args("1.09e-5").arg("--json"));
+    assert!(clean["runs"][0]["warnings"].as_array().unwrap().is_empty());
+    assert!(!stdout_of(&mut args("1.09e-5")).contains("WARNING"));
+}

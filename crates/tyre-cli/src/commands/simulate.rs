@@ -23,9 +23,10 @@ use tyre::dynamics::{
     Simulation,
 };
 use tyre::mesh::{self, SurfaceMesh};
-use tyre::steady::{DiscLoads, RollingTyre};
+use tyre::steady::{DiscLoads, RollingTyre, ValidityWarning};
 use tyre::{MassProperties, Reading, Sidewall, Tyre};
 
+use super::steady::warning_line;
 use crate::cli::{
     ScenarioArgs, SimulateArgs, DEFAULT_PVD_FRAMES, DEFAULT_PVD_RESOLUTION, DEFAULT_SHAPE_SCALE,
 };
@@ -650,6 +651,8 @@ struct RunJson<'a> {
     #[serde(rename = "final")]
     last: Option<Final>,
     events: EventCounts,
+    node_passages: f64,
+    warnings: &'a [ValidityWarning],
 }
 
 #[derive(Serialize)]
@@ -699,6 +702,8 @@ fn summary_json<'a>(
                 last_half_mean: last_half_means(&r.samples),
                 last: final_of(r),
                 events: r.events,
+                node_passages: r.passages,
+                warnings: &r.warnings,
             })
             .collect(),
         frequency_response: sim.frequency_response(),
@@ -762,6 +767,11 @@ fn summary_table(
         ]);
     }
     text.push_str(&t.render());
+    for r in sim.runs.iter().filter(|r| !r.warnings.is_empty()) {
+        for w in &r.warnings {
+            let _ = writeln!(text, "WARNING (run {}): {}", r.label, warning_line(w));
+        }
+    }
     if sim.frequency_response().is_some() {
         let mut t = Table::new(
             "Frequency response of F2 to the slip angle (whole periods of the last half of each run)",

@@ -71,9 +71,9 @@ pub use integrator::Rattle;
 pub use rig::{EventCounts, ReleaseRule, RigDrive, RigSample, RigSim, MAX_EVENTS};
 pub use ring::{DiscState, RingModel, State, TreadField, TreadSamples};
 pub use scenario::{
-    fit_sinusoid, simulate, Channel, ContactEdges, FreeInputs, Inputs, Mode, ResponsePoint,
-    RigInputs, Run, Sample, Scenario, ScenarioError, SimOptions, SimulateError, Simulation,
-    SineFit, SineSteer, SlipAngleInput, TreadSnapshot, VerticalInput,
+    chatter_warning, fit_sinusoid, simulate, Channel, ContactEdges, FreeInputs, Inputs, Mode,
+    ResponsePoint, RigInputs, Run, Sample, Scenario, ScenarioError, SimOptions, SimulateError,
+    Simulation, SineFit, SineSteer, SlipAngleInput, TreadSnapshot, VerticalInput,
 };
 
 /// Why a dynamics model, state or step was rejected.

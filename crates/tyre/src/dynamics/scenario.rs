@@ -31,6 +31,7 @@ use super::{DiscLoads, DynamicsError};
 use crate::params::{Location, MassProperties};
 use crate::steady::{
     self, LateralClosure, OperatingPoint, RollingTyre, SteadyError, SteadyMethod, SteadyState,
+    ValidityWarning,
 };
 
 /// Default number of tread nodes.
@@ -1463,8 +1464,44 @@ pub struct Run {
     pub snapshots: Vec<TreadSnapshot>,
     /// Contact events.
     pub events: EventCounts,
+    /// Node passages through the contact: the tread's travel `∫|θ̇| dt / h`.
+    pub passages: f64,
+    /// Warnings about the run's numerics (contact chatter, [`chatter_warning`]).
+    pub warnings: Vec<ValidityWarning>,
     /// Frequency response (sine runs).
     pub response: Option<ResponsePoint>,
+}
+
+/// Touchdowns per node passage above which a run is said to chatter.
+const CHATTER_LIMIT: f64 = 1.5;
+
+/// The contact-chatter warning of a run with `touchdowns` over `passages` node passages, at
+/// most `stuck_max` nodes stuck at once, at time step `dt` (s) against the free ring's limit
+/// `dt_max` (s). Rolling without chatter lands one node per passage, plus at most one per node
+/// the patch grows by (D5.25). Chatter (nodes ahead of the patch landing and leaving several
+/// times per passage) was seen at large N near the free ring's stability limit: N = 4096 at
+/// 0.8 dt_max lands 6 nodes per passage, and its means are wrong; at 0.5 dt_max, one.
+pub fn chatter_warning(
+    touchdowns: usize,
+    passages: f64,
+    stuck_max: usize,
+    dt: f64,
+    dt_max: f64,
+) -> Option<ValidityWarning> {
+    let expected = passages + stuck_max as f64 + 2.0;
+    let excess = touchdowns as f64 - expected;
+    (excess > (CHATTER_LIMIT - 1.0) * passages && excess > 0.0).then(|| ValidityWarning {
+        quantity: "touchdowns per node passage".into(),
+        value: touchdowns as f64 / passages.max(1.0),
+        limit: CHATTER_LIMIT,
+        message: format!(
+            "the contact chatters: nodes land and leave several times per node passage, and the \
+             means are not to be trusted; reduce the time step (dt = {dt:.3e} s is {:.2} of the \
+             stability limit {dt_max:.3e} s; 0.5 of it removed the chatter at N = 4096 and 8192, \
+             D5.25)",
+            dt / dt_max
+        ),
+    })
 }
 
 /// The result of [`simulate`].
@@ -1945,10 +1982,13 @@ pub fn simulate(
             snapshots.push(snapshot(&model, &sim));
             next_snapshot += every;
         }
+        let (mut passages, mut stuck_max) = (0.0, sim.sample().stuck);
         for i in 1..=steps {
             let t0 = sim.state().time();
             sim.step().map_err(dynamics(&label, t0))?;
             let rs = sim.sample();
+            passages += rs.spin_rate.abs() * dt / model.spacing();
+            stuck_max = stuck_max.max(rs.stuck);
             if free_mode {
                 // The step was chosen for `c_max`; the tread may have outrun it.
                 let speed = rs.spin_rate.abs() * r;
@@ -2028,6 +2068,10 @@ pub fn simulate(
             }
             _ => None,
         };
+        let events = sim.event_counts();
+        let warnings = chatter_warning(events.touchdowns, passages, stuck_max, dt, dt_max)
+            .into_iter()
+            .collect();
         runs.push(Run {
             label,
             drive_frequency: *f,
@@ -2035,7 +2079,9 @@ pub fn simulate(
             initial_d2: steady.d2,
             samples,
             snapshots,
-            events: sim.event_counts(),
+            events,
+            passages,
+            warnings,
             response,
         });
     }
@@ -2126,6 +2172,26 @@ fn snapshot(model: &RingModel, sim: &RigSim<'_>) -> TreadSnapshot {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn chatter_warning_allows_one_landing_per_passage_and_the_patch_growth() {
+        let dt_max = 1e-5;
+        // Steady rolling: one landing per passage.
+        assert!(chatter_warning(1000, 1000.0, 8, 0.8e-5, dt_max).is_none());
+        // A patch that grows from nothing to 40 nodes over 10 passages.
+        assert!(chatter_warning(52, 10.0, 40, 0.8e-5, dt_max).is_none());
+        // Six landings per passage.
+        let w = chatter_warning(600, 100.0, 10, 0.8e-5, dt_max).expect("a warning");
+        assert!((w.value - 6.0).abs() < 1e-12 && w.limit == 1.5);
+        assert!(
+            w.message.contains("0.80 of the stability limit"),
+            "{}",
+            w.message
+        );
+        // Just above the limit: 1.5 per passage beyond the allowance.
+        assert!(chatter_warning(1000 + 10 + 2 + 501, 1000.0, 10, 1e-6, dt_max).is_some());
+        assert!(chatter_warning(1000 + 10 + 2 + 499, 1000.0, 10, 1e-6, dt_max).is_none());
+    }
 
     const GOOD: &str = r#"
 name = "test"

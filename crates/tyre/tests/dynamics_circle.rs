@@ -71,6 +71,33 @@ fn circle_turn_force_and_centripetal_bookkeeping() {
     assert!(fast.3.loads.m3.abs() < 0.01, "{}", fast.3.loads.m3);
 }
 
+/// Check 1b, coarse version for CI (the ignored test below is the full one): 10 N, R = 5 m,
+/// 0.5 m/s, N = 1024, 0.6 m of travel, half the stability limit. Measured: P −0.51 %, turn
+/// force −0.61 %, α1 +17.3 %, α2 +18.8 % (the first-order edge error of two nodes per half
+/// contact; it halves with N, see below).
+#[test]
+fn check1b_coarse_on_a_circle() {
+    let (t, _) = rolling();
+    let (load, radius, speed) = (10.0, 5.0, 0.5);
+    let st = circle(load, radius, speed);
+    let centripetal = t.wheel_mass * speed * speed / radius;
+    let m = simulate(1024, &st, 240.0, 0.6, 0.5);
+    let at_load = circle(m.loads.p, radius, speed);
+    let p = m.loads.p / st.loads.p - 1.0;
+    let turn = (m.loads.f2 - centripetal) / (at_load.loads.f2 - centripetal) - 1.0;
+    let (a1, a2) = (
+        m.alpha1 / at_load.alpha1 - 1.0,
+        m.alpha2 / at_load.alpha2 - 1.0,
+    );
+    eprintln!("P {p:+.4}, turn force {turn:+.4}, α1 {a1:+.4}, α2 {a2:+.4}");
+    assert!(p.abs() < 7e-3, "P {p:+.4}");
+    assert!(turn.abs() < 8e-3, "turn force {turn:+.4}");
+    assert!(
+        (0.15..0.20).contains(&a1) && (0.16..0.21).contains(&a2),
+        "{a1} {a2}"
+    );
+}
+
 /// Check 1b (issue 4) on a circle at a load where the linearised model holds: 10 N, R = 5 m,
 /// 0.5 m/s, c_E = 240, 1 m of travel (the mean over the second half), N = 1024, 2048 and 4096,
 /// at half the free ring's stability limit (at N = 4096 with contact, 0.8 of it is unstable,

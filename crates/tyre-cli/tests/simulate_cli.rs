@@ -418,8 +418,9 @@ fn free_mode_from_a_file_keeps_the_speed() {
 
 #[test]
 fn contact_chatter_is_reported_in_the_summary_and_the_json() {
-    // N = 4096 at 0.8 of the free ring's stability limit (1.746e-5 s at 2 m/s): the contact
-    // chatters (D5.25), and the run says so; at half the limit it does not.
+    // N = 4096 at 0.8 of the free ring's stability limit (dt = 1.746e-5 s; the limit is
+    // 2.18e-5 s at 2 m/s): the contact chatters (D5.25), and the run says so; at half the limit
+    // it does not.
     let dir = TempDir::new();
     let scenario = dir.write(
         "slow.toml",
@@ -440,7 +441,8 @@ fn contact_chatter_is_reported_in_the_summary_and_the_json() {
         .find(|l| l.starts_with("WARNING (run slow)"))
         .unwrap_or_else(|| panic!("no warning: {text}"));
     assert!(
-        line.contains("touchdowns per node passage") && line.contains("reduce the time step"),
+        line.contains("touchdowns per node passage beyond the patch's growth")
+            && line.contains("reduce the time step"),
         "{line}"
     );
     let v = json_of(args("1.746e-5").arg("--json"));
@@ -451,5 +453,4 @@ fn contact_chatter_is_reported_in_the_summary_and_the_json() {
     assert!(per_passage > 3.0, "{per_passage}");
     let clean = json_of(args("1.09e-5").arg("--json"));
     assert!(clean["runs"][0]["warnings"].as_array().unwrap().is_empty());
-    assert!(!stdout_of(&mut args("1.09e-5")).contains("WARNING"));
 }

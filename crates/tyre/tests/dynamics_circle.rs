@@ -100,14 +100,14 @@ fn check1b_coarse_on_a_circle() {
 
 /// Check 1b (issue 4) on a circle at a load where the linearised model holds: 10 N, R = 5 m,
 /// 0.5 m/s, c_E = 240, 1 m of travel (the mean over the second half), N = 1024, 2048 and 4096,
-/// at half the free ring's stability limit (at N = 4096 with contact, 0.8 of it is unstable,
+/// at half the free ring's stability limit (at N = 4096 with contact, 0.8 of it chatters,
 /// 0.72 marginal and 0.65 stable: D5.25). Compared with the steady circle solver: P at the same
 /// X3, and at the simulated P the turn force `F2 − mRω²` (the lateral force beyond the wheel's
 /// centripetal force, `C_Fφ/R`, D4.9), the edges and M3 (0 by symmetry).
 ///
 /// The speed is low so that the turn force (0.62 N) is not the small difference of two large
 /// forces: at 0.5 m/s `mRω²` is 1.0 N. At 2 m/s (16.6 N) the simulated F2 wanders slowly by
-/// ±0.001 N at 16.37 steps per passage and ±0.02 N at 16 (D5.15c); at 0.5 m/s the means over
+/// ±0.001 N at 16.37 (fractional) steps per passage and ±0.02 N at 16 (D5.15c); at 0.5 m/s the means over
 /// successive quarter metres agree to 1e-5 N.
 ///
 /// Measured (N = 1024 / 2048 / 4096): P −0.51 / −0.33 / −0.29 %; turn force −0.61 / −0.49 /

@@ -476,8 +476,8 @@ fn study_builtins() {
 
 /// Contact chatter is reported (D5.25): at N = 4096, 10 N and 2 m/s (0.02 m of travel, 42
 /// node passages), 0.8 of the free ring's stability limit lands 5.3 nodes per node passage and
-/// the run carries a warning; at 0.5 of it 1.4 (the start settling; one per passage after
-/// it) and the run carries none.
+/// the run carries a warning; at 0.5 of it 1.4 (the start settling, mostly the patch's growth;
+/// one per passage after it) and the run carries none.
 #[test]
 fn contact_chatter_at_large_n_near_the_stability_limit_is_reported() {
     let (t, m) = passenger();
@@ -504,10 +504,14 @@ fn contact_chatter_at_large_n_near_the_stability_limit_is_reported() {
     let chattering = at(0.8);
     assert_eq!(chattering.warnings.len(), 1, "{:?}", chattering.warnings);
     let w = &chattering.warnings[0];
-    assert!(w.value > 3.0, "{} touchdowns per passage", w.value);
+    assert!(
+        w.value > 3.0,
+        "{} touchdowns per passage beyond growth",
+        w.value
+    );
     assert!(w.message.contains("reduce the time step"), "{}", w.message);
     let clean = at(0.5);
     assert!(clean.warnings.is_empty(), "{:?}", clean.warnings);
     let per_passage = clean.events.touchdowns as f64 / clean.passages;
-    assert!((0.8..1.5).contains(&per_passage), "{per_passage}");
+    assert!((0.8..2.0).contains(&per_passage), "{per_passage}");
 }

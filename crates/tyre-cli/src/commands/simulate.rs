@@ -767,7 +767,7 @@ fn summary_table(
         ]);
     }
     text.push_str(&t.render());
-    for r in sim.runs.iter().filter(|r| !r.warnings.is_empty()) {
+    for r in &sim.runs {
         for w in &r.warnings {
             let _ = writeln!(text, "WARNING (run {}): {}", r.label, warning_line(w));
         }

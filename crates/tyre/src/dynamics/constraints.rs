@@ -46,7 +46,8 @@ impl InvMass for &[f64] {
     }
 }
 
-/// Largest relative link-length residual `max_k |c_k| / ℓ0²` a position projection may leave.
+/// Largest relative link-length residual `max_k |c_k| / ℓ0²` a position projection may leave,
+/// unless its caller asks for a looser tolerance (the rig's 1e-9).
 pub(crate) const PROJECTION_TOLERANCE: f64 = 1e-10;
 
 /// Scratch space and results of the link solves (no allocation per step). The link matrices
@@ -126,10 +127,10 @@ impl Tridiagonal {
     fn factor_from(&mut self, start: Option<usize>, sub: &[f64], diag: &[f64], sup: &[f64]) {
         let n = diag.len();
         self.lower.copy_from_slice(sub);
-        self.upper.copy_from_slice(sup);
         self.start = start;
         match start {
             Some(s) => {
+                self.upper.copy_from_slice(sup);
                 // Rows of the sweep `i = 0 … n−1` are nodes `s + i (mod n)`; sub[s] = 0 and
                 // sup[s − 1] = 0, so neither end needs a special case. The top recurrence
                 // covers rows 0 … t−1, the bottom one rows n−1 … t+1; they meet at row t.
@@ -157,7 +158,6 @@ impl Tridiagonal {
                 }
                 let km = row(t);
                 self.inv[km] = 1.0 / (diag[km] - sub[km] * cp_top - sup[km] * ap_bottom);
-                self.cp[km] = 0.0;
             }
             None => {
                 // Sherman–Morrison: A = A′ + u vᵀ, u = (γ, 0, …, 0, α), v = (1, 0, …, 0, β/γ).
@@ -520,7 +520,7 @@ impl LinkSolver {
         let n = pos.len();
         match warm {
             Some((initial, scale)) if scale.is_finite() && initial.len() == n => {
-                // Start from the scaled previous multipliers (0 on dropped links).
+                // Start from the given multipliers times `scale` (0 on dropped links).
                 for k in 0..n {
                     self.x[k] = if w.link(k, next(k, n)).is_some() {
                         scale * initial[k]

@@ -32,8 +32,9 @@ use crate::steady::SteadyState;
 /// Relative link-length tolerance `max|c_k|/ℓ0²` of the rig's position projection (a length
 /// error of 5e-10·ℓ0). Contact events already remove energy, so the round-off tolerance of
 /// the free ring (which conserves energy to O(Δt²)) buys nothing here. The check-1 means at
-/// N = 128 agree with those at 1e-12 to all printed digits (1e-5 relative, D5.15c), and most
-/// projections then take one Newton iteration instead of two.
+/// N = 128 agree with those at 1e-12 to all printed digits (1e-5 relative, D5.15c), and a
+/// projection then takes 1.26 Newton iterations on average instead of 2.1 (6.38 steps per
+/// passage).
 const RIG_NEWTON_TOLERANCE: f64 = 1e-9;
 
 /// At most this many contact events are resolved inside one step.

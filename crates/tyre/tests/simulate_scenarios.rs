@@ -476,8 +476,9 @@ fn study_builtins() {
 
 /// Contact chatter is reported (D5.25): at N = 4096, 10 N and 2 m/s (0.02 m of travel, 42
 /// node passages), 0.8 of the free ring's stability limit lands 5.3 nodes per node passage and
-/// the run carries a warning; at 0.5 of it 1.4 (the start settling, mostly the patch's growth;
-/// one per passage after it) and the run carries none.
+/// the run carries a warning. The default step at this N is half the limit
+/// (`DEFAULT_STABILITY_FRACTION`): 1.4 landings per passage (the start settling, mostly the
+/// patch's growth; one per passage after it), and no warning.
 #[test]
 fn contact_chatter_at_large_n_near_the_stability_limit_is_reported() {
     let (t, m) = passenger();
@@ -486,22 +487,25 @@ fn contact_chatter_at_large_n_near_the_stability_limit_is_reported() {
         .unwrap()
         .dt_max(2.0);
     let text = "duration = 0.01\n[rig]\nspeed = 2.0\nload = 10.0\nslip_angle_deg = 0.25\n";
-    let at = |fraction: f64| {
+    let at = |dt: Option<f64>| {
         let options = SimOptions {
             nodes: Some(nodes),
-            dt: Some(fraction * dt_max),
+            dt,
             damping: Some(240.0),
             ..SimOptions::default()
         };
         let sim = from_text(text, options);
         let run = sim.runs[0].clone();
         eprintln!(
-            "{fraction} dt_max: {} touchdowns over {:.1} passages, warnings {:?}",
-            run.events.touchdowns, run.passages, run.warnings
+            "dt = {:.3} dt_max: {} touchdowns over {:.1} passages, warnings {:?}",
+            sim.dt / dt_max,
+            run.events.touchdowns,
+            run.passages,
+            run.warnings
         );
-        run
+        (sim.dt, run)
     };
-    let chattering = at(0.8);
+    let (_, chattering) = at(Some(0.8 * dt_max));
     assert_eq!(chattering.warnings.len(), 1, "{:?}", chattering.warnings);
     let w = &chattering.warnings[0];
     assert!(
@@ -510,7 +514,12 @@ fn contact_chatter_at_large_n_near_the_stability_limit_is_reported() {
         w.value
     );
     assert!(w.message.contains("reduce the time step"), "{}", w.message);
-    let clean = at(0.5);
+    let (dt, clean) = at(None);
+    let fraction = tyre::dynamics::DEFAULT_STABILITY_FRACTION[1];
+    assert!(
+        dt <= fraction * dt_max && dt > 0.98 * fraction * dt_max,
+        "{dt}"
+    );
     assert!(clean.warnings.is_empty(), "{:?}", clean.warnings);
     let per_passage = clean.events.touchdowns as f64 / clean.passages;
     assert!((0.8..2.0).contains(&per_passage), "{per_passage}");

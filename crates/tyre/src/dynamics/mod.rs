@@ -74,6 +74,7 @@ pub use scenario::{
     chatter_warning, fit_sinusoid, simulate, Channel, ContactEdges, FreeInputs, Inputs, Mode,
     ResponsePoint, RigInputs, Run, Sample, Scenario, ScenarioError, SimOptions, SimulateError,
     Simulation, SineFit, SineSteer, SlipAngleInput, TreadSnapshot, VerticalInput,
+    DEFAULT_STABILITY_FRACTION,
 };
 
 /// Why a dynamics model, state or step was rejected.

@@ -309,7 +309,7 @@ pub enum Inputs {
 ///
 /// [numerics]                       # optional table
 /// nodes = 128                      # tread nodes N, even, ≥ 8 (default 128)
-/// dt = 2e-4                        # s, optional; default min(0.8 dt_max(c_max), ℓ0/(8 c_max))
+/// dt = 2e-4                        # s, optional; default min(k dt_max(c_max), ℓ0/(8 c_max)), k = 0.8 (N ≤ 2048) or 0.5
 /// damping = 60.0                   # c_E, N·s/(m·rad), ≥ 0 (default 60; 0 = undamped, D5.24)
 ///
 /// [rig]                            # the inputs of mode = "rig"
@@ -1472,6 +1472,17 @@ pub struct Run {
     pub response: Option<ResponsePoint>,
 }
 
+/// The default time step as a fraction of the free ring's stability limit `dt_max` (D5.20),
+/// `[up to N = 2048, above]`. With contact the limit is lower at large N: at 10 N and 2 m/s the
+/// contact chatters at 0.8 dt_max from N = 4096 on, and is clean at 0.65 (N = 4096) and 0.5
+/// (N = 8192; D5.25); up to N = 2048, 0.8 is clean.
+pub const DEFAULT_STABILITY_FRACTION: [f64; 2] = [0.8, 0.5];
+
+/// [`DEFAULT_STABILITY_FRACTION`] at `nodes` tread nodes.
+fn default_stability_fraction(nodes: usize) -> f64 {
+    DEFAULT_STABILITY_FRACTION[usize::from(nodes > 2048)]
+}
+
 /// Touchdowns per node passage, beyond the patch's growth, above which a run is said to
 /// chatter.
 const CHATTER_LIMIT: f64 = 1.5;
@@ -1821,9 +1832,10 @@ fn check_option(
 /// overrides `options`; `progress` is called with the completed fraction (0 to 1) of all runs
 /// from time to time.
 ///
-/// The time step, unless given: `min(0.8 dt_max(c_max), ℓ0/(8 c_max))` (D5.20: the Verlet limit
-/// with margin, and at least 8 steps per node passage), shortened so that a whole number of
-/// steps makes the duration. `c_max` is the largest commanded speed (rig mode) or, in free
+/// The time step, unless given: `min(k dt_max(c_max), ℓ0/(8 c_max))` (D5.20: the Verlet limit
+/// with margin, and at least 8 steps per node passage), with `k = 0.8` up to N = 2048 and
+/// `k = 0.5` above ([`DEFAULT_STABILITY_FRACTION`]), shortened so that a whole number of steps
+/// makes the duration. `c_max` is the largest commanded speed (rig mode) or, in free
 /// mode, the initial speed plus the most the applied `F1` and `M2` could add over the run if
 /// nothing resisted, `T(max|F1| + max|M2|/r)/m`. A given step above `dt_max(c_max)` is
 /// rejected; in free mode a tread speed beyond the one the step was chosen for stops the run
@@ -1905,10 +1917,11 @@ pub fn simulate(
             check_option("dt", dt, "s", &range, dt > 0.0 && dt <= dt_max)?
         }
         None => {
+            let k = default_stability_fraction(nodes);
             let dt0 = if c_max > 0.0 {
-                (0.8 * dt_max).min(model.link_length() / (8.0 * c_max))
+                (k * dt_max).min(model.link_length() / (8.0 * c_max))
             } else {
-                0.8 * dt_max
+                k * dt_max
             };
             // A whole number of steps per run: the run ends at `duration`.
             duration / (duration / dt0).ceil()

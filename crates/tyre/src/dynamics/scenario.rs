@@ -1495,8 +1495,8 @@ const CHATTER_MIN_PASSAGES: f64 = 10.0;
 /// `dt_max` (s). Rolling lands one node per passage, plus at most one per node the patch grows
 /// by: the quantity is `(touchdowns − stuck_max − 2)/passages`. Chatter (nodes that peel off
 /// at the trailing edge landing and leaving again, several times per passage) was seen at
-/// large N near the free ring's stability limit: N = 4096 at 0.8 dt_max lands 5–7 nodes per passage, and its means
-/// are wrong; at 0.5 dt_max, one (D5.25). A patch that breathes under repeated loading at low
+/// large N near the free ring's stability limit: N = 4096 at 0.8 dt_max lands 5–7 nodes per
+/// passage, and its means are wrong; at 0.5 dt_max, one (D5.25). A patch that breathes under repeated loading at low
 /// speed lands more nodes too, so the message names both; runs of fewer than 10 passages are
 /// not judged.
 pub fn chatter_warning(

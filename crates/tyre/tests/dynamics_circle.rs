@@ -71,24 +71,38 @@ fn circle_turn_force_and_centripetal_bookkeeping() {
     assert!(fast.3.loads.m3.abs() < 0.01, "{}", fast.3.loads.m3);
 }
 
+/// Check 1b's case: load (N), path radius (m), speed (m/s).
+const CHECK1B: (f64, f64, f64) = (10.0, 5.0, 0.5);
+
+/// One check-1b run at `n` nodes over `travel` metres (c_E = 240, half the stability limit):
+/// the relative differences `[P, turn force, α1, α2]` from the steady circle state (P at the
+/// same X3, the rest at the simulated P), the simulated M3 (N·m), and the steady turn force
+/// times the contact half-length (N·m), the scale M3 is compared with.
+fn check1b_run(n: usize, travel: f64) -> ([f64; 4], f64, f64) {
+    let (t, _) = rolling();
+    let (load, radius, speed) = CHECK1B;
+    let st = circle(load, radius, speed);
+    let centripetal = t.wheel_mass * speed * speed / radius;
+    let m = simulate(n, &st, 240.0, travel, 0.5);
+    let at_load = circle(m.loads.p, radius, speed);
+    let turn = at_load.loads.f2 - centripetal;
+    let rel = [
+        m.loads.p / st.loads.p - 1.0,
+        (m.loads.f2 - centripetal) / turn - 1.0,
+        m.alpha1 / at_load.alpha1 - 1.0,
+        m.alpha2 / at_load.alpha2 - 1.0,
+    ];
+    let half_length = t.tread_radius * 0.5 * (at_load.alpha2 - at_load.alpha1);
+    (rel, m.loads.m3, turn * half_length)
+}
+
 /// Check 1b, coarse version for CI (the ignored test below is the full one): 10 N, R = 5 m,
 /// 0.5 m/s, N = 1024, 0.6 m of travel, half the stability limit. Measured: P −0.51 %, turn
 /// force −0.61 %, α1 +17.3 %, α2 +18.8 % (the first-order edge error of two nodes per half
 /// contact; it halves with N, see below).
 #[test]
 fn check1b_coarse_on_a_circle() {
-    let (t, _) = rolling();
-    let (load, radius, speed) = (10.0, 5.0, 0.5);
-    let st = circle(load, radius, speed);
-    let centripetal = t.wheel_mass * speed * speed / radius;
-    let m = simulate(1024, &st, 240.0, 0.6, 0.5);
-    let at_load = circle(m.loads.p, radius, speed);
-    let p = m.loads.p / st.loads.p - 1.0;
-    let turn = (m.loads.f2 - centripetal) / (at_load.loads.f2 - centripetal) - 1.0;
-    let (a1, a2) = (
-        m.alpha1 / at_load.alpha1 - 1.0,
-        m.alpha2 / at_load.alpha2 - 1.0,
-    );
+    let ([p, turn, a1, a2], ..) = check1b_run(1024, 0.6);
     eprintln!("P {p:+.4}, turn force {turn:+.4}, α1 {a1:+.4}, α2 {a2:+.4}");
     assert!(p.abs() < 7e-3, "P {p:+.4}");
     assert!(turn.abs() < 8e-3, "turn force {turn:+.4}");
@@ -107,8 +121,8 @@ fn check1b_coarse_on_a_circle() {
 ///
 /// The speed is low so that the turn force (0.62 N) is not the small difference of two large
 /// forces: at 0.5 m/s `mRω²` is 1.0 N. At 2 m/s (16.6 N) the simulated F2 wanders slowly by
-/// ±0.001 N at 16.37 (fractional) steps per passage and ±0.02 N at 16 (D5.15c); at 0.5 m/s the means over
-/// successive quarter metres agree to 1e-5 N.
+/// ±0.001 N at 16.37 (fractional) steps per passage and ±0.02 N at 16 (D5.15c); at 0.5 m/s the
+/// means over successive quarter metres agree to 1e-5 N.
 ///
 /// Measured (N = 1024 / 2048 / 4096): P −0.51 / −0.33 / −0.29 %; turn force −0.61 / −0.49 /
 /// −0.45 % (the geometric nonlinearity of D5.25 at 10 N is −0.3 to −0.4 %); α1 +17.27 / +8.63
@@ -118,20 +132,10 @@ fn check1b_coarse_on_a_circle() {
 #[test]
 #[ignore]
 fn check1b_circle_converges_to_the_steady_state() {
-    let (t, _) = rolling();
-    let (load, radius, speed) = (10.0, 5.0, 0.5);
-    let st = circle(load, radius, speed);
-    let centripetal = t.wheel_mass * speed * speed / radius;
+    let (load, radius, speed) = CHECK1B;
     let mut rels = Vec::new();
     for n in [1024, 2048, 4096] {
-        let m = simulate(n, &st, 240.0, 1.0, 0.5);
-        let at_load = circle(m.loads.p, radius, speed);
-        let rel = [
-            m.loads.p / st.loads.p - 1.0,
-            (m.loads.f2 - centripetal) / (at_load.loads.f2 - centripetal) - 1.0,
-            m.alpha1 / at_load.alpha1 - 1.0,
-            m.alpha2 / at_load.alpha2 - 1.0,
-        ];
+        let (rel, m3, moment_scale) = check1b_run(n, 1.0);
         eprintln!(
             "| {load} N | R = {radius} m | {speed} m/s | {n} | {:+.3} % | {:+.3} % | {:+.3} % | {:+.3} % |",
             100.0 * rel[0],
@@ -140,12 +144,9 @@ fn check1b_circle_converges_to_the_steady_state() {
             100.0 * rel[3]
         );
         rels.push(rel);
-        let half_length = t.tread_radius * 0.5 * (at_load.alpha2 - at_load.alpha1);
-        let moment_scale = (at_load.loads.f2 - centripetal) * half_length;
         assert!(
-            m.loads.m3.abs() < 5e-3 * moment_scale,
-            "M3 {} N·m against {moment_scale} N·m",
-            m.loads.m3
+            m3.abs() < 5e-3 * moment_scale,
+            "M3 {m3} N·m against {moment_scale} N·m"
         );
     }
     let fine = rels[2];

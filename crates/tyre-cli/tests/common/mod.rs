@@ -311,22 +311,14 @@ impl Png {
     /// otherwise).
     pub fn read(path: &Path) -> Self {
         let decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
-        let mut reader = decoder.read_info().expect("a PNG header");
-        let mut buf = vec![0; reader.output_buffer_size()];
-        let info = reader.next_frame(&mut buf).expect("a decodable PNG frame");
-        let channels = match info.color_type {
-            png::ColorType::Rgb => 3,
-            png::ColorType::Rgba => 4,
-            other => panic!("unexpected colour type {other:?}"),
-        };
-        assert_eq!(info.bit_depth, png::BitDepth::Eight);
-        buf.truncate(info.buffer_size());
-        Self {
-            width: info.width,
-            height: info.height,
-            channels,
-            data: buf,
-        }
+        Self::decode(decoder, |info| {
+            assert_eq!(info.bit_depth, png::BitDepth::Eight);
+            match info.color_type {
+                png::ColorType::Rgb => 3,
+                png::ColorType::Rgba => 4,
+                other => panic!("unexpected colour type {other:?}"),
+            }
+        })
     }
 
     /// Any colour PNG (a browser's screenshot), expanded to 8 bits per channel (palettes
@@ -334,11 +326,23 @@ impl Png {
     pub fn read_expanded(path: &Path) -> Self {
         let mut decoder = png::Decoder::new(std::fs::File::open(path).unwrap());
         decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
-        let mut reader = decoder.read_info().unwrap();
+        Self::decode(decoder, |info| {
+            let channels = info.color_type.samples();
+            assert!(channels >= 3, "{:?}", info.color_type);
+            channels
+        })
+    }
+
+    /// The first frame of `decoder`, with `channels` giving (or rejecting) the channel count of
+    /// its output format.
+    fn decode(
+        decoder: png::Decoder<std::fs::File>,
+        channels: impl Fn(&png::OutputInfo) -> usize,
+    ) -> Self {
+        let mut reader = decoder.read_info().expect("a PNG header");
         let mut buf = vec![0; reader.output_buffer_size()];
-        let info = reader.next_frame(&mut buf).unwrap();
-        let channels = info.color_type.samples();
-        assert!(channels >= 3, "{:?}", info.color_type);
+        let info = reader.next_frame(&mut buf).expect("a decodable PNG frame");
+        let channels = channels(&info);
         buf.truncate(info.buffer_size());
         Self {
             width: info.width,

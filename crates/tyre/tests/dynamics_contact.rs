@@ -509,6 +509,32 @@ fn study_benchmark_time_step() {
     }
 }
 
+/// The time mean of the leading edge (D5.16: sub-sampled within each piece, since a node lands
+/// with a finite vertical speed and the square root of the first free node's gap is not smooth
+/// at a touchdown) hardly depends on the time step: in the benchmark's case (N = 128, 300 N,
+/// ε = 1°, 20 m/s), α1 at 4.38 steps per node passage is within 0.1 % of α1 at 16.38 (measured
+/// over 1 s: −0.02 %; it was +0.56 % with the trapezoid rule over the pieces).
+#[test]
+fn leading_edge_mean_hardly_depends_on_the_time_step() {
+    let case = |m| Case {
+        load: 300.0,
+        eps_deg: 1.0,
+        speed: 20.0,
+        n: 128,
+        m,
+        c_e: C_E_CHECK1,
+        warm: 4.0,
+        avg: 0.25,
+    };
+    let (coarse, fine) = (check1(case(4)), check1(case(16)));
+    let change = (1.0 + coarse.rel[3]) / (1.0 + fine.rel[3]) - 1.0;
+    assert!(
+        change.abs() < 1e-3,
+        "α1 changes by {:+.3} %",
+        100.0 * change
+    );
+}
+
 /// The time-step error at 20 m/s, 30 N, ε = 0.25°, N = 2048: 2, 4, 8 and 16 steps per node
 /// passage plus `PHASE` (D5.20: at 20 m/s the stability limit is 1.6 steps per passage).
 #[test]

@@ -45,6 +45,11 @@ pub const MAX_EVENTS: usize = 6;
 /// of the full-step detection are linear interpolations, whose error is of the same order.
 const PREDICTION_TOLERANCE: f64 = 0.05;
 
+/// Midpoint sub-intervals per piece of the time mean of the leading sub-node edge (D5.16): a
+/// node lands with a finite vertical speed, so the gap of the first free node falls to zero
+/// linearly and its square root, which the edge fit reads, is not smooth at the piece's end.
+const LEADING_EDGE_SAMPLES: usize = 8;
+
 /// Prescribed hub motion of the rig (straight path, position control).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct RigDrive {
@@ -222,6 +227,9 @@ pub struct RigSim<'m> {
     /// Damping rate `c_E/(ρr)` of the steady-state-preserving damping (D5.24), 1/s.
     damping_rate: f64,
     damp: Vec<V3>,
+    /// The longest stuck run `(first, length)` of the current contact set, as of the last
+    /// [`RigSim::refresh`].
+    run: Option<(usize, usize)>,
 }
 
 fn interp(alpha: &[f64], y: &[f64], a: f64) -> f64 {
@@ -456,6 +464,7 @@ impl<'m> RigSim<'m> {
             release: ReleaseRule::default(),
             damping_rate: 0.0,
             damp: vec![[0.0; 3]; n],
+            run: None,
         };
         // Re-impose the links on the free nodes and the velocity constraints.
         sim.contact.weights(model.inv_node_mass(), &mut sim.w);
@@ -575,13 +584,19 @@ impl<'m> RigSim<'m> {
     }
 
     /// Accelerations, link multipliers, reactions, edges and loads at the current state.
+    /// `self.links` must hold the links of the current positions (every caller has just
+    /// computed them, or restored a state together with them).
     fn refresh(&mut self) {
         let model = self.model;
         let st = &mut self.state;
         if !st.accel_valid {
             model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
         }
-        links(&st.pos, &mut self.links);
+        debug_assert!({
+            let mut fresh = vec![[0.0; 3]; st.pos.len()];
+            links(&st.pos, &mut fresh);
+            fresh == self.links
+        });
         self.solver.link_multipliers(
             &self.links,
             &st.vel,
@@ -628,7 +643,8 @@ impl<'m> RigSim<'m> {
         }
         let disc = st.disc;
         let time = st.time;
-        let [a1, a2, n1, n2] = self.edges();
+        self.run = self.longest_run();
+        let [a1, a2, n1, n2] = self.edges(self.run);
         self.sample = self.make_sample(dg, gf, gm3, [a1, a2, n1, n2], disc, time);
     }
 
@@ -694,15 +710,15 @@ impl<'m> RigSim<'m> {
         }
     }
 
-    /// Sub-node edges (D5.16) of the longest stuck run (forward rolling).
-    fn edges(&self) -> [f64; 4] {
+    /// The longest run of stuck nodes `(first, length)`, `None` when no node or every node is
+    /// stuck.
+    fn longest_run(&self) -> Option<(usize, usize)> {
         let n = self.model.nodes();
-        let h = self.model.spacing();
         let stuck = &self.contact.stuck;
-        // Longest run: start j with j−1 free.
+        // A run starts at j with j−1 free.
         let mut best = (0usize, 0usize);
         for j in 0..n {
-            if stuck[j] && !stuck[(j + n - 1) % n] {
+            if stuck[j] && !stuck[prev(j, n)] {
                 let mut len = 0;
                 while len < n && stuck[(j + len) % n] {
                     len += 1;
@@ -712,29 +728,84 @@ impl<'m> RigSim<'m> {
                 }
             }
         }
-        if best.1 == 0 || best.1 == n {
-            return [f64::NAN; 4];
-        }
-        let theta = self.state.disc.spin;
-        let alpha = |k: isize| {
-            let j = best.0 as isize;
-            wrap_angle(theta + h * j as f64 - FRAC_PI_2) + h * (k - j) as f64
+        (best.1 > 0 && best.1 < n).then_some(best)
+    }
+
+    /// The contact angle `α = θ + φ_k − π/2` (rad) of node `first + offset` of a run that starts
+    /// at node `first`, at spin `theta`, continuous across the run.
+    fn run_alpha(&self, first: usize, offset: isize, theta: f64) -> f64 {
+        let h = self.model.spacing();
+        wrap_angle(theta + h * first as f64 - FRAC_PI_2) + h * offset as f64
+    }
+
+    /// The sub-node edge (D5.16) at one end of the stuck run `(first, len)`: the `−α` end
+    /// (`minus`, between nodes `first − 1` and `first`) or the `+α` end, from the heights
+    /// `z(node)` (m) of the two free nodes beyond it at spin `theta` (rad); clamped to the
+    /// interval between the edge node and its free neighbour.
+    fn run_edge(
+        &self,
+        (first, len): (usize, usize),
+        minus: bool,
+        z: impl Fn(usize) -> f64,
+        theta: f64,
+    ) -> f64 {
+        let n = self.model.nodes() as isize;
+        let (edge, out) = if minus {
+            (0, -1)
+        } else {
+            (len as isize - 1, 1)
         };
-        let idx = |k: isize| k.rem_euclid(n as isize) as usize;
-        let z = |k: isize| self.state.pos[idx(k)][2];
-        let first = best.0 as isize;
-        let last = first + best.1 as isize - 1;
-        // The edge lies between the first free node and its stuck neighbour.
-        let a1 = contact::sub_node_edge(
-            alpha(first - 1),
-            z(first - 1),
-            alpha(first - 2),
-            z(first - 2),
-        )
-        .clamp(alpha(first - 1), alpha(first));
-        let a2 = contact::sub_node_edge(alpha(last + 1), z(last + 1), alpha(last + 2), z(last + 2))
-            .clamp(alpha(last), alpha(last + 1));
-        [a1, a2, alpha(first) - 0.5 * h, alpha(last) + 0.5 * h]
+        let node = |k: isize| (first as isize + k).rem_euclid(n) as usize;
+        let alpha = |k: isize| self.run_alpha(first, k, theta);
+        let (k1, k2) = (edge + out, edge + 2 * out);
+        let (lo, hi) = if minus { (k1, edge) } else { (edge, k1) };
+        contact::sub_node_edge(alpha(k1), z(node(k1)), alpha(k2), z(node(k2)))
+            .clamp(alpha(lo), alpha(hi))
+    }
+
+    /// Sub-node edges (D5.16) and whole-node edges of the run `run` (forward rolling):
+    /// `[α1, α2, α_first − h/2, α_last + h/2]`, NaN without a run.
+    fn edges(&self, run: Option<(usize, usize)>) -> [f64; 4] {
+        let Some((first, len)) = run else {
+            return [f64::NAN; 4];
+        };
+        let pos = &self.state.pos;
+        let theta = self.state.disc.spin;
+        let z = |k: usize| pos[k][2];
+        let h = self.model.spacing();
+        [
+            self.run_edge((first, len), true, z, theta),
+            self.run_edge((first, len), false, z, theta),
+            self.run_alpha(first, 0, theta) - 0.5 * h,
+            self.run_alpha(first, len as isize - 1, theta) + 0.5 * h,
+        ]
+    }
+
+    /// The time mean of the leading sub-node edge over the piece just integrated (from
+    /// `self.backup` to `self.state`, with the contact set of `self.run`), by the midpoint rule
+    /// on [`LEADING_EDGE_SAMPLES`] sub-intervals, each node's height and the spin interpolated
+    /// by cubic Hermite from their values and rates at the two ends (D5.16). Returns whether
+    /// the leading edge is the `−α` one (`θ̇ ≥ 0`) and the mean, rad.
+    fn leading_edge_mean(&self, piece: f64) -> Option<(bool, f64)> {
+        let run = self.run?;
+        let (s0, s1) = (&self.backup, &self.state);
+        let minus = s1.disc.spin_rate >= 0.0;
+        let mut sum = 0.0;
+        for i in 0..LEADING_EDGE_SAMPLES {
+            let t = (i as f64 + 0.5) / LEADING_EDGE_SAMPLES as f64;
+            let hermite = |y0: f64, d0: f64, y1: f64, d1: f64| {
+                let (t2, t3) = (t * t, t * t * t);
+                (2.0 * t3 - 3.0 * t2 + 1.0) * y0
+                    + (t3 - 2.0 * t2 + t) * piece * d0
+                    + (3.0 * t2 - 2.0 * t3) * y1
+                    + (t3 - t2) * piece * d1
+            };
+            let z = |k: usize| hermite(s0.pos[k][2], s0.vel[k][2], s1.pos[k][2], s1.vel[k][2]);
+            let (d0, d1) = (&s0.disc, &s1.disc);
+            let theta = hermite(d0.spin, d0.spin_rate, d1.spin, d1.spin_rate);
+            sum += self.run_edge(run, minus, z, theta);
+        }
+        Some((minus, sum / LEADING_EDGE_SAMPLES as f64))
     }
 
     /// The damping accelerations of the free nodes at the current state into `self.damp`, and
@@ -919,6 +990,7 @@ impl<'m> RigSim<'m> {
 
     fn restore(&mut self) {
         self.state.clone_from(&self.backup);
+        links(&self.state.pos, &mut self.links);
         self.path = self.backup_path;
         self.contact.clone_from(&self.backup_contact);
         self.f.copy_from_slice(&self.backup_f);
@@ -974,10 +1046,19 @@ impl<'m> RigSim<'m> {
         let mut best: Option<(f64, usize)> = None;
         for j in 0..n {
             let z = st.pos[j][2];
-            if self.contact.stuck[j] || z <= 0.0 || !self.may_land(&self.contact, j) {
+            if self.contact.stuck[j] || z <= 0.0 {
                 continue;
             }
-            let Some(tau) = first_root(0.5 * self.z_accel[j], st.vel[j][2], z) else {
+            // A node cannot reach the plane within `span` if it is higher than its downward
+            // speed and acceleration can carry it (most nodes: this skips the root).
+            let (vz, az) = (st.vel[j][2], self.z_accel[j]);
+            if z > span * ((-vz).max(0.0) + 0.5 * span * (-az).max(0.0)) {
+                continue;
+            }
+            if !self.may_land(&self.contact, j) {
+                continue;
+            }
+            let Some(tau) = first_root(0.5 * az, vz, z) else {
                 continue;
             };
             if tau < span && best.map_or(true, |(b, _)| tau < b) {
@@ -1107,6 +1188,7 @@ impl<'m> RigSim<'m> {
         let mut pieces = 1;
         while matches!(result, Err(DynamicsError::ConstraintSolve { .. })) && pieces < 8 {
             self.state.clone_from(&self.step_start.0);
+            links(&self.state.pos, &mut self.links);
             self.contact.clone_from(&self.step_start.1);
             self.path = self.step_start.2;
             self.counts = counts;
@@ -1137,6 +1219,23 @@ impl<'m> RigSim<'m> {
         let w = 0.5 * piece / self.dt;
         self.step_average.accumulate(start, w);
         self.step_average.accumulate(&self.sample, w);
+        // The leading edge by the sub-sampled mean instead (D5.16).
+        if let Some((minus, mean)) = self.leading_edge_mean(piece) {
+            let (average, a, b) = if minus {
+                (
+                    &mut self.step_average.alpha1,
+                    start.alpha1,
+                    self.sample.alpha1,
+                )
+            } else {
+                (
+                    &mut self.step_average.alpha2,
+                    start.alpha2,
+                    self.sample.alpha2,
+                )
+            };
+            *average += 2.0 * w * mean - w * (a + b);
+        }
     }
 
     /// Advances by `span` (s), resolving the contact events inside it (D5.15c). A piece is

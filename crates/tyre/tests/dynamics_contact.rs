@@ -509,13 +509,17 @@ fn study_benchmark_time_step() {
     }
 }
 
-/// The time mean of the leading edge (D5.16: sub-sampled within each piece, since a node lands
-/// with a finite vertical speed and the square root of the first free node's gap is not smooth
-/// at a touchdown) hardly depends on the time step: in the benchmark's case (N = 128, 300 N,
-/// ε = 1°, 20 m/s), α1 at 4.38 steps per node passage is within 0.1 % of α1 at 16.38 (measured
-/// over 1 s: −0.02 %; it was +0.56 % with the trapezoid rule over the pieces).
+/// The sub-node edges (D5.16) hardly depend on the time step. In the benchmark's case
+/// (N = 128, 300 N, ε = 1°, 20 m/s), against 16.38 steps per node passage:
+/// * α1 at 4.38 steps within 0.1 % (measured over 1 s: −0.02 %; +0.56 % with the trapezoid
+///   rule over the pieces). Its time mean is sub-sampled within each piece, because a node
+///   lands with a finite vertical speed and the root of the first free node's gap is not smooth
+///   at a touchdown.
+/// * α2 at 4.38 steps within 0.4 % (measured over 1 s: −0.24 %; +0.76 % without the
+///   correction). It reads the heights of the released nodes corrected for the Störmer–Verlet
+///   lag `(Δt²/12)a_z` of a node started from rest.
 #[test]
-fn leading_edge_mean_hardly_depends_on_the_time_step() {
+fn sub_node_edges_hardly_depend_on_the_time_step() {
     let case = |m| Case {
         load: 300.0,
         eps_deg: 1.0,
@@ -527,11 +531,16 @@ fn leading_edge_mean_hardly_depends_on_the_time_step() {
         avg: 0.25,
     };
     let (coarse, fine) = (check1(case(4)), check1(case(16)));
-    let change = (1.0 + coarse.rel[3]) / (1.0 + fine.rel[3]) - 1.0;
+    let change = |k: usize| (1.0 + coarse.rel[k]) / (1.0 + fine.rel[k]) - 1.0;
     assert!(
-        change.abs() < 1e-3,
+        change(3).abs() < 1e-3,
         "α1 changes by {:+.3} %",
-        100.0 * change
+        100.0 * change(3)
+    );
+    assert!(
+        change(4).abs() < 4e-3,
+        "α2 changes by {:+.3} %",
+        100.0 * change(4)
     );
 }
 

@@ -771,11 +771,17 @@ impl<'m> RigSim<'m> {
         };
         let pos = &self.state.pos;
         let theta = self.state.disc.spin;
-        let z = |k: usize| pos[k][2];
         let h = self.model.spacing();
+        // At the trailing edge the heights corrected for the lag of Störmer–Verlet (D5.16):
+        // `z + (Δt²/12) a_z`, with `a_z` the node's vertical acceleration.
+        let leading_minus = self.state.disc.spin_rate >= 0.0;
+        let lag = self.dt * self.dt / 12.0;
+        let za = &self.z_accel;
+        let height =
+            |corrected: bool| move |k: usize| pos[k][2] + if corrected { lag * za[k] } else { 0.0 };
         [
-            self.run_edge((first, len), true, z, theta),
-            self.run_edge((first, len), false, z, theta),
+            self.run_edge((first, len), true, height(!leading_minus), theta),
+            self.run_edge((first, len), false, height(leading_minus), theta),
             self.run_alpha(first, 0, theta) - 0.5 * h,
             self.run_alpha(first, len as isize - 1, theta) + 0.5 * h,
         ]

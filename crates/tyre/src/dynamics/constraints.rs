@@ -65,13 +65,13 @@ pub(crate) struct LinkSolver {
     rhs: Vec<f64>,
     x: Vec<f64>,
     lambda: Vec<f64>,
-    /// Links of the trial configuration.
-    trial: Vec<V3>,
     /// Factorisation of `J W Jᵀ` at `sym_links`, `sym_w` (valid when `sym_valid`).
     symmetric: Tridiagonal,
     sym_links: Vec<V3>,
     sym_w: Vec<f64>,
     sym_valid: bool,
+    /// Links of the current Newton iterate of the position projection.
+    trial: Vec<V3>,
     /// Factorisation of the exact Newton Jacobian.
     exact: Tridiagonal,
 }
@@ -406,11 +406,11 @@ impl LinkSolver {
             rhs: vec![0.0; n],
             x: vec![0.0; n],
             lambda: vec![0.0; n],
-            trial: vec![[0.0; 3]; n],
             symmetric: Tridiagonal::new(n),
             sym_links: vec![[0.0; 3]; n],
             sym_w: vec![0.0; n],
             sym_valid: false,
+            trial: vec![[0.0; 3]; n],
             exact: Tridiagonal::new(n),
         }
     }
@@ -537,14 +537,16 @@ impl LinkSolver {
         let mut previous = f64::INFINITY;
         // Links of the current iterate; pos is updated in place by the accumulated correction.
         loop {
-            links(pos, &mut self.trial);
+            // The links of the current iterate and their residuals, in one pass.
             let mut worst = 0.0_f64;
             for k in 0..n {
-                if w.link(k, next(k, n)).is_none() {
+                let kp = next(k, n);
+                let d = sub(pos[kp], pos[k]);
+                self.trial[k] = d;
+                if w.link(k, kp).is_none() {
                     self.rhs[k] = 0.0;
                     continue;
                 }
-                let d = self.trial[k];
                 let c = dot(d, d) - l0sq;
                 worst = worst.max(c.abs());
                 self.rhs[k] = -c;

@@ -731,32 +731,33 @@ impl<'m> RigSim<'m> {
         (best.1 > 0 && best.1 < n).then_some(best)
     }
 
-    /// The contact angle `α = θ + φ_k − π/2` (rad) of node `first + offset` of a run that starts
-    /// at node `first`, at spin `theta`, continuous across the run.
-    fn run_alpha(&self, first: usize, offset: isize, theta: f64) -> f64 {
-        let h = self.model.spacing();
-        wrap_angle(theta + h * first as f64 - FRAC_PI_2) + h * offset as f64
+    /// The contact angle `α = θ + φ_first − π/2` (rad, wrapped to (−π, π]) of node `first` at
+    /// spin `theta`; node `first + k` of its run is at `α + kh`.
+    fn run_alpha(&self, first: usize, theta: f64) -> f64 {
+        wrap_angle(theta + self.model.spacing() * first as f64 - FRAC_PI_2)
     }
 
     /// The sub-node edge (D5.16) at one end of the stuck run `(first, len)`: the `−α` end
     /// (`minus`, between nodes `first − 1` and `first`) or the `+α` end, from the heights
-    /// `z(node)` (m) of the two free nodes beyond it at spin `theta` (rad); clamped to the
-    /// interval between the edge node and its free neighbour.
+    /// `z(node)` (m) of the two free nodes beyond it, with node `first` at contact angle
+    /// `alpha_first` (rad); clamped to the interval between the edge node and its free
+    /// neighbour.
     fn run_edge(
         &self,
         (first, len): (usize, usize),
         minus: bool,
         z: impl Fn(usize) -> f64,
-        theta: f64,
+        alpha_first: f64,
     ) -> f64 {
         let n = self.model.nodes() as isize;
+        let h = self.model.spacing();
         let (edge, out) = if minus {
             (0, -1)
         } else {
             (len as isize - 1, 1)
         };
         let node = |k: isize| (first as isize + k).rem_euclid(n) as usize;
-        let alpha = |k: isize| self.run_alpha(first, k, theta);
+        let alpha = |k: isize| alpha_first + h * k as f64;
         let (k1, k2) = (edge + out, edge + 2 * out);
         let (lo, hi) = if minus { (k1, edge) } else { (edge, k1) };
         contact::sub_node_edge(alpha(k1), z(node(k1)), alpha(k2), z(node(k2)))
@@ -779,11 +780,12 @@ impl<'m> RigSim<'m> {
         let za = &self.z_accel;
         let height =
             |corrected: bool| move |k: usize| pos[k][2] + if corrected { lag * za[k] } else { 0.0 };
+        let alpha_first = self.run_alpha(first, theta);
         [
-            self.run_edge((first, len), true, height(!leading_minus), theta),
-            self.run_edge((first, len), false, height(leading_minus), theta),
-            self.run_alpha(first, 0, theta) - 0.5 * h,
-            self.run_alpha(first, len as isize - 1, theta) + 0.5 * h,
+            self.run_edge((first, len), true, height(!leading_minus), alpha_first),
+            self.run_edge((first, len), false, height(leading_minus), alpha_first),
+            alpha_first - 0.5 * h,
+            alpha_first + h * (len as f64 - 0.5),
         ]
     }
 
@@ -796,6 +798,9 @@ impl<'m> RigSim<'m> {
         let run = self.run?;
         let (s0, s1) = (&self.backup, &self.state);
         let minus = s1.disc.spin_rate >= 0.0;
+        let (d0, d1) = (&s0.disc, &s1.disc);
+        // Node `first` at the piece's start; the spin is interpolated relative to it.
+        let alpha_start = self.run_alpha(run.0, d0.spin);
         let mut sum = 0.0;
         for i in 0..LEADING_EDGE_SAMPLES {
             let t = (i as f64 + 0.5) / LEADING_EDGE_SAMPLES as f64;
@@ -807,9 +812,8 @@ impl<'m> RigSim<'m> {
                     + (t3 - t2) * piece * d1
             };
             let z = |k: usize| hermite(s0.pos[k][2], s0.vel[k][2], s1.pos[k][2], s1.vel[k][2]);
-            let (d0, d1) = (&s0.disc, &s1.disc);
-            let theta = hermite(d0.spin, d0.spin_rate, d1.spin, d1.spin_rate);
-            sum += self.run_edge(run, minus, z, theta);
+            let turned = hermite(0.0, d0.spin_rate, d1.spin - d0.spin, d1.spin_rate);
+            sum += self.run_edge(run, minus, z, alpha_start + turned);
         }
         Some((minus, sum / LEADING_EDGE_SAMPLES as f64))
     }

@@ -126,40 +126,43 @@ impl Tridiagonal {
     /// also right for an open matrix).
     fn factor_from(&mut self, start: Option<usize>, sub: &[f64], diag: &[f64], sup: &[f64]) {
         let n = diag.len();
-        self.lower.copy_from_slice(sub);
         self.start = start;
         match start {
             Some(s) => {
-                self.upper.copy_from_slice(sup);
-                // Rows of the sweep `i = 0 … n−1` are nodes `s + i (mod n)`; sub[s] = 0 and
-                // sup[s − 1] = 0, so neither end needs a special case. The top recurrence
-                // covers rows 0 … t−1, the bottom one rows n−1 … t+1; they meet at row t.
+                // Row i of the sweep is node `s + i (mod n)`; the open case keeps its arrays in
+                // sweep order (`z` holds the diagonal). sub[s] = 0 and sup[s − 1] = 0, so
+                // neither end needs a special case. The top recurrence covers rows 0 … t−1, the
+                // bottom one rows n−1 … t+1; they meet at row t.
+                rotate_into(&mut self.lower, sub, s);
+                rotate_into(&mut self.upper, sup, s);
+                rotate_into(&mut self.z, diag, s);
+                let (lower, upper, d) = (&self.lower[..n], &self.upper[..n], &self.z[..n]);
+                let (inv, cp) = (&mut self.inv[..n], &mut self.cp[..n]);
                 let t = (n - 1) / 2;
-                let row = |i: usize| if s + i >= n { s + i - n } else { s + i };
                 let (mut cp_top, mut ap_bottom) = (0.0, 0.0);
                 for i in 0..t {
-                    let (kt, kb) = (row(i), row(n - 1 - i));
-                    let dt = 1.0 / (diag[kt] - sub[kt] * cp_top);
-                    let db = 1.0 / (diag[kb] - sup[kb] * ap_bottom);
-                    self.inv[kt] = dt;
-                    self.inv[kb] = db;
-                    cp_top = sup[kt] * dt;
-                    ap_bottom = sub[kb] * db;
-                    self.cp[kt] = cp_top;
-                    self.cp[kb] = ap_bottom;
+                    let b = n - 1 - i;
+                    let dt = 1.0 / (d[i] - lower[i] * cp_top);
+                    let db = 1.0 / (d[b] - upper[b] * ap_bottom);
+                    inv[i] = dt;
+                    inv[b] = db;
+                    cp_top = upper[i] * dt;
+                    ap_bottom = lower[b] * db;
+                    cp[i] = cp_top;
+                    cp[b] = ap_bottom;
                 }
                 if n - 1 - t > t {
                     // Even n: one more row from the bottom, t + 1.
-                    let kb = row(t + 1);
-                    let db = 1.0 / (diag[kb] - sup[kb] * ap_bottom);
-                    self.inv[kb] = db;
-                    ap_bottom = sub[kb] * db;
-                    self.cp[kb] = ap_bottom;
+                    let b = t + 1;
+                    let db = 1.0 / (d[b] - upper[b] * ap_bottom);
+                    inv[b] = db;
+                    ap_bottom = lower[b] * db;
+                    cp[b] = ap_bottom;
                 }
-                let km = row(t);
-                self.inv[km] = 1.0 / (diag[km] - sub[km] * cp_top - sup[km] * ap_bottom);
+                inv[t] = 1.0 / (d[t] - lower[t] * cp_top - upper[t] * ap_bottom);
             }
             None => {
+                self.lower.copy_from_slice(sub);
                 // Sherman–Morrison: A = A′ + u vᵀ, u = (γ, 0, …, 0, α), v = (1, 0, …, 0, β/γ).
                 let alpha = sup[n - 1]; // (n−1, 0)
                 let beta = sub[0]; // (0, n−1)
@@ -204,42 +207,43 @@ impl Tridiagonal {
         let (lower, inv, cp) = (&self.lower, &self.inv, &self.cp);
         match self.start {
             Some(s) => {
-                // The twisted sweep of `factor_from`: eliminate from both ends to row t, solve
-                // it, substitute back outwards.
-                let upper = &self.upper;
+                // The twisted sweep of `factor_from` in sweep order: eliminate from both ends to
+                // row t, solve it, substitute back outwards; then back to node order.
+                rotate_into(x, rhs, s);
+                let (lower, upper, inv, cp) = (&lower[..n], &self.upper[..n], &inv[..n], &cp[..n]);
+                let x = &mut x[..n];
                 let t = (n - 1) / 2;
-                let row = |i: usize| if s + i >= n { s + i - n } else { s + i };
                 let (mut y_top, mut z_bottom) = (0.0, 0.0);
                 for i in 0..t {
-                    let (kt, kb) = (row(i), row(n - 1 - i));
-                    y_top = (rhs[kt] - lower[kt] * y_top) * inv[kt];
-                    z_bottom = (rhs[kb] - upper[kb] * z_bottom) * inv[kb];
-                    x[kt] = y_top;
-                    x[kb] = z_bottom;
+                    let b = n - 1 - i;
+                    y_top = (x[i] - lower[i] * y_top) * inv[i];
+                    z_bottom = (x[b] - upper[b] * z_bottom) * inv[b];
+                    x[i] = y_top;
+                    x[b] = z_bottom;
                 }
                 let even = n - 1 - t > t;
                 if even {
-                    let kb = row(t + 1);
-                    z_bottom = (rhs[kb] - upper[kb] * z_bottom) * inv[kb];
-                    x[kb] = z_bottom;
+                    let b = t + 1;
+                    z_bottom = (x[b] - upper[b] * z_bottom) * inv[b];
+                    x[b] = z_bottom;
                 }
-                let km = row(t);
-                let x_mid = (rhs[km] - lower[km] * y_top - upper[km] * z_bottom) * inv[km];
-                x[km] = x_mid;
+                let x_mid = (x[t] - lower[t] * y_top - upper[t] * z_bottom) * inv[t];
+                x[t] = x_mid;
                 let (mut above, mut below) = (x_mid, x_mid);
                 if even {
-                    let kb = row(t + 1);
-                    below = x[kb] - cp[kb] * below;
-                    x[kb] = below;
+                    let b = t + 1;
+                    below = x[b] - cp[b] * below;
+                    x[b] = below;
                 }
                 let first_below = if even { t + 2 } else { t + 1 };
                 for i in 0..t {
-                    let (kt, kb) = (row(t - 1 - i), row(first_below + i));
-                    above = x[kt] - cp[kt] * above;
-                    x[kt] = above;
-                    below = x[kb] - cp[kb] * below;
-                    x[kb] = below;
+                    let (a, b) = (t - 1 - i, first_below + i);
+                    above = x[a] - cp[a] * above;
+                    x[a] = above;
+                    below = x[b] - cp[b] * below;
+                    x[b] = below;
                 }
+                x.rotate_right(s);
             }
             None => {
                 let mut y = 0.0;
@@ -267,19 +271,43 @@ impl Tridiagonal {
 /// ones and `σ = −1` the exact Newton Jacobian of the position projection.
 fn assemble<W: InvMass>([sub, diag, sup]: [&mut [f64]; 3], d: &[V3], a: &[V3], w: W, sign: f64) {
     let n = d.len();
-    for k in 0..n {
-        let kp = next(k, n);
-        let km = prev(k, n);
+    let (a, sub, diag, sup) = (&a[..n], &mut sub[..n], &mut diag[..n], &mut sup[..n]);
+    let s4 = 4.0 * sign;
+    for_each_cyclic(n, |k, km, kp| {
         let Some(ws) = w.link(k, kp) else {
             diag[k] = 1.0;
             sub[k] = 0.0;
             sup[k] = 0.0;
-            continue;
+            return;
         };
-        let s4 = 4.0 * sign;
-        diag[k] = s4 * ws * dot(d[k], a[k]);
-        sub[k] = -s4 * w.at(k) * dot(d[k], a[km]);
-        sup[k] = -s4 * w.at(kp) * dot(d[k], a[kp]);
+        let dk = d[k];
+        diag[k] = s4 * ws * dot(dk, a[k]);
+        sub[k] = -s4 * w.at(k) * dot(dk, a[km]);
+        sup[k] = -s4 * w.at(kp) * dot(dk, a[kp]);
+    });
+}
+
+/// `dst[i] = src[(s + i) mod n]`: `src` in the order of a sweep that starts at row `s`.
+fn rotate_into(dst: &mut [f64], src: &[f64], s: usize) {
+    let n = src.len();
+    dst[..n - s].copy_from_slice(&src[s..]);
+    dst[n - s..n].copy_from_slice(&src[..s]);
+}
+
+/// Calls `f(k, k − 1, k + 1)` (indices mod n) for `k = 0 … n − 1`, the two ends peeled off so
+/// that the loop body has neither a division nor a branch for the wrap-around.
+#[inline(always)]
+pub(crate) fn for_each_cyclic(n: usize, mut f: impl FnMut(usize, usize, usize)) {
+    match n {
+        0 => {}
+        1 => f(0, 0, 0),
+        _ => {
+            f(0, n - 1, 1);
+            for k in 1..n - 1 {
+                f(k, k - 1, k + 1);
+            }
+            f(n - 1, n - 2, 0);
+        }
     }
 }
 
@@ -306,14 +334,16 @@ pub(crate) fn prev(k: usize, n: usize) -> usize {
 /// `R_i −= 2w_i(x_{i−1}D_{i−1} − x_iD_i)` (positions, or velocities in the velocity projection).
 fn correct_positions<W: InvMass>(pos: &mut [V3], old: &[V3], w: W, x: &[f64]) {
     let n = pos.len();
-    for i in 0..n {
-        let im = prev(i, n);
-        let a = 2.0 * w.at(i) * x[im];
-        let b = 2.0 * w.at(i) * x[i];
+    let (old, x) = (&old[..n], &x[..n]);
+    for_each_cyclic(n, |i, im, _| {
+        let wi = 2.0 * w.at(i);
+        let (a, b) = (wi * x[im], wi * x[i]);
+        let (lm, li) = (old[im], old[i]);
+        let p = &mut pos[i];
         for c in 0..3 {
-            pos[i][c] -= a * old[im][c] - b * old[i][c];
+            p[c] -= a * lm[c] - b * li[c];
         }
-    }
+    });
 }
 
 /// Solves the cyclic tridiagonal system with `sub[i]` at `(i, i−1)`, `diag[i]`, `sup[i]` at
@@ -450,14 +480,14 @@ impl LinkSolver {
     ) {
         let n = l.len();
         self.ensure_symmetric(l, w);
-        for k in 0..n {
-            let kp = next(k, n);
-            self.rhs[k] = if w.link(k, kp).is_some() {
+        let out = &mut self.rhs[..n];
+        for_each_cyclic(n, |k, _, kp| {
+            out[k] = if w.link(k, kp).is_some() {
                 rhs(k, kp)
             } else {
                 0.0
             };
-        }
+        });
         self.symmetric.solve(&self.rhs, &mut self.x);
         self.lambda.copy_from_slice(&self.x);
     }
@@ -539,18 +569,18 @@ impl LinkSolver {
         loop {
             // The links of the current iterate and their residuals, in one pass.
             let mut worst = 0.0_f64;
-            for k in 0..n {
-                let kp = next(k, n);
+            let (trial, rhs) = (&mut self.trial[..n], &mut self.rhs[..n]);
+            for_each_cyclic(n, |k, _, kp| {
                 let d = sub(pos[kp], pos[k]);
-                self.trial[k] = d;
+                trial[k] = d;
                 if w.link(k, kp).is_none() {
-                    self.rhs[k] = 0.0;
-                    continue;
+                    rhs[k] = 0.0;
+                    return;
                 }
                 let c = dot(d, d) - l0sq;
                 worst = worst.max(c.abs());
-                self.rhs[k] = -c;
-            }
+                rhs[k] = -c;
+            });
             let res = worst / l0sq;
             // Converged, or stagnated at round-off (no more progress below 1e-11).
             if res < tol || iterations >= max_iter || (res < 1e-11 && res > 0.25 * previous) {

@@ -54,8 +54,8 @@ fn rig<'m>(model: &'m RingModel, st: &SteadyState, m: f64) -> RigSim<'m> {
 }
 
 /// Largest relative link residual `|c_k|/ℓ0²` (about twice the relative length error) of the
-/// links with at least one free end. The rig projects to 1e-9, and a landing node is then put
-/// on the plane (below 1e-10 with the earlier tolerance of 1e-12): the tests allow 2e-9.
+/// links with at least one free end. The rig projects to 1e-7, and a landing node is then put
+/// on the plane (below 1e-10 with the earlier tolerance of 1e-12): the tests allow 2e-7.
 fn free_link_residual(sim: &RigSim<'_>, model: &RingModel) -> f64 {
     let pos = sim.state().positions();
     let stuck = sim.stuck();
@@ -147,7 +147,7 @@ fn rolling_contact_has_one_touchdown_and_one_release_per_node_passage() {
                 assert_eq!(s.velocities()[j], [0.0; 3]);
             }
         }
-        assert!(free_link_residual(&sim, &model) < 2e-9);
+        assert!(free_link_residual(&sim, &model) < 2e-7);
     }
     let c = sim.event_counts();
     assert_eq!(c.overflows, 0);
@@ -187,7 +187,7 @@ fn damped_rolling_settles_to_a_periodic_state() {
     assert!(close(a.loads.p, b.loads.p, 1e-4), "{a:?} {b:?}");
     assert!(close(a.loads.f2, b.loads.f2, 1e-3), "{a:?} {b:?}");
     assert!(close(a.loads.m3, b.loads.m3, 1e-2), "{a:?} {b:?}");
-    assert!(free_link_residual(&sim, &model) < 2e-9);
+    assert!(free_link_residual(&sim, &model) < 2e-7);
 }
 
 #[test]

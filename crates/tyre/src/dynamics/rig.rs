@@ -30,12 +30,13 @@ use crate::geometry::wrap_angle;
 use crate::steady::SteadyState;
 
 /// Relative link-length tolerance `max|c_k|/ℓ0²` of the rig's position projection (a length
-/// error of 5e-10·ℓ0). Contact events already remove energy, so the round-off tolerance of
-/// the free ring (which conserves energy to O(Δt²)) buys nothing here. The check-1 means at
-/// N = 128 agree with those at 1e-12 to all printed digits (1e-5 relative, D5.15c), and a
-/// projection then takes 1.26 Newton iterations on average instead of 2.1 (6.38 steps per
-/// passage).
-const RIG_NEWTON_TOLERANCE: f64 = 1e-9;
+/// error of 5e-8·ℓ0, 0.7 nm at N = 128). Contact events already remove energy, so the round-off
+/// tolerance of the free ring (which conserves energy to O(Δt²)) buys nothing here, and the
+/// error of a step is far larger: the projection starts from a residual of 1e-5 to 1e-3 near
+/// the contact edges (D5.15c). The check-1 means at N = 128 agree with those at 1e-9 to all
+/// printed digits (1e-5 relative), and a projection then takes 0.98 Newton iterations on
+/// average instead of 1.66 (4.38 steps per passage).
+const RIG_NEWTON_TOLERANCE: f64 = 1e-7;
 
 /// At most this many contact events are resolved inside one step.
 pub const MAX_EVENTS: usize = 6;

@@ -271,20 +271,28 @@ impl Tridiagonal {
 /// ones and `σ = −1` the exact Newton Jacobian of the position projection.
 fn assemble<W: InvMass>([sub, diag, sup]: [&mut [f64]; 3], d: &[V3], a: &[V3], w: W, sign: f64) {
     let n = d.len();
-    let (a, sub, diag, sup) = (&a[..n], &mut sub[..n], &mut diag[..n], &mut sup[..n]);
+    if n == 0 {
+        return;
+    }
+    let a = &a[..n];
     let s4 = 4.0 * sign;
-    for_each_cyclic(n, |k, km, kp| {
-        let Some(ws) = w.link(k, kp) else {
-            diag[k] = 1.0;
-            sub[k] = 0.0;
-            sup[k] = 0.0;
-            return;
-        };
-        let dk = d[k];
-        diag[k] = s4 * ws * dot(dk, a[k]);
-        sub[k] = -s4 * w.at(k) * dot(dk, a[km]);
-        sup[k] = -s4 * w.at(kp) * dot(dk, a[kp]);
-    });
+    // The old links k − 1, k, k + 1 of row k, carried along.
+    let (mut am, mut ak) = (a[n - 1], a[0]);
+    let rows = sub.iter_mut().zip(diag.iter_mut()).zip(sup.iter_mut());
+    for (k, (((sk, dk), uk), &lk)) in rows.zip(d).enumerate() {
+        let kp = next(k, n);
+        let ap = a[kp];
+        if let Some(ws) = w.link(k, kp) {
+            *dk = s4 * ws * dot(lk, ak);
+            *sk = -s4 * w.at(k) * dot(lk, am);
+            *uk = -s4 * w.at(kp) * dot(lk, ap);
+        } else {
+            *dk = 1.0;
+            *sk = 0.0;
+            *uk = 0.0;
+        }
+        (am, ak) = (ak, ap);
+    }
 }
 
 /// `dst[i] = src[(s + i) mod n]`: `src` in the order of a sweep that starts at row `s`.
@@ -334,16 +342,20 @@ pub(crate) fn prev(k: usize, n: usize) -> usize {
 /// `R_i −= 2w_i(x_{i−1}D_{i−1} − x_iD_i)` (positions, or velocities in the velocity projection).
 fn correct_positions<W: InvMass>(pos: &mut [V3], old: &[V3], w: W, x: &[f64]) {
     let n = pos.len();
+    if n == 0 {
+        return;
+    }
     let (old, x) = (&old[..n], &x[..n]);
-    for_each_cyclic(n, |i, im, _| {
+    // Link i − 1 of node i, carried over from the previous node.
+    let (mut lm, mut xm) = (old[n - 1], x[n - 1]);
+    for (i, ((p, &li), &xi)) in pos.iter_mut().zip(old).zip(x).enumerate() {
         let wi = 2.0 * w.at(i);
-        let (a, b) = (wi * x[im], wi * x[i]);
-        let (lm, li) = (old[im], old[i]);
-        let p = &mut pos[i];
+        let (a, b) = (wi * xm, wi * xi);
         for c in 0..3 {
             p[c] -= a * lm[c] - b * li[c];
         }
-    });
+        (lm, xm) = (li, xi);
+    }
 }
 
 /// Solves the cyclic tridiagonal system with `sub[i]` at `(i, i−1)`, `diag[i]`, `sup[i]` at
@@ -470,23 +482,23 @@ impl LinkSolver {
         self.sym_valid = true;
     }
 
-    /// Solves `J W Jᵀ μ = rhs(k, k + 1)`, the symmetric link matrix of the links `l` (rhs 0 for
-    /// dropped links). The result is in `self.multipliers()`.
+    /// Solves `J W Jᵀ μ = b`, the symmetric link matrix of the links `l`, where `fill` writes
+    /// `b_k` for every link `k` into its argument (then set to 0 for dropped links). The result
+    /// is in `self.multipliers()`.
     pub(crate) fn solve_symmetric<W: InvMass>(
         &mut self,
         l: &[V3],
         w: W,
-        rhs: impl Fn(usize, usize) -> f64,
+        fill: impl FnOnce(&mut [f64]),
     ) {
         let n = l.len();
         self.ensure_symmetric(l, w);
-        let out = &mut self.rhs[..n];
+        let b = &mut self.rhs[..n];
+        fill(b);
         for_each_cyclic(n, |k, _, kp| {
-            out[k] = if w.link(k, kp).is_some() {
-                rhs(k, kp)
-            } else {
-                0.0
-            };
+            if w.link(k, kp).is_none() {
+                b[k] = 0.0;
+            }
         });
         self.symmetric.solve(&self.rhs, &mut self.x);
         self.lambda.copy_from_slice(&self.x);
@@ -606,13 +618,38 @@ impl LinkSolver {
         }
     }
 
+    /// `v ← v − scale·W J(q_old)ᵀλ` with the multipliers `λ` of the last solve and the links
+    /// `old` they were found for: with `scale = 1/Δt` after a position projection, the velocity
+    /// that carries the drift to the projected positions.
+    pub(crate) fn correct_velocities<W: InvMass>(
+        &mut self,
+        vel: &mut [V3],
+        old: &[V3],
+        w: W,
+        scale: f64,
+    ) {
+        let n = vel.len();
+        for (x, l) in self.x[..n].iter_mut().zip(&self.lambda) {
+            *x = scale * l;
+        }
+        correct_positions(vel, old, w, &self.x);
+    }
+
     /// Velocity projection (RATTLE second stage): `v ← v − W J(q)ᵀη` with `J(q)v = 0`, where
     /// `l` are the links `Δ_k` of `q`. Linear: one symmetric link solve. The multipliers `η`
     /// (kg, `η = (Δt/2)μ` in a RATTLE step) are in `self.multipliers()`.
     pub(crate) fn project_velocities<W: InvMass>(&mut self, vel: &mut [V3], l: &[V3], w: W) {
         let n = l.len();
         let v = &vel[..n];
-        self.solve_symmetric(l, w, |k, kp| 2.0 * dot(l[k], sub(v[kp], v[k])));
+        self.solve_symmetric(l, w, |b| {
+            // b_k = 2Δ_k·(v_{k+1} − v_k), with v_{k+1} carried along.
+            let mut vp = v[0];
+            for (k, (bk, lk)) in b.iter_mut().zip(l).enumerate().rev() {
+                let vk = v[k];
+                *bk = 2.0 * dot(*lk, sub(vp, vk));
+                vp = vk;
+            }
+        });
         correct_positions(&mut vel[..n], l, w, &self.x);
     }
 }

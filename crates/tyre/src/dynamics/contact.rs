@@ -54,12 +54,18 @@ impl LinkSolver {
         stuck: &[bool],
         w: &[f64],
     ) {
-        let zero = [0.0; 3];
-        self.solve_symmetric(l, w, |k, kp| {
-            let a1 = if stuck[kp] { zero } else { accel[kp] };
-            let a0 = if stuck[k] { zero } else { accel[k] };
-            let dd = sub(vel[kp], vel[k]);
-            2.0 * dot(l[k], sub(a1, a0)) + 2.0 * dot(dd, dd)
+        let n = l.len();
+        let (vel, accel, stuck) = (&vel[..n], &accel[..n], &stuck[..n]);
+        let free_accel = |j: usize| if stuck[j] { [0.0; 3] } else { accel[j] };
+        self.solve_symmetric(l, w, |b| {
+            // Node k + 1's acceleration and velocity, carried along (k runs downwards).
+            let (mut ap, mut vp) = (free_accel(0), vel[0]);
+            for (k, (bk, lk)) in b.iter_mut().zip(l).enumerate().rev() {
+                let (ak, vk) = (free_accel(k), vel[k]);
+                let dd = sub(vp, vk);
+                *bk = 2.0 * dot(*lk, sub(ap, ak)) + 2.0 * dot(dd, dd);
+                (ap, vp) = (ak, vk);
+            }
         });
     }
 }

@@ -837,26 +837,32 @@ impl<'m> RigSim<'m> {
         let inv_2h = 0.5 / self.model.spacing();
         let m = self.model.node_mass();
         let mut hub = [0.0; 5];
-        for j in 0..n {
-            if self.contact.stuck[j] {
-                self.damp[j] = [0.0; 3];
+        let pos = &st.pos[..n];
+        // Positions of nodes j − 1 and j + 1, carried along.
+        let (mut pm, mut pj) = (pos[n - 1], pos[0]);
+        let nodes = self.damp.iter_mut().zip(&st.vel).zip(&self.contact.stuck);
+        for (j, ((damp, v), &stuck)) in nodes.enumerate() {
+            let pp = pos[next(j, n)];
+            let (below, here) = (pm, pj);
+            (pm, pj) = (pj, pp);
+            if stuck {
+                *damp = [0.0; 3];
                 continue;
             }
-            let (jp, jm) = (next(j, n), prev(j, n));
-            let arm = [st.pos[j][0] - x[0], st.pos[j][1] - x[1]];
+            let arm = [here[0] - x[0], here[1] - x[1]];
             let yaw_vel = [-yr * arm[1], yr * arm[0], 0.0];
             let (mut rate, mut dr) = ([0.0; 3], [0.0; 3]);
             for c in 0..3 {
-                dr[c] = st.pos[jp][c] - st.pos[jm][c];
-                rate[c] = st.vel[j][c] - xd[c] - yaw_vel[c] - k * dr[c];
+                dr[c] = pp[c] - below[c];
+                rate[c] = v[c] - xd[c] - yaw_vel[c] - k * dr[c];
             }
             for c in 0..3 {
-                self.damp[j][c] = -g * rate[c];
+                damp[c] = -g * rate[c];
                 // −∂R/∂q̇ of the hub coordinates: −m_j Σ (∂rate/∂q̇)·damp_j.
-                hub[c] -= m * self.damp[j][c];
-                hub[4] -= m * inv_2h * dr[c] * self.damp[j][c];
+                hub[c] -= m * damp[c];
+                hub[4] -= m * inv_2h * dr[c] * damp[c];
             }
-            hub[3] -= m * (arm[0] * self.damp[j][1] - arm[1] * self.damp[j][0]);
+            hub[3] -= m * (arm[0] * damp[1] - arm[1] * damp[0]);
         }
         let (md, j1, j2) = self.model.disc_mass_properties();
         let inertia = [md, md, md, j1, j2];
@@ -904,20 +910,20 @@ impl<'m> RigSim<'m> {
     /// One trial RATTLE step of length `dt` with the current contact set.
     fn trial(&mut self, dt: f64) -> Result<(), DynamicsError> {
         let model = self.model;
-        let n = model.nodes();
         let half = 0.5 * dt;
         self.compute_damping();
         let st = &mut self.state;
         links(&st.pos, &mut self.old_links);
-        let damped = self.damping_rate > 0.0;
-        for j in 0..n {
-            if self.contact.stuck[j] {
+        // Kick and drift of the free nodes (`damp` is zero without damping).
+        let nodes = st.vel.iter_mut().zip(st.pos.iter_mut());
+        let forces = st.accel.iter().zip(&self.damp).zip(&self.contact.stuck);
+        for ((v, p), ((a, d), &stuck)) in nodes.zip(forces) {
+            if stuck {
                 continue;
             }
             for k in 0..3 {
-                let d = if damped { self.damp[j][k] } else { 0.0 };
-                st.vel[j][k] += half * (st.accel[j][k] + d);
-                st.pos[j][k] += dt * st.vel[j][k];
+                v[k] += half * (a[k] + d[k]);
+                p[k] += dt * v[k];
             }
         }
         let t0 = st.time;
@@ -948,18 +954,9 @@ impl<'m> RigSim<'m> {
             // holds after an event, since μ is that of the current contact set.
             Some((&self.mu, 0.5 * dt * dt)),
         )?;
-        let lam = self.solver.multipliers();
-        for i in 0..n {
-            if self.contact.stuck[i] {
-                continue;
-            }
-            let im = prev(i, n);
-            let s = 2.0 * self.w[i] / dt;
-            for k in 0..3 {
-                st.vel[i][k] -=
-                    s * (lam[im] * self.old_links[im][k] - lam[i] * self.old_links[i][k]);
-            }
-        }
+        // The half-step velocity that carries the start to the projected positions.
+        self.solver
+            .correct_velocities(&mut st.vel, &self.old_links, self.w.as_slice(), 1.0 / dt);
         let energy = model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
         if !energy.is_finite() {
             return Err(DynamicsError::NonFinite { time: st.time });
@@ -968,22 +965,23 @@ impl<'m> RigSim<'m> {
         let a1 = self.hub_accelerations(t1);
         self.kick_hub(a1, half, false, free);
         let st = &mut self.state;
-        for j in 0..n {
-            if self.contact.stuck[j] {
+        let forces = st.accel.iter().zip(&self.damp).zip(&self.contact.stuck);
+        for (v, ((a, d), &stuck)) in st.vel.iter_mut().zip(forces) {
+            if stuck {
                 continue;
             }
             for k in 0..3 {
-                let d = if damped { self.damp[j][k] } else { 0.0 };
-                st.vel[j][k] += half * (st.accel[j][k] + d);
+                v[k] += half * (a[k] + d[k]);
             }
         }
         links(&st.pos, &mut self.links);
         self.solver
             .project_velocities(&mut st.vel, &self.links, self.w.as_slice());
         st.time = t1;
-        for j in 0..n {
-            if !self.contact.stuck[j] && self.state.pos[j][2] > 0.0 {
-                self.contact.lifted[j] = true;
+        let contact = &mut self.contact;
+        for ((lifted, &stuck), p) in contact.lifted.iter_mut().zip(&contact.stuck).zip(&st.pos) {
+            if !stuck && p[2] > 0.0 {
+                *lifted = true;
             }
         }
         self.refresh();

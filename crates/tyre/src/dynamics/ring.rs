@@ -570,7 +570,7 @@ impl RingModel {
         &self,
         pos: &[V3],
         disc: &DiscState,
-        mut grad: Option<&mut [V3]>,
+        grad: Option<&mut [V3]>,
         u: &mut [f64],
         v: &mut [f64],
         w: &mut [f64],
@@ -581,23 +581,29 @@ impl RingModel {
         let h = self.h;
         let c = &self.coefficients;
         let q = rotation(disc.yaw, disc.spin);
-        for j in 0..n {
-            let y = mul_t(&q, sub(pos[j], disc.position));
-            let (cj, sj) = (self.cos[j], self.sin[j]);
-            u[j] = (y[0] * cj - y[2] * sj) * inv_r - 1.0;
-            v[j] = -(y[0] * sj + y[2] * cj) * inv_r;
-            w[j] = y[1] * inv_r;
+        let (pos, u, v, w) = (&pos[..n], &mut u[..n], &mut v[..n], &mut w[..n]);
+        let (cos, sin) = (&self.cos[..n], &self.sin[..n]);
+        let nodes = u.iter_mut().zip(v.iter_mut()).zip(w.iter_mut());
+        for ((((uj, vj), wj), p), (&cj, &sj)) in nodes.zip(pos).zip(cos.iter().zip(sin)) {
+            let y = mul_t(&q, sub(*p, disc.position));
+            *uj = (y[0] * cj - y[2] * sj) * inv_r - 1.0;
+            *vj = -(y[0] * sj + y[2] * cj) * inv_r;
+            *wj = y[1] * inv_r;
         }
         let inv_2h = 0.5 / h;
         let mut energy = 0.0;
         let mut force_sum = [0.0; 3];
         let mut torque = [0.0; 3];
+        let mut grad = grad.map(|g| &mut g[..n]);
+        // u, v at j − 1 and j + 1, carried along.
+        let (mut um, mut vm) = (u[n - 1], v[n - 1]);
         for j in 0..n {
             let jp = if j + 1 == n { 0 } else { j + 1 };
-            let jm = if j == 0 { n - 1 } else { j - 1 };
-            let du = (u[jp] - u[jm]) * inv_2h;
-            let dv = (v[jp] - v[jm]) * inv_2h;
+            let (up, vp) = (u[jp], v[jp]);
+            let du = (up - um) * inv_2h;
+            let dv = (vp - vm) * inv_2h;
             let (uj, vj, wj) = (u[j], v[j], w[j]);
+            (um, vm) = (uj, vj);
             energy += c.n0 * uj
                 + 0.5 * (c.n1 * uj * uj + c.n2 * vj * vj + c.n3 * wj * wj)
                 + c.n12 * du * vj;
@@ -605,7 +611,7 @@ impl RingModel {
                 let vu = h * (c.n0 + c.n1 * uj - c.n12 * dv);
                 let vv = h * (c.n2 * vj + c.n12 * du);
                 let vw = h * c.n3 * wj;
-                let (cj, sj) = (self.cos[j], self.sin[j]);
+                let (cj, sj) = (cos[j], sin[j]);
                 let gy = [
                     (vu * cj - vv * sj) * inv_r,
                     vw * inv_r,
@@ -779,7 +785,7 @@ impl RingModel {
             })
             .collect();
         let mut ws = LinkSolver::new(n);
-        ws.solve_symmetric(&l, Uniform(1.0 / self.m_node), |k, _| rhs[k]);
+        ws.solve_symmetric(&l, Uniform(1.0 / self.m_node), |b| b.copy_from_slice(&rhs));
         let l0 = self.link_length();
         Some(ws.multipliers().iter().map(|mu| 2.0 * mu * l0).collect())
     }

@@ -913,7 +913,9 @@ impl<'m> RigSim<'m> {
         let half = 0.5 * dt;
         self.compute_damping();
         let st = &mut self.state;
-        links(&st.pos, &mut self.old_links);
+        // The links of the start (`self.links` holds them, see `refresh`); `self.links` is
+        // filled again at the end.
+        std::mem::swap(&mut self.old_links, &mut self.links);
         // Kick and drift of the free nodes (`damp` is zero without damping).
         let nodes = st.vel.iter_mut().zip(st.pos.iter_mut());
         let forces = st.accel.iter().zip(&self.damp).zip(&self.contact.stuck);
@@ -942,7 +944,7 @@ impl<'m> RigSim<'m> {
         }
         let st = &mut self.state;
         self.contact.weights(model.inv_node_mass(), &mut self.w);
-        self.solver.project_positions_checked(
+        let projected = self.solver.project_positions_checked(
             &mut st.pos,
             &self.old_links,
             self.w.as_slice(),
@@ -953,12 +955,18 @@ impl<'m> RigSim<'m> {
             // RATTLE's position multipliers are `λ = ½Δt²μ(t0) + O(Δt³)`: a start that also
             // holds after an event, since μ is that of the current contact set.
             Some((&self.mu, 0.5 * dt * dt)),
-        )?;
+        );
+        if let Err(e) = projected {
+            // Keep `self.links` those of the (failed) positions.
+            links(&st.pos, &mut self.links);
+            return Err(e);
+        }
         // The half-step velocity that carries the start to the projected positions.
         self.solver
             .correct_velocities(&mut st.vel, &self.old_links, self.w.as_slice(), 1.0 / dt);
         let energy = model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
         if !energy.is_finite() {
+            links(&st.pos, &mut self.links);
             return Err(DynamicsError::NonFinite { time: st.time });
         }
         self.compute_damping();

@@ -1,5 +1,6 @@
 //! Contact with the plane `x3 = 0` (D5.14–D5.16): stuck nodes, the link solves with stuck
-//! (infinitely heavy) nodes, the ground reactions and the sub-node edges.
+//! (infinitely heavy) nodes, the release function and the sub-node edges (the ground reactions
+//! of D5.15a are formed in the rig's refresh, in one pass with its other per-node outputs).
 //!
 //! A stuck node has inverse mass 0. The link systems of D5.6 are then assembled with per-node
 //! inverse masses `w_i` (`w_i = 1/m_j` free, `0` stuck): the entries that couple two links through
@@ -67,29 +68,6 @@ impl LinkSolver {
                 (ap, vp) = (ak, vk);
             }
         });
-    }
-}
-
-/// Ground reactions on the stuck nodes (D5.15a): `f_j = ∇_{R_j}V + Σ_k μ_k∇_{R_j}c_k`
-/// (`∇V_j = −m a_j`), zero on free nodes.
-pub(crate) fn reactions(
-    l: &[V3],
-    mu: &[f64],
-    accel: &[V3],
-    stuck: &[bool],
-    m_node: f64,
-    f: &mut [V3],
-) {
-    let n = l.len();
-    for j in 0..n {
-        if !stuck[j] {
-            f[j] = [0.0; 3];
-            continue;
-        }
-        let jm = super::constraints::prev(j, n);
-        for c in 0..3 {
-            f[j][c] = -m_node * accel[j][c] + 2.0 * mu[jm] * l[jm][c] - 2.0 * mu[j] * l[j][c];
-        }
     }
 }
 

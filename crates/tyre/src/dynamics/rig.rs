@@ -605,43 +605,36 @@ impl<'m> RigSim<'m> {
             &self.contact.stuck,
             self.w.as_slice(),
         );
-        contact::reactions(
-            &self.links,
-            self.solver.multipliers(),
-            &st.accel,
-            &self.contact.stuck,
-            model.node_mass(),
-            &mut self.f,
-        );
-        let mu = self.solver.multipliers();
-        self.mu.copy_from_slice(mu);
+        self.mu.copy_from_slice(self.solver.multipliers());
+        // One pass over the nodes, link j − 1 carried along (D5.15a): the ground reaction of a
+        // stuck node, `f_j = −m a_j + 2μ_{j−1}Δ_{j−1} − 2μ_jΔ_j`, and its sums (the ground
+        // route); the vertical acceleration of a free node (sidewall, damping and links), for
+        // the touchdown predictor.
         let n = st.pos.len();
+        let m = model.node_mass();
         let inv_m = model.inv_node_mass();
-        let damped = self.damping_rate > 0.0;
-        for j in 0..n {
-            self.z_accel[j] = if self.contact.stuck[j] {
-                0.0
+        let (links, mu) = (&self.links[..n], &self.mu[..n]);
+        let (mut lm, mut mm) = (links[n - 1], mu[n - 1]);
+        let x = st.disc.position;
+        let (mut gf, mut gm3) = ([0.0; 3], 0.0);
+        let outputs = self.f.iter_mut().zip(self.z_accel.iter_mut());
+        let inputs = (st.accel.iter().zip(&self.damp)).zip(st.pos.iter().zip(&self.contact.stuck));
+        for (j, ((f, za), ((a, d), (p, &stuck)))) in outputs.zip(inputs).enumerate() {
+            let (lj, mj) = (links[j], mu[j]);
+            if stuck {
+                for c in 0..3 {
+                    f[c] = -m * a[c] + 2.0 * mm * lm[c] - 2.0 * mj * lj[c];
+                    gf[c] += f[c];
+                }
+                *za = 0.0;
+                gm3 += (p[0] - x[0]) * f[1] - (p[1] - x[1]) * f[0];
             } else {
-                let jm = prev(j, n);
-                let d = if damped { self.damp[j][2] } else { 0.0 };
-                st.accel[j][2]
-                    + d
-                    + 2.0 * inv_m * (mu[j] * self.links[j][2] - mu[jm] * self.links[jm][2])
-            };
+                *f = [0.0; 3];
+                *za = a[2] + d[2] + 2.0 * inv_m * (mj * lj[2] - mm * lm[2]);
+            }
+            (lm, mm) = (lj, mj);
         }
         let dg = st.disc_grad;
-        let mut gf = [0.0; 3];
-        let mut gm3 = 0.0;
-        let x = st.disc.position;
-        for j in 0..st.pos.len() {
-            if self.contact.stuck[j] {
-                for c in 0..3 {
-                    gf[c] += self.f[j][c];
-                }
-                let d = [st.pos[j][0] - x[0], st.pos[j][1] - x[1]];
-                gm3 += d[0] * self.f[j][1] - d[1] * self.f[j][0];
-            }
-        }
         let disc = st.disc;
         let time = st.time;
         self.run = self.longest_run();

@@ -46,6 +46,16 @@ impl InvMass for &[f64] {
     }
 }
 
+/// Where the Newton iteration of a position projection starts.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum NewtonStart<'a> {
+    /// From `λ = 0`.
+    Zero,
+    /// From `λ = scale·initial`, which the caller has already applied to the positions (the
+    /// rig folds it into its kick); `initial` must be 0 on dropped links.
+    Applied(&'a [f64], f64),
+}
+
 /// Largest relative link-length residual `max_k |c_k| / ℓ0²` a position projection may leave,
 /// unless its caller asks for a looser tolerance (the rig's 1e-9).
 pub(crate) const PROJECTION_TOLERANCE: f64 = 1e-10;
@@ -410,7 +420,8 @@ pub(crate) fn project_initial<W: InvMass>(
         pos.copy_from_slice(&start);
         relax_links(pos, w, l0sq.sqrt(), sweeps);
         links(pos, &mut old);
-        result = solver.project_positions_checked(pos, &old, w, l0sq, tol, 50, 0.0, None);
+        result =
+            solver.project_positions_checked(pos, &old, w, l0sq, tol, 50, 0.0, NewtonStart::Zero);
         if result.is_ok() {
             return result;
         }
@@ -507,10 +518,10 @@ impl LinkSolver {
     /// [`LinkSolver::project_positions`], failing with [`DynamicsError::ConstraintSolve`] (at
     /// time `time`, s) unless the relative residual ends below `tol` or
     /// [`PROJECTION_TOLERANCE`], whichever is larger.
-    /// Returns the Newton iterations done. `warm = Some((initial, scale))` starts Newton from
-    /// the multipliers `initial` times `scale` instead of zero: the rig passes the index-1
-    /// multipliers `μ` of the step's start (kg/s²) and `Δt²/2`, since RATTLE's
-    /// `λ = (Δt²/2)μ + O(Δt³)`; this saves iterations.
+    /// Returns the Newton iterations done. [`NewtonStart::Applied`] starts Newton from the
+    /// multipliers `initial` times `scale`, which the caller has applied already: the rig
+    /// passes the index-1 multipliers `μ` of the step's start (kg/s²) and `Δt²/2`, since
+    /// RATTLE's `λ = (Δt²/2)μ + O(Δt³)`, and folds them into its kick; this saves iterations.
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn project_positions_checked<W: InvMass>(
         &mut self,
@@ -521,9 +532,10 @@ impl LinkSolver {
         tol: f64,
         max_iter: usize,
         time: f64,
-        warm: Option<(&[f64], f64)>,
+        start: NewtonStart<'_>,
     ) -> Result<usize, DynamicsError> {
-        let (iterations, residual) = self.project_positions(pos, old, w, l0sq, tol, max_iter, warm);
+        let (iterations, residual) =
+            self.project_positions(pos, old, w, l0sq, tol, max_iter, start);
         // Rejects NaN and infinity as well.
         if residual < PROJECTION_TOLERANCE.max(tol) {
             Ok(iterations)
@@ -557,21 +569,14 @@ impl LinkSolver {
         l0sq: f64,
         tol: f64,
         max_iter: usize,
-        warm: Option<(&[f64], f64)>,
+        start: NewtonStart<'_>,
     ) -> (usize, f64) {
         let n = pos.len();
-        match warm {
-            Some((initial, scale)) if scale.is_finite() && initial.len() == n => {
-                // Start from the given multipliers times `scale` (0 on dropped links).
-                for k in 0..n {
-                    self.x[k] = if w.link(k, next(k, n)).is_some() {
-                        scale * initial[k]
-                    } else {
-                        0.0
-                    };
+        match start {
+            NewtonStart::Applied(initial, scale) if initial.len() == n => {
+                for (l, m) in self.lambda.iter_mut().zip(initial) {
+                    *l = scale * m;
                 }
-                correct_positions(pos, old, w, &self.x);
-                self.lambda.copy_from_slice(&self.x);
             }
             _ => self.lambda.iter_mut().for_each(|l| *l = 0.0),
         }
@@ -618,8 +623,9 @@ impl LinkSolver {
         }
     }
 
-    /// `v ← v − scale·W J(q_old)ᵀλ` with the multipliers `λ` of the last solve and the links
-    /// `old` they were found for: with `scale = 1/Δt` after a position projection, the velocity
+    /// `v ← v − scale·W J(q_old)ᵀ(λ − λ0)` with the multipliers `λ` of the last solve, the
+    /// links `old` they were found for and `λ0 = applied.1 · applied.0` the part of them already
+    /// applied to the velocities: with `scale = 1/Δt` after a position projection, the velocity
     /// that carries the drift to the projected positions.
     pub(crate) fn correct_velocities<W: InvMass>(
         &mut self,
@@ -627,10 +633,12 @@ impl LinkSolver {
         old: &[V3],
         w: W,
         scale: f64,
+        applied: (&[f64], f64),
     ) {
         let n = vel.len();
-        for (x, l) in self.x[..n].iter_mut().zip(&self.lambda) {
-            *x = scale * l;
+        let (initial, k) = applied;
+        for ((x, l), m) in self.x[..n].iter_mut().zip(&self.lambda).zip(initial) {
+            *x = scale * (l - k * m);
         }
         correct_positions(vel, old, w, &self.x);
     }

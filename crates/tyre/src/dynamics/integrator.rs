@@ -110,7 +110,7 @@ impl<'m> Rattle<'m> {
             model.newton_tol(),
             self.max_iterations,
             state.time,
-            None,
+            constraints::NewtonStart::Zero,
         );
         match projected {
             Ok(iterations) => self.last_iterations = iterations,

@@ -21,7 +21,7 @@
 use std::f64::consts::{FRAC_PI_2, TAU};
 
 use super::constraints::{links, V3};
-use super::constraints::{next, prev, LinkSolver};
+use super::constraints::{next, prev, LinkSolver, NewtonStart};
 use super::contact::{self, ContactSet};
 use super::hub::{self, HubDrive, HubPath, RigCommand, Vertical};
 use super::ring::{DiscState, RingModel, State, TreadField};
@@ -909,15 +909,27 @@ impl<'m> RigSim<'m> {
         // The links of the start (`self.links` holds them, see `refresh`); `self.links` is
         // filled again at the end.
         std::mem::swap(&mut self.old_links, &mut self.links);
-        // Kick and drift of the free nodes (`damp` is zero without damping).
+        // Kick and drift of the free nodes (`damp` is zero without damping), the kick with the
+        // link forces of the index-1 multipliers μ of the start: RATTLE's position multipliers
+        // are `λ = ½Δt²μ(t0) + O(Δt³)`, and the Newton iteration of the projection starts
+        // there (D5.15c). μ is that of the current contact set, so this also holds after an
+        // event; it is 0 on dropped links.
+        let n = st.pos.len();
+        let (old, mu) = (&self.old_links[..n], &self.mu[..n]);
+        let (mut lm, mut mm) = (old[n - 1], mu[n - 1]);
         let nodes = st.vel.iter_mut().zip(st.pos.iter_mut());
-        let forces = st.accel.iter().zip(&self.damp).zip(&self.contact.stuck);
-        for ((v, p), ((a, d), &stuck)) in nodes.zip(forces) {
+        let forces = (st.accel.iter().zip(&self.damp)).zip(self.contact.stuck.iter().zip(&self.w));
+        for (((v, p), ((a, d), (&stuck, &w))), (&li, &mi)) in
+            nodes.zip(forces).zip(old.iter().zip(mu))
+        {
+            let (below, mu_below) = (lm, mm);
+            (lm, mm) = (li, mi);
             if stuck {
                 continue;
             }
+            let c = dt * w;
             for k in 0..3 {
-                v[k] += half * (a[k] + d[k]);
+                v[k] += half * (a[k] + d[k]) - c * (mu_below * below[k] - mi * li[k]);
                 p[k] += dt * v[k];
             }
         }
@@ -945,9 +957,7 @@ impl<'m> RigSim<'m> {
             RIG_NEWTON_TOLERANCE.max(model.newton_tol()),
             50,
             st.time,
-            // RATTLE's position multipliers are `λ = ½Δt²μ(t0) + O(Δt³)`: a start that also
-            // holds after an event, since μ is that of the current contact set.
-            Some((&self.mu, 0.5 * dt * dt)),
+            NewtonStart::Applied(&self.mu, 0.5 * dt * dt),
         );
         if let Err(e) = projected {
             // Keep `self.links` those of the (failed) positions.
@@ -955,8 +965,13 @@ impl<'m> RigSim<'m> {
             return Err(e);
         }
         // The half-step velocity that carries the start to the projected positions.
-        self.solver
-            .correct_velocities(&mut st.vel, &self.old_links, self.w.as_slice(), 1.0 / dt);
+        self.solver.correct_velocities(
+            &mut st.vel,
+            &self.old_links,
+            self.w.as_slice(),
+            1.0 / dt,
+            (&self.mu, 0.5 * dt * dt),
+        );
         let energy = model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
         if !energy.is_finite() {
             links(&st.pos, &mut self.links);

@@ -502,8 +502,28 @@ impl LinkSolver {
         w: W,
         fill: impl FnOnce(&mut [f64]),
     ) {
+        self.solve_symmetric_with(l, w, false, fill);
+    }
+
+    /// [`LinkSolver::solve_symmetric`]; with `factorised` the caller vouches that the last
+    /// factorisation is that of `l` and `w` (the comparison is then made in debug builds only).
+    pub(crate) fn solve_symmetric_with<W: InvMass>(
+        &mut self,
+        l: &[V3],
+        w: W,
+        factorised: bool,
+        fill: impl FnOnce(&mut [f64]),
+    ) {
         let n = l.len();
-        self.ensure_symmetric(l, w);
+        if factorised {
+            debug_assert!(
+                self.sym_valid
+                    && self.sym_links.as_slice() == l
+                    && (0..n).all(|i| self.sym_w[i] == w.at(i))
+            );
+        } else {
+            self.ensure_symmetric(l, w);
+        }
         let b = &mut self.rhs[..n];
         fill(b);
         for_each_cyclic(n, |k, _, kp| {

@@ -46,7 +46,9 @@ impl ContactSet {
 impl LinkSolver {
     /// The exact link multipliers `μ` of the index-1 form (D5.6) with stuck nodes:
     /// `J W Jᵀ μ = 2Δ_k·(a_{k+1} − a_k) + 2|Δ̇_k|²`, `a_i` the unconstrained acceleration of a
-    /// free node (0 for a stuck one). Into `self.multipliers()`.
+    /// free node (0 for a stuck one). Into `self.multipliers()`. `factorised`: the last
+    /// factorisation of `J W Jᵀ` is that of `l` and `w` (see
+    /// [`LinkSolver::solve_symmetric_with`]).
     pub(crate) fn link_multipliers(
         &mut self,
         l: &[V3],
@@ -54,11 +56,12 @@ impl LinkSolver {
         accel: &[V3],
         stuck: &[bool],
         w: &[f64],
+        factorised: bool,
     ) {
         let n = l.len();
         let (vel, accel, stuck) = (&vel[..n], &accel[..n], &stuck[..n]);
         let free_accel = |j: usize| if stuck[j] { [0.0; 3] } else { accel[j] };
-        self.solve_symmetric(l, w, |b| {
+        self.solve_symmetric_with(l, w, factorised, |b| {
             // Node k + 1's acceleration and velocity, carried along (k runs downwards).
             let (mut ap, mut vp) = (free_accel(0), vel[0]);
             for (k, (bk, lk)) in b.iter_mut().zip(l).enumerate().rev() {

@@ -581,13 +581,15 @@ impl<'m> RigSim<'m> {
             self.solver
                 .project_velocities(&mut self.state.vel, &self.links, self.w.as_slice());
         }
-        self.refresh();
+        self.refresh(moved);
     }
 
     /// Accelerations, link multipliers, reactions, edges and loads at the current state.
     /// `self.links` must hold the links of the current positions (every caller has just
-    /// computed them, or restored a state together with them).
-    fn refresh(&mut self) {
+    /// computed them, or restored a state together with them). `factorised`: the caller has
+    /// just projected the velocities with these links and weights, so the solver's symmetric
+    /// factorisation is theirs.
+    fn refresh(&mut self, factorised: bool) {
         let model = self.model;
         let st = &mut self.state;
         if !st.accel_valid {
@@ -604,6 +606,7 @@ impl<'m> RigSim<'m> {
             &st.accel,
             &self.contact.stuck,
             self.w.as_slice(),
+            factorised,
         );
         self.mu.copy_from_slice(self.solver.multipliers());
         // One pass over the nodes, link j − 1 carried along (D5.15a): the ground reaction of a
@@ -1000,7 +1003,7 @@ impl<'m> RigSim<'m> {
                 *lifted = true;
             }
         }
-        self.refresh();
+        self.refresh(true);
         Ok(())
     }
 
@@ -1221,7 +1224,7 @@ impl<'m> RigSim<'m> {
             // step's start, derived again from its state.
             self.contact
                 .weights(self.model.inv_node_mass(), &mut self.w);
-            self.refresh();
+            self.refresh(false);
             self.step_average = RigSample::default();
             pieces *= 2;
             let piece = self.dt / pieces as f64;

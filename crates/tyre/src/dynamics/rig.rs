@@ -209,8 +209,12 @@ pub struct RigSim<'m> {
     /// the start of the trial: the link projection starts from `λ = ½Δt²μ` (D5.15c).
     mu: Vec<f64>,
     backup_mu: Vec<f64>,
-    /// The state at the start of the current step (to redo it in pieces).
+    /// The state at the start of the current step (to redo it in pieces), valid when
+    /// `step_start_held`; until a second piece begins it is the first piece's backup.
     step_start: (State, ContactSet, HubPath),
+    step_start_held: bool,
+    /// Pieces begun in the current step.
+    pieces_in_step: usize,
     w: Vec<f64>,
     solver: LinkSolver,
     old_links: Vec<V3>,
@@ -448,6 +452,8 @@ impl<'m> RigSim<'m> {
             mu: vec![0.0; n],
             backup_mu: vec![0.0; n],
             step_start: (state.clone(), contact.clone(), path),
+            step_start_held: false,
+            pieces_in_step: 0,
             state,
             contact,
             w: vec![0.0; n],
@@ -1007,6 +1013,16 @@ impl<'m> RigSim<'m> {
         Ok(())
     }
 
+    /// Keeps the step's start (once per step), from the backup of its first piece.
+    fn hold_step_start(&mut self) {
+        if !self.step_start_held {
+            self.step_start.0.clone_from(&self.backup);
+            self.step_start.1.clone_from(&self.backup_contact);
+            self.step_start.2 = self.backup_path;
+            self.step_start_held = true;
+        }
+    }
+
     fn save(&mut self) {
         self.backup.clone_from(&self.state);
         self.backup_path = self.path;
@@ -1205,9 +1221,10 @@ impl<'m> RigSim<'m> {
         let speed =
             (d.spin_rate.abs() * self.model.radius()).max(d.velocity[0].hypot(d.velocity[1]));
         self.model.check_time_step(self.dt, speed)?;
-        self.step_start.0.clone_from(&self.state);
-        self.step_start.1.clone_from(&self.contact);
-        self.step_start.2 = self.path;
+        // The step's start is kept only once a second piece begins (`advance`): until then it
+        // is the backup of the first piece.
+        self.pieces_in_step = 0;
+        self.step_start_held = false;
         let counts = self.counts;
         self.step_average = RigSample::default();
         let mut result = self.advance(self.dt);
@@ -1215,6 +1232,7 @@ impl<'m> RigSim<'m> {
         // free chain between anchors) is redone as two halves, up to three times.
         let mut pieces = 1;
         while matches!(result, Err(DynamicsError::ConstraintSolve { .. })) && pieces < 8 {
+            self.hold_step_start();
             self.state.clone_from(&self.step_start.0);
             links(&self.state.pos, &mut self.links);
             self.contact.clone_from(&self.step_start.1);
@@ -1277,7 +1295,12 @@ impl<'m> RigSim<'m> {
         let tol = PREDICTION_TOLERANCE * self.dt;
         let mut events = 0;
         loop {
+            if self.pieces_in_step == 1 {
+                // The first piece's backup is the step's start.
+                self.hold_step_start();
+            }
             self.save();
+            self.pieces_in_step += 1;
             let start = self.sample;
             let predicted = self
                 .predict_touchdown(remaining)

@@ -305,6 +305,33 @@ fn assemble<W: InvMass>([sub, diag, sup]: [&mut [f64]; 3], d: &[V3], a: &[V3], w
     }
 }
 
+/// [`assemble`] with `d = a = l`, `σ = 1` (the symmetric `J W Jᵀ`): row k's `Δ_k·Δ_{k−1}` is
+/// row k − 1's `Δ_{k−1}·Δ_k`, so each product is formed once.
+fn assemble_symmetric<W: InvMass>([sub, diag, sup]: [&mut [f64]; 3], l: &[V3], w: W) {
+    let n = l.len();
+    if n == 0 {
+        return;
+    }
+    let (sub, diag, sup) = (&mut sub[..n], &mut diag[..n], &mut sup[..n]);
+    // `Δ_{k−1}·Δ_k`, carried along.
+    let mut below = dot(l[n - 1], l[0]);
+    for k in 0..n {
+        let kp = next(k, n);
+        let lk = l[k];
+        let above = dot(lk, l[kp]);
+        if let Some(ws) = w.link(k, kp) {
+            diag[k] = 4.0 * ws * dot(lk, lk);
+            sub[k] = -4.0 * w.at(k) * below;
+            sup[k] = -4.0 * w.at(kp) * above;
+        } else {
+            diag[k] = 1.0;
+            sub[k] = 0.0;
+            sup[k] = 0.0;
+        }
+        below = above;
+    }
+}
+
 /// `dst[i] = src[(s + i) mod n]`: `src` in the order of a sweep that starts at row `s`.
 fn rotate_into(dst: &mut [f64], src: &[f64], s: usize) {
     let n = src.len();
@@ -484,7 +511,7 @@ impl LinkSolver {
         if same {
             return;
         }
-        assemble([&mut self.sub, &mut self.diag, &mut self.sup], l, l, w, 1.0);
+        assemble_symmetric([&mut self.sub, &mut self.diag, &mut self.sup], l, w);
         self.symmetric.factor(&self.sub, &self.diag, &self.sup);
         self.sym_links.copy_from_slice(l);
         for i in 0..n {

@@ -133,8 +133,7 @@ impl<'m> Rattle<'m> {
             }
         }
         // Second kick and velocity projection.
-        let energy = model.accelerations(state, &mut self.u, &mut self.v, &mut self.w);
-        if !energy.is_finite() {
+        if !model.accelerations(state, &mut self.u, &mut self.v, &mut self.w) {
             state.accel_valid = false;
             return Err(DynamicsError::NonFinite { time: state.time });
         }

@@ -981,8 +981,7 @@ impl<'m> RigSim<'m> {
             1.0 / dt,
             (&self.mu, 0.5 * dt * dt),
         );
-        let energy = model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
-        if !energy.is_finite() {
+        if !model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw) {
             links(&st.pos, &mut self.links);
             return Err(DynamicsError::NonFinite { time: st.time });
         }

@@ -575,6 +575,20 @@ impl RingModel {
         v: &mut [f64],
         w: &mut [f64],
     ) -> (f64, [f64; 5]) {
+        self.potential_terms::<true>(pos, disc, grad.map(|g| (g, 1.0)), u, v, w)
+    }
+
+    /// [`RingModel::potential`], with the gradient written times `grad.1` (the accelerations
+    /// take `−1/m_j`) and `V` summed only if `ENERGY` (else 0).
+    fn potential_terms<const ENERGY: bool>(
+        &self,
+        pos: &[V3],
+        disc: &DiscState,
+        grad: Option<(&mut [V3], f64)>,
+        u: &mut [f64],
+        v: &mut [f64],
+        w: &mut [f64],
+    ) -> (f64, [f64; 5]) {
         let n = self.n;
         let r = self.radius;
         let inv_r = 1.0 / r;
@@ -594,7 +608,7 @@ impl RingModel {
         let mut energy = 0.0;
         let mut force_sum = [0.0; 3];
         let mut torque = [0.0; 3];
-        let mut grad = grad.map(|g| &mut g[..n]);
+        let mut grad = grad.map(|(g, scale)| (&mut g[..n], scale));
         // u, v at j − 1 and j + 1, carried along.
         let (mut um, mut vm) = (u[n - 1], v[n - 1]);
         for j in 0..n {
@@ -604,10 +618,12 @@ impl RingModel {
             let dv = (vp - vm) * inv_2h;
             let (uj, vj, wj) = (u[j], v[j], w[j]);
             (um, vm) = (uj, vj);
-            energy += c.n0 * uj
-                + 0.5 * (c.n1 * uj * uj + c.n2 * vj * vj + c.n3 * wj * wj)
-                + c.n12 * du * vj;
-            if let Some(g) = grad.as_deref_mut() {
+            if ENERGY {
+                energy += c.n0 * uj
+                    + 0.5 * (c.n1 * uj * uj + c.n2 * vj * vj + c.n3 * wj * wj)
+                    + c.n12 * du * vj;
+            }
+            if let Some((g, scale)) = grad.as_mut() {
                 let vu = h * (c.n0 + c.n1 * uj - c.n12 * dv);
                 let vv = h * (c.n2 * vj + c.n12 * du);
                 let vw = h * c.n3 * wj;
@@ -618,7 +634,7 @@ impl RingModel {
                     (-vu * sj - vv * cj) * inv_r,
                 ];
                 let gr = mul(&q, gy);
-                g[j] = gr;
+                g[j] = [*scale * gr[0], *scale * gr[1], *scale * gr[2]];
                 for k in 0..3 {
                     force_sum[k] += gr[k];
                 }
@@ -649,21 +665,18 @@ impl RingModel {
         generalized_forces(&self.loads, yaw)
     }
 
-    /// Computes the accelerations of the unconstrained forces into the state's cache; returns V.
+    /// Computes the accelerations of the unconstrained forces into the state's cache; returns
+    /// whether the sidewall's resultants are finite (a non-finite force makes them so).
     pub(crate) fn accelerations(
         &self,
         state: &mut State,
         u: &mut [f64],
         v: &mut [f64],
         w: &mut [f64],
-    ) -> f64 {
-        let (energy, dg) = self.potential(&state.pos, &state.disc, Some(&mut state.accel), u, v, w);
+    ) -> bool {
         let im = -1.0 / self.m_node;
-        for a in state.accel.iter_mut() {
-            for x in a.iter_mut() {
-                *x *= im;
-            }
-        }
+        let accel = Some((state.accel.as_mut_slice(), im));
+        let (_, dg) = self.potential_terms::<false>(&state.pos, &state.disc, accel, u, v, w);
         let f = self.applied(state.disc.yaw);
         let inertia = [
             self.disc_mass,
@@ -677,7 +690,7 @@ impl RingModel {
         }
         state.disc_grad = dg;
         state.accel_valid = true;
-        energy
+        dg.iter().all(|x| x.is_finite())
     }
 
     fn check_nodes(&self, state: &State) -> Result<(), DynamicsError> {

@@ -860,11 +860,14 @@ impl<'m> RigSim<'m> {
             }
             for c in 0..3 {
                 damp[c] = -g * rate[c];
-                // −∂R/∂q̇ of the hub coordinates: −m_j Σ (∂rate/∂q̇)·damp_j.
-                hub[c] -= m * damp[c];
-                hub[4] -= m * inv_2h * dr[c] * damp[c];
+                // −∂R/∂q̇ of the hub coordinates, −m_j Σ (∂rate/∂q̇)·damp_j (m_j taken out).
+                hub[c] -= damp[c];
+                hub[4] -= dr[c] * damp[c];
             }
-            hub[3] -= m * (arm[0] * damp[1] - arm[1] * damp[0]);
+            hub[3] -= arm[0] * damp[1] - arm[1] * damp[0];
+        }
+        for (c, x) in hub.iter_mut().enumerate() {
+            *x *= if c == 4 { m * inv_2h } else { m };
         }
         let (md, j1, j2) = self.model.disc_mass_properties();
         let inertia = [md, md, md, j1, j2];

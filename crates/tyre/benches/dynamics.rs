@@ -2,14 +2,14 @@
 //!
 //! * `dynamics_rolling`: the benchmark, straight rolling **with contact** in rig mode
 //!   (passenger tyre, 300 N, ε = 1°, 20 m/s, free spin, the check-1 damping `c_E = 240`),
-//!   started from the steady state, at 4.38 steps per node passage `Δt = ℓ0/(4.38c)`: the
+//!   started from the steady state, at 3.62 steps per node passage `Δt = ℓ0/(3.62c)`: the
 //!   coarsest step of the study whose error in the check-1 quantities (P, F2, M3, α1, α2; time
 //!   averages) stays within 0.5 % of 32.38 steps per passage at N = 128
-//!   (docs/derivation-dynamics.md D5.27, the ignored test `study_benchmark_time_step`: 3.38
-//!   steps per passage miss M3 and α2 by 0.52 and 0.51 %), and, for comparison, at 6.38 (the
-//!   previous benchmark step). The fraction 0.38 (`2 − φ`) spreads the contact events over the
-//!   phases of the step: at a whole number of steps per passage they all fall at one phase
-//!   (D5.15c);
+//!   (docs/derivation-dynamics.md D5.27, the ignored test `study_benchmark_time_step`: M3 and
+//!   α2 are off by 0.46 and 0.42 % there, by 0.53 and 0.51 % at 3.38), and, for comparison,
+//!   at 4.38 and 6.38 (the previous benchmark step). The fractions 0.62 (`φ − 1`) and 0.38
+//!   (`2 − φ`) spread the contact events over the phases of the step: at a whole number of
+//!   steps per passage they all fall at one phase (D5.15c);
 //! * `dynamics_free_spin` (baseline, same run): free spin at 20 m/s from the spin-up state with
 //!   a small lateral m = 2 perturbation, no contact, at `Δt = 0.8·2/ω_max(20 m/s)`.
 //!
@@ -52,9 +52,9 @@ fn setup(n: usize) -> (RingModel, tyre::dynamics::State, f64) {
     (model, state, dt)
 }
 
-/// Steps per node passage of the benchmark, and of the comparison at a finer step.
-const PER_PASSAGE: f64 = 4.0 + 0.381_966;
-const PER_PASSAGE_FINE: f64 = 6.0 + 0.381_966;
+/// Steps per node passage of the benchmark, and of the comparisons at finer steps.
+const PER_PASSAGE: f64 = 3.0 + 0.618_034;
+const PER_PASSAGE_FINE: [f64; 2] = [4.0 + 0.381_966, 6.0 + 0.381_966];
 
 /// The rolling benchmark's steady state and time step at `n` nodes (`per_passage` steps per
 /// node passage at most, and 0.8 of the stability limit).
@@ -111,7 +111,7 @@ fn bench(c: &mut Criterion) {
                 (n, dt, steps, median)
             };
             rolling.push(run_at(PER_PASSAGE, true));
-            fine.push(run_at(PER_PASSAGE_FINE, false));
+            fine.push(PER_PASSAGE_FINE.map(|p| run_at(p, false)));
         }
         group.finish();
     }
@@ -151,16 +151,17 @@ fn bench(c: &mut Criterion) {
             (median / steps as f64) / (median0 / steps0 as f64)
         );
     }
-    eprintln!(
-        "  at {PER_PASSAGE_FINE:.2} steps per passage (the previous benchmark step), for comparison:"
-    );
-    for (n, dt, steps, median) in fine {
-        eprintln!(
-            "  N = {n:4}: dt = {:.3} ms, {steps} steps per {SIMULATED} s, median {:.2} ms -> real-time factor {:.1}",
-            dt * 1e3,
-            median * 1e3,
-            SIMULATED / median
-        );
+    for (k, per_passage) in PER_PASSAGE_FINE.iter().enumerate() {
+        eprintln!("  at {per_passage:.2} steps per passage, for comparison:");
+        for runs in &fine {
+            let (n, dt, steps, median) = runs[k];
+            eprintln!(
+                "  N = {n:4}: dt = {:.3} ms, {steps} steps per {SIMULATED} s, median {:.2} ms -> real-time factor {:.1}",
+                dt * 1e3,
+                median * 1e3,
+                SIMULATED / median
+            );
+        }
     }
     eprintln!("\nfree spin at 20 m/s, no contact, one core:");
     for (n, dt, steps, median) in summary {

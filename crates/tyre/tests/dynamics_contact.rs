@@ -224,8 +224,12 @@ fn rig_starts_from_the_steady_state_at_large_n() {
 /// fraction the event phases spread evenly over the step.
 const PHASE: f64 = 0.381_966;
 
+/// `φ − 1 = 1 − PHASE`, the other golden rotation: `m + GOLDEN` steps per passage spread the
+/// event phases as evenly (the benchmark's step, 3.62, is one).
+const GOLDEN: f64 = 0.618_034;
+
 /// One check-1 run: straight rolling at `load` (N) and slip angle `eps_deg` (degrees), `speed`
-/// (m/s), `n` nodes, `m + PHASE` steps per node passage, damping `c_e`, position control at
+/// (m/s), `n` nodes, `steps` per node passage, damping `c_e`, position control at
 /// the steady X3, free spin; `warm` metres of warm-up travel, then the mean over `avg` seconds.
 #[derive(Debug, Clone, Copy)]
 struct Case {
@@ -233,7 +237,7 @@ struct Case {
     eps_deg: f64,
     speed: f64,
     n: usize,
-    m: usize,
+    steps: f64,
     c_e: f64,
     warm: f64,
     avg: f64,
@@ -246,7 +250,7 @@ impl Case {
             eps_deg: 0.25,
             speed: 5.0,
             n,
-            m: 16,
+            steps: 16.0 + PHASE,
             c_e: C_E_CHECK1,
             warm: 0.3,
             avg: 0.02,
@@ -272,7 +276,7 @@ struct Outcome {
 fn check1(case: Case) -> Outcome {
     let model = model(case.n);
     let at_height = steady(case.load, case.eps_deg, case.speed);
-    let mut sim = rig(&model, &at_height, case.m as f64 + PHASE).with_damping(case.c_e);
+    let mut sim = rig(&model, &at_height, case.steps).with_damping(case.c_e);
     let warm_steps = (case.warm / case.speed / sim.dt()).ceil() as usize;
     sim.run_mean(warm_steps).unwrap();
     let steps = (case.avg / sim.dt()).ceil() as usize;
@@ -317,7 +321,7 @@ fn check1(case: Case) -> Outcome {
         case.eps_deg,
         case.speed,
         case.n,
-        case.m as f64 + PHASE,
+        case.steps,
         case.c_e,
         100.0 * rel[0],
         100.0 * rel[1],
@@ -406,7 +410,7 @@ fn check1_straight_rolling_converges_to_the_steady_state() {
         assert!(extrapolated.abs() < 5e-3, "edge {k}: {extrapolated:+.4}");
     }
     let fine_dt = check1(Case {
-        m: 32,
+        steps: 32.0 + PHASE,
         ..Case::small(10.0, 4096)
     });
     for k in 0..5 {
@@ -472,27 +476,28 @@ fn study_standing_tyre() {
 }
 
 /// The time-step error of the speed benchmark's case (benches/dynamics.rs): 300 N, ε = 1°,
-/// 20 m/s, N = 128, c_E = 240, at 2, 3, 4, 6, 8, 16 and 32 steps per node passage plus
-/// `PHASE` (2.38 is ≈ 0.7·dt_max), averaged over 1 s (1350 passages) after 1 s. Prints each row
-/// against the steady state, then the difference from 32.38 steps per passage in per cent of
-/// the quantity (D5.27).
+/// 20 m/s, N = 128, c_E = 240, at 2, 3, 4, 6, 8 and 16 steps per node passage plus `PHASE`,
+/// and at 3 plus `GOLDEN` (2.38 is ≈ 0.7·dt_max), averaged over 1 s (1350 passages) after 1 s.
+/// Prints each row against the steady state, then the difference from 32.38 steps per passage
+/// in per cent of the quantity (D5.27).
 #[test]
 #[ignore]
 fn study_benchmark_time_step() {
     eprintln!("{HEADER}");
-    let case = |m| Case {
+    let case = |steps| Case {
         load: 300.0,
         eps_deg: 1.0,
         speed: 20.0,
         n: 128,
-        m,
+        steps,
         c_e: C_E_CHECK1,
         warm: 20.0,
         avg: 1.0,
     };
-    let reference = check1(case(32));
-    for m in [2, 3, 4, 6, 8, 16] {
-        let o = check1(case(m));
+    let reference = check1(case(32.0 + PHASE));
+    let steps = [2.0, 3.0, 4.0, 6.0, 8.0, 16.0].map(|m| m + PHASE);
+    for steps in steps.into_iter().chain([3.0 + GOLDEN]) {
+        let o = check1(case(steps));
         let d: Vec<String> = (0..5)
             .map(|k| {
                 format!(
@@ -502,8 +507,7 @@ fn study_benchmark_time_step() {
             })
             .collect();
         eprintln!(
-            "m = {:.2}: P, F2, M3, α1, α2 against m = 32.38: {}",
-            m as f64 + PHASE,
+            "{steps:.2} steps per passage: P, F2, M3, α1, α2 against 32.38: {}",
             d.join(", ")
         );
     }
@@ -520,17 +524,17 @@ fn study_benchmark_time_step() {
 ///   lag `(Δt²/12)a_z` of a node started from rest.
 #[test]
 fn sub_node_edges_hardly_depend_on_the_time_step() {
-    let case = |m| Case {
+    let case = |steps| Case {
         load: 300.0,
         eps_deg: 1.0,
         speed: 20.0,
         n: 128,
-        m,
+        steps,
         c_e: C_E_CHECK1,
         warm: 4.0,
         avg: 0.25,
     };
-    let (coarse, fine) = (check1(case(4)), check1(case(16)));
+    let (coarse, fine) = (check1(case(4.0 + PHASE)), check1(case(16.0 + PHASE)));
     let change = |k: usize| (1.0 + coarse.rel[k]) / (1.0 + fine.rel[k]) - 1.0;
     assert!(
         change(3).abs() < 1e-3,
@@ -550,10 +554,10 @@ fn sub_node_edges_hardly_depend_on_the_time_step() {
 #[ignore]
 fn study_time_step() {
     eprintln!("{HEADER}");
-    for m in [2, 4, 8, 16] {
+    for m in [2.0, 4.0, 8.0, 16.0] {
         check1(Case {
             speed: 20.0,
-            m,
+            steps: m + PHASE,
             ..Case::small(30.0, 2048)
         });
     }

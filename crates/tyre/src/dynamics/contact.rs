@@ -31,6 +31,14 @@ impl ContactSet {
         }
     }
 
+    /// Makes `self` a copy of `other` (same node count) without reallocating.
+    pub(crate) fn copy_from(&mut self, other: &Self) {
+        self.stuck.copy_from_slice(&other.stuck);
+        self.anchor.copy_from_slice(&other.anchor);
+        self.lifted.copy_from_slice(&other.lifted);
+        self.landed_at.copy_from_slice(&other.landed_at);
+    }
+
     /// Per-node inverse masses into `w`.
     pub(crate) fn weights(&self, inv_mass: f64, w: &mut [f64]) {
         for (wi, s) in w.iter_mut().zip(&self.stuck) {

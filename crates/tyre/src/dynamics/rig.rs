@@ -215,6 +215,9 @@ pub struct RigSim<'m> {
     step_start_held: bool,
     /// Pieces begun in the current step.
     pieces_in_step: usize,
+    /// Whether `contact` changed since the last save or restore (else `backup_contact` is a
+    /// copy of it).
+    contact_changed: bool,
     w: Vec<f64>,
     solver: LinkSolver,
     old_links: Vec<V3>,
@@ -454,6 +457,7 @@ impl<'m> RigSim<'m> {
             step_start: (state.clone(), contact.clone(), path),
             step_start_held: false,
             pieces_in_step: 0,
+            contact_changed: true,
             state,
             contact,
             w: vec![0.0; n],
@@ -1007,8 +1011,9 @@ impl<'m> RigSim<'m> {
         st.time = t1;
         let contact = &mut self.contact;
         for ((lifted, &stuck), p) in contact.lifted.iter_mut().zip(&contact.stuck).zip(&st.pos) {
-            if !stuck && p[2] > 0.0 {
+            if !stuck && !*lifted && p[2] > 0.0 {
                 *lifted = true;
+                self.contact_changed = true;
             }
         }
         self.refresh(true);
@@ -1018,27 +1023,38 @@ impl<'m> RigSim<'m> {
     /// Keeps the step's start (once per step), from the backup of its first piece.
     fn hold_step_start(&mut self) {
         if !self.step_start_held {
-            self.step_start.0.clone_from(&self.backup);
-            self.step_start.1.clone_from(&self.backup_contact);
+            self.step_start.0.copy_from(&self.backup);
+            self.step_start.1.copy_from(&self.backup_contact);
             self.step_start.2 = self.backup_path;
             self.step_start_held = true;
         }
     }
 
+    /// Keeps the current state as the backup of the piece about to begin (the contact set only
+    /// if it changed since the last save or restore).
     fn save(&mut self) {
-        self.backup.clone_from(&self.state);
+        debug_assert!(self.contact_changed || self.backup_contact == self.contact);
+        self.backup.copy_from(&self.state);
         self.backup_path = self.path;
-        self.backup_contact.clone_from(&self.contact);
+        if self.contact_changed {
+            self.backup_contact.copy_from(&self.contact);
+            self.contact_changed = false;
+        }
         self.backup_f.copy_from_slice(&self.f);
         self.backup_z_accel.copy_from_slice(&self.z_accel);
         self.backup_mu.copy_from_slice(&self.mu);
     }
 
+    /// Returns to the backup.
     fn restore(&mut self) {
-        self.state.clone_from(&self.backup);
+        debug_assert!(self.contact_changed || self.backup_contact == self.contact);
+        self.state.copy_from(&self.backup);
         links(&self.state.pos, &mut self.links);
         self.path = self.backup_path;
-        self.contact.clone_from(&self.backup_contact);
+        if self.contact_changed {
+            self.contact.copy_from(&self.backup_contact);
+            self.contact_changed = false;
+        }
         self.f.copy_from_slice(&self.backup_f);
         self.z_accel.copy_from_slice(&self.backup_z_accel);
         self.mu.copy_from_slice(&self.backup_mu);
@@ -1154,6 +1170,7 @@ impl<'m> RigSim<'m> {
     }
 
     fn apply(&mut self, e: Event) {
+        self.contact_changed = true;
         match e {
             Event::Touchdown(j) => {
                 let n = self.model.nodes();
@@ -1235,9 +1252,10 @@ impl<'m> RigSim<'m> {
         let mut pieces = 1;
         while matches!(result, Err(DynamicsError::ConstraintSolve { .. })) && pieces < 8 {
             self.hold_step_start();
-            self.state.clone_from(&self.step_start.0);
+            self.state.copy_from(&self.step_start.0);
             links(&self.state.pos, &mut self.links);
-            self.contact.clone_from(&self.step_start.1);
+            self.contact.copy_from(&self.step_start.1);
+            self.contact_changed = true;
             self.path = self.step_start.2;
             self.counts = counts;
             // The reactions, the touchdown predictor's accelerations and the sample of the

@@ -92,6 +92,18 @@ pub struct State {
 }
 
 impl State {
+    /// Makes `self` a copy of `other` (same node count) without reallocating.
+    pub(crate) fn copy_from(&mut self, other: &Self) {
+        self.time = other.time;
+        self.pos.copy_from_slice(&other.pos);
+        self.vel.copy_from_slice(&other.vel);
+        self.disc = other.disc;
+        self.accel.copy_from_slice(&other.accel);
+        self.disc_accel = other.disc_accel;
+        self.disc_grad = other.disc_grad;
+        self.accel_valid = other.accel_valid;
+    }
+
     /// Time, s.
     pub fn time(&self) -> f64 {
         self.time

@@ -170,6 +170,16 @@ impl Tridiagonal {
                     cp[b] = ap_bottom;
                 }
                 inv[t] = 1.0 / (d[t] - lower[t] * cp_top - upper[t] * ap_bottom);
+                // The couplings of the eliminations, scaled by their pivots for the solve (its
+                // recurrences then wait on a multiply and a subtraction only): `lower` above
+                // the middle row, `upper` below it, both at it.
+                let (lower, upper) = (&mut self.lower[..n], &mut self.upper[..n]);
+                for i in 0..=t {
+                    lower[i] *= inv[i];
+                }
+                for b in t..n {
+                    upper[b] *= inv[b];
+                }
             }
             None => {
                 self.lower.copy_from_slice(sub);
@@ -222,22 +232,26 @@ impl Tridiagonal {
                 rotate_into(x, rhs, s);
                 let (lower, upper, inv, cp) = (&lower[..n], &self.upper[..n], &inv[..n], &cp[..n]);
                 let x = &mut x[..n];
+                // The right-hand side scaled by the pivots, as the couplings are (`factor_from`).
+                for (xi, p) in x.iter_mut().zip(inv) {
+                    *xi *= p;
+                }
                 let t = (n - 1) / 2;
                 let (mut y_top, mut z_bottom) = (0.0, 0.0);
                 for i in 0..t {
                     let b = n - 1 - i;
-                    y_top = (x[i] - lower[i] * y_top) * inv[i];
-                    z_bottom = (x[b] - upper[b] * z_bottom) * inv[b];
+                    y_top = x[i] - lower[i] * y_top;
+                    z_bottom = x[b] - upper[b] * z_bottom;
                     x[i] = y_top;
                     x[b] = z_bottom;
                 }
                 let even = n - 1 - t > t;
                 if even {
                     let b = t + 1;
-                    z_bottom = (x[b] - upper[b] * z_bottom) * inv[b];
+                    z_bottom = x[b] - upper[b] * z_bottom;
                     x[b] = z_bottom;
                 }
-                let x_mid = (x[t] - lower[t] * y_top - upper[t] * z_bottom) * inv[t];
+                let x_mid = x[t] - lower[t] * y_top - upper[t] * z_bottom;
                 x[t] = x_mid;
                 let (mut above, mut below) = (x_mid, x_mid);
                 if even {

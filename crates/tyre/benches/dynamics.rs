@@ -14,9 +14,10 @@
 //!   a small lateral m = 2 perturbation, no contact, at `Δt = 0.8·2/ω_max(20 m/s)`.
 //!
 //! Each iteration advances 0.1 simulated seconds; the real-time factor is
-//! `0.1 s / (median time per iteration)` and is printed at the end of the run, with the cost
-//! per node-step (the cost per simulated second grows as N²: N per step times a step count ∝ N)
-//! and the ratio of the rolling cost to the free-spin cost.
+//! `0.1 s / (median time per iteration)` and is printed at the end of the run (from a median of
+//! 15 direct runs, next to criterion's own estimates), with the cost per node-step (the cost
+//! per simulated second grows as N²: N per step times a step count ∝ N) and the ratio of the
+//! rolling cost to the free-spin cost, which is less sensitive to the load on a shared machine.
 //!
 //! Run: `cargo bench -p tyre --bench dynamics -- --warm-up-time 1 --measurement-time 5`.
 //! Medians: `target/criterion/dynamics_free_spin/N=<n>/new/estimates.json`, key `median`.
@@ -105,7 +106,7 @@ fn bench(c: &mut Criterion) {
                 if measure {
                     group.bench_function(format!("N={n}"), |b| b.iter(run));
                 }
-                let median = median_of(7, || {
+                let median = median_of(15, || {
                     run();
                 });
                 (n, dt, steps, median)

@@ -125,10 +125,10 @@ fn check1b_coarse_on_a_circle() {
 /// means over successive quarter metres agree to 1e-5 N.
 ///
 /// Measured (N = 1024 / 2048 / 4096): P −0.51 / −0.33 / −0.29 %; turn force −0.61 / −0.49 /
-/// −0.45 % (the geometric nonlinearity of D5.25 at 10 N is −0.3 to −0.4 %); α1 +17.27 / +8.63
-/// / +4.31 % and α2 +18.81 / +9.42 / +4.71 % (first order, ratios 2.00; Richardson −0.007 % and
+/// −0.45 % (the geometric nonlinearity of D5.25 at 10 N is −0.3 to −0.4 %); α1 +17.25 / +8.62
+/// / +4.31 % and α2 +18.79 / +9.42 / +4.71 % (first order, ratios 2.00; Richardson −0.007 % and
 /// −0.001 %); |M3| ≤ 3e-6 N·m against the turn force times the contact half-length, 1.2e-3 N·m.
-/// About 100 s in release.
+/// About 65 s in release.
 #[test]
 #[ignore]
 fn check1b_circle_converges_to_the_steady_state() {

@@ -344,8 +344,8 @@ fn richardson(coarse: f64, fine: f64) -> (f64, f64) {
 
 /// Check 1, coarse version for CI: 30 N, ε = 0.25°, 5 m/s, N = 1024 and 2048. Measured
 /// (N = 2048): P −0.77 %, F2 −1.04 %, M3 −1.15 % (at 30 N the geometric nonlinearity of D5.25
-/// is about −0.8 % in P and −1 % in F2); the edges converge at first order (α1 +3.92 → +1.92 %,
-/// α2 +9.43 → +4.76 %, ratios 2.04 and 1.98; Richardson −0.08 % and +0.09 %). Energy: the rig's
+/// is about −0.8 % in P and −1 % in F2); the edges converge at first order (α1 +3.84 → +1.88 %,
+/// α2 +9.37 → +4.73 %, ratios 2.04 and 1.98; Richardson −0.08 % and +0.09 %). Energy: the rig's
 /// power equals the damping's (0.22 W; D5.26, the peel-off loss at the trailing kink).
 #[test]
 fn check1_coarse_at_30_n() {
@@ -378,8 +378,8 @@ fn check1_coarse_at_30_n() {
 /// geometric nonlinearity is −0.27 % in P, D5.25), ε = 0.25° (the peel-off loss of D5.26 grows
 /// as ε²), 5 m/s, c_E = 240, N = 2048, 4096, 8192 (3, 4 and 8 nodes per half contact).
 /// P, F2 and M3 within 0.5 % at N = 4096 and 8192 (measured −0.38/−0.37/−0.20 % and
-/// −0.37/−0.38/−0.36 %); the edges converge at first order in h (α2 +13.3 → +6.74 → +3.40 %,
-/// ratios 1.97–2.01) and their Richardson extrapolation is within 0.5 % (α1 −0.02 %,
+/// −0.37/−0.38/−0.36 %); the edges converge at first order in h (α2 +13.2 → +6.70 → +3.38 %,
+/// ratios 1.97–2.01) and their Richardson extrapolation is within 0.5 % (α1 +0.00 %,
 /// α2 +0.06 % from N = 4096 and 8192). The time step is not what limits: 32.38 steps per
 /// passage instead of 16.38 change the differences by < 0.2 % (of the quantity). About one
 /// minute in release.

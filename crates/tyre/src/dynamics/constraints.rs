@@ -57,7 +57,7 @@ pub(crate) enum NewtonStart<'a> {
 }
 
 /// Largest relative link-length residual `max_k |c_k| / ℓ0²` a position projection may leave,
-/// unless its caller asks for a looser tolerance (the rig's 1e-9).
+/// unless its caller asks for a looser tolerance (the rig's 1e-7).
 pub(crate) const PROJECTION_TOLERANCE: f64 = 1e-10;
 
 /// Scratch space and results of the link solves (no allocation per step). The link matrices

@@ -244,6 +244,21 @@ struct Case {
 }
 
 impl Case {
+    /// The speed benchmark's case (benches/dynamics.rs): 300 N, ε = 1°, 20 m/s, N = 128,
+    /// c_E = 240, at `steps` per node passage, `warm` m of warm-up, then `avg` s.
+    fn benchmark(steps: f64, warm: f64, avg: f64) -> Self {
+        Self {
+            load: 300.0,
+            eps_deg: 1.0,
+            speed: 20.0,
+            n: 128,
+            steps,
+            c_e: C_E_CHECK1,
+            warm,
+            avg,
+        }
+    }
+
     fn small(load: f64, n: usize) -> Self {
         Self {
             load,
@@ -484,16 +499,7 @@ fn study_standing_tyre() {
 #[ignore]
 fn study_benchmark_time_step() {
     eprintln!("{HEADER}");
-    let case = |steps| Case {
-        load: 300.0,
-        eps_deg: 1.0,
-        speed: 20.0,
-        n: 128,
-        steps,
-        c_e: C_E_CHECK1,
-        warm: 20.0,
-        avg: 1.0,
-    };
+    let case = |steps| Case::benchmark(steps, 20.0, 1.0);
     let reference = check1(case(32.0 + PHASE));
     let steps = [2.0, 3.0, 4.0, 6.0, 8.0, 16.0].map(|m| m + PHASE);
     for steps in steps.into_iter().chain([3.0 + GOLDEN]) {
@@ -524,16 +530,7 @@ fn study_benchmark_time_step() {
 ///   lag `(Δt²/12)a_z` of a node started from rest.
 #[test]
 fn sub_node_edges_hardly_depend_on_the_time_step() {
-    let case = |steps| Case {
-        load: 300.0,
-        eps_deg: 1.0,
-        speed: 20.0,
-        n: 128,
-        steps,
-        c_e: C_E_CHECK1,
-        warm: 4.0,
-        avg: 0.25,
-    };
+    let case = |steps| Case::benchmark(steps, 4.0, 0.25);
     let (coarse, fine) = (check1(case(4.0 + PHASE)), check1(case(16.0 + PHASE)));
     let change = |k: usize| (1.0 + coarse.rel[k]) / (1.0 + fine.rel[k]) - 1.0;
     assert!(

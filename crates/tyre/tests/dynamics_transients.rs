@@ -213,9 +213,9 @@ fn steady_response(n: usize, speed: f64, c_e: f64) -> (f64, f64) {
 }
 
 /// Check 4b: sinusoidal steer at path wavelengths 4, 2, 1, 0.5 m, 2 m/s, N = 256, c_E = 240.
-/// Measured gain |F2/ε|/C_Fα (C_Fα the simulation's own, 3824.5 N/rad) and phase:
-/// 0.9946/−7.13°, 0.9838/−14.20°, 0.9435/−27.99°, 0.8135/−53.22° against the string's
-/// 0.9962/−7.16°, 0.9849/−14.28°, 0.9423/−28.15°, 0.8044/−53.67° and the first-order lag's
+/// Measured gain |F2/ε|/C_Fα (C_Fα the simulation's own, 3823.7 N/rad) and phase:
+/// 0.9948/−7.13°, 0.9840/−14.20°, 0.9437/−27.99°, 0.8137/−53.22° against the string's
+/// 0.9962/−7.16°, 0.9849/−14.27°, 0.9423/−28.15°, 0.8044/−53.67° and the first-order lag's
 /// 0.9923/−7.14°, 0.9701/−14.06°, 0.8942/−26.60°, 0.7066/−45.04°: the simulation follows the
 /// string (within 0.01 in gain and 0.5°), not the exponential model.
 #[test]

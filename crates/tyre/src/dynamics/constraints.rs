@@ -289,17 +289,18 @@ impl Tridiagonal {
     }
 }
 
-/// Fills the rows of a link matrix: `σ·4(w_k + w_{k+1}) d_k·a_k` on the diagonal,
-/// `−σ·4w_k d_k·a_{k−1}` and `−σ·4w_{k+1} d_k·a_{k+1}` beside it, and identity rows for the
-/// dropped links. `d = a`, `σ = 1` is the symmetric `J W Jᵀ`; `d` the trial links, `a` the old
-/// ones and `σ = −1` the exact Newton Jacobian of the position projection.
-fn assemble<W: InvMass>([sub, diag, sup]: [&mut [f64]; 3], d: &[V3], a: &[V3], w: W, sign: f64) {
+/// Fills the rows of the exact Newton Jacobian of the position projection, with `d` the links
+/// of the iterate and `a` the old ones: `−4(w_k + w_{k+1}) d_k·a_k` on the diagonal,
+/// `4w_k d_k·a_{k−1}` and `4w_{k+1} d_k·a_{k+1}` beside it, and identity rows for the dropped
+/// links. (With `d = a` and the opposite sign these are the rows of the symmetric `J W Jᵀ`,
+/// which [`assemble_symmetric`] fills.)
+fn assemble<W: InvMass>([sub, diag, sup]: [&mut [f64]; 3], d: &[V3], a: &[V3], w: W) {
     let n = d.len();
     if n == 0 {
         return;
     }
     let a = &a[..n];
-    let s4 = 4.0 * sign;
+    let s4 = -4.0;
     // The old links k − 1, k, k + 1 of row k, carried along.
     let (mut am, mut ak) = (a[n - 1], a[0]);
     let rows = sub.iter_mut().zip(diag.iter_mut()).zip(sup.iter_mut());
@@ -319,8 +320,10 @@ fn assemble<W: InvMass>([sub, diag, sup]: [&mut [f64]; 3], d: &[V3], a: &[V3], w
     }
 }
 
-/// [`assemble`] with `d = a = l`, `σ = 1` (the symmetric `J W Jᵀ`): row k's `Δ_k·Δ_{k−1}` is
-/// row k − 1's `Δ_{k−1}·Δ_k`, so each product is formed once.
+/// The rows of the symmetric `J W Jᵀ` at the links `l`: `4(w_k + w_{k+1})|Δ_k|²` on the
+/// diagonal, `−4w_kΔ_k·Δ_{k−1}` and `−4w_{k+1}Δ_k·Δ_{k+1}` beside it, identity rows for the
+/// dropped links. Row k's `Δ_k·Δ_{k−1}` is row k − 1's `Δ_{k−1}·Δ_k`, so each product is
+/// formed once.
 fn assemble_symmetric<W: InvMass>([sub, diag, sup]: [&mut [f64]; 3], l: &[V3], w: W) {
     let n = l.len();
     if n == 0 {
@@ -672,7 +675,6 @@ impl LinkSolver {
                 &self.trial,
                 old,
                 w,
-                -1.0,
             );
             self.exact.factor(&self.sub, &self.diag, &self.sup);
             self.exact.solve(&self.rhs, &mut self.x);

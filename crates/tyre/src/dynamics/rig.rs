@@ -717,6 +717,12 @@ impl<'m> RigSim<'m> {
         }
     }
 
+    /// Whether the leading edge (where nodes land) is the `−α` end of the contact: forward
+    /// rolling, `θ̇ ≥ 0`.
+    fn leads_at_minus(state: &State) -> bool {
+        state.disc.spin_rate >= 0.0
+    }
+
     /// The longest run of stuck nodes `(first, length)`, `None` when no node or every node is
     /// stuck.
     fn longest_run(&self) -> Option<(usize, usize)> {
@@ -782,7 +788,7 @@ impl<'m> RigSim<'m> {
         let h = self.model.spacing();
         // At the trailing edge the heights corrected for the lag of Störmer–Verlet (D5.16):
         // `z + (Δt²/12) a_z`, with `a_z` the node's vertical acceleration.
-        let leading_minus = self.state.disc.spin_rate >= 0.0;
+        let leading_minus = Self::leads_at_minus(&self.state);
         let lag = self.dt * self.dt / 12.0;
         let za = &self.z_accel;
         let height =
@@ -804,7 +810,7 @@ impl<'m> RigSim<'m> {
     fn leading_edge_mean(&self, piece: f64) -> Option<(bool, f64)> {
         let run = self.run?;
         let (s0, s1) = (&self.backup, &self.state);
-        let minus = s1.disc.spin_rate >= 0.0;
+        let minus = Self::leads_at_minus(s1);
         let (d0, d1) = (&s0.disc, &s1.disc);
         // Node `first` at the piece's start; the spin is interpolated relative to it.
         let alpha_start = self.run_alpha(run.0, d0.spin);
@@ -920,6 +926,12 @@ impl<'m> RigSim<'m> {
     fn trial(&mut self, dt: f64) -> Result<(), DynamicsError> {
         let model = self.model;
         let half = 0.5 * dt;
+        // `w` follows the contact set: every change of it recomputes the weights.
+        debug_assert!({
+            let mut w = vec![0.0; self.w.len()];
+            self.contact.weights(model.inv_node_mass(), &mut w);
+            w == self.w
+        });
         self.compute_damping();
         let st = &mut self.state;
         // The links of the start (`self.links` holds them, see `refresh`); `self.links` is
@@ -964,7 +976,6 @@ impl<'m> RigSim<'m> {
             );
         }
         let st = &mut self.state;
-        self.contact.weights(model.inv_node_mass(), &mut self.w);
         let projected = self.solver.project_positions_checked(
             &mut st.pos,
             &self.old_links,

@@ -98,14 +98,19 @@ pub(crate) struct LinkSolver {
 struct Tridiagonal {
     /// First row of the sweep of an open matrix; `None` for a closed (cyclic) one.
     start: Option<usize>,
+    /// `sub` (cyclic case); in an open matrix `sub` in sweep order, times the pivot's
+    /// reciprocal at and above the middle row.
     lower: Vec<f64>,
+    /// Open matrix: `sup` in sweep order, times the pivot's reciprocal at and below the middle
+    /// row.
     upper: Vec<f64>,
-    /// `1 / d_i`, the reciprocal pivots.
+    /// `1 / d_i`, the reciprocal pivots (in sweep order for an open matrix).
     inv: Vec<f64>,
     /// `c'_i = sup_i / d_i` (in an open matrix: above the middle row of the sweep; below it,
     /// `a'_i = sub_i / d_i` of the elimination from the bottom).
     cp: Vec<f64>,
-    /// Cyclic case: the solution of `A′z = (γ, 0, …, 0, α)`.
+    /// Cyclic case: the solution of `A′z = (γ, 0, …, 0, α)`; open case: the diagonal in sweep
+    /// order.
     z: Vec<f64>,
     /// Cyclic case: `β/γ` and `1 / (1 + z_0 + βz_{n−1}/γ)`.
     corner: (f64, f64),
@@ -637,12 +642,15 @@ impl LinkSolver {
     ) -> (usize, f64) {
         let n = pos.len();
         match start {
-            NewtonStart::Applied(initial, scale) if initial.len() == n => {
+            NewtonStart::Applied(initial, scale) => {
+                // The caller has moved the positions by these multipliers already, so they must
+                // be counted in full.
+                assert_eq!(initial.len(), n, "one multiplier per link");
                 for (l, m) in self.lambda.iter_mut().zip(initial) {
                     *l = scale * m;
                 }
             }
-            _ => self.lambda.iter_mut().for_each(|l| *l = 0.0),
+            NewtonStart::Zero => self.lambda.iter_mut().for_each(|l| *l = 0.0),
         }
         let mut iterations = 0;
         let mut previous = f64::INFINITY;
@@ -700,6 +708,7 @@ impl LinkSolver {
     ) {
         let n = vel.len();
         let (initial, k) = applied;
+        assert_eq!(initial.len(), n, "one multiplier per link");
         for ((x, l), m) in self.x[..n].iter_mut().zip(&self.lambda).zip(initial) {
             *x = scale * (l - k * m);
         }

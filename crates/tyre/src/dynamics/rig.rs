@@ -1273,6 +1273,7 @@ impl<'m> RigSim<'m> {
             // step's start, derived again from its state.
             self.contact
                 .weights(self.model.inv_node_mass(), &mut self.w);
+            self.compute_damping();
             self.refresh(false);
             self.step_average = RigSample::default();
             pieces *= 2;
@@ -1365,6 +1366,10 @@ impl<'m> RigSim<'m> {
                         advanced = s * piece;
                         if advanced > tiny {
                             self.trial(advanced)?;
+                        } else {
+                            // The event is applied at the restored state: its damping, which
+                            // the refresh after the event reads (a trial would recompute it).
+                            self.compute_damping();
                         }
                     }
                     Some(e)

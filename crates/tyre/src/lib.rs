@@ -46,6 +46,7 @@
 pub mod derived;
 pub mod dynamics;
 pub mod geometry;
+mod linalg;
 pub mod mesh;
 pub mod params;
 pub mod sidewall;

@@ -21,7 +21,7 @@
 //!    and `∫W` as one more state), with the exact solver's edges `α1, α2`, `κ` and `cos δ`
 //!    given. The unknowns are the node values, `p = sin δ/κ` and `d2` (in plane), `δ1` (lateral)
 //!    and the edge reactions, exactly the exact solver's linear unknowns at its fixed point
-//!    (`circle.rs`), so `δ = asin(κp)`, `δ1`, `d2` and `F2` are genuine outputs of the BVP, and
+//!    (`steady/linear/circle.rs`), so `δ = asin(κp)`, `δ1`, `d2` and `F2` are genuine outputs of the BVP, and
 //!    `R/r + δ1 = 1/κ` closes the fixed point independently.
 //! 2. **Turn slip** (D4.9 vs D3.20). At `g0 = 0`, `F1 = 0`:
 //!    `F2 − mRω² = C_Fφ κ/r`, `C_Fφ = 2c_y a(σ² + σa coth γh + a²/3)`, the stretched string's

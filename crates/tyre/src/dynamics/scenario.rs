@@ -1597,7 +1597,7 @@ impl SineFit {
         if self.count < 3 {
             return None;
         }
-        steady::linalg::solve(self.m, self.rhs)
+        crate::linalg::solve(self.m, self.rhs)
     }
 }
 

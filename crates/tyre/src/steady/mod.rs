@@ -1,6 +1,12 @@
 //! Steady rolling: straight at a slip angle (section 3 of the paper) and on a circle
 //! (section 4). Derivation chapters D3 and D4 in `docs/derivation-steady.md`.
 //!
+//! One folder per theory, each with its straight and circle problems inside: `linear/`, the
+//! exact solution of the linearised problem ([`SteadyMethod::Exact`], problem E), and
+//! `closed_form/`, the paper's corrected first-order closed forms
+//! ([`SteadyMethod::ClosedForm`]). This module holds the types they share and the dispatch
+//! [`solve`].
+//!
 //! The state is found for a vertical load `P` and a longitudinal force `F1` applied to the disc
 //! (2.8); the contact edges `α1 < α2` (α = 0 at the bottom, α < 0 in front), the constants of
 //! the contact solution (3.2) / (4.5)–(4.6), the free-arc solution (3.5), the concentrated edge
@@ -23,12 +29,8 @@ use crate::params::Tyre;
 use crate::sidewall::Reading;
 use crate::stiffness::Coefficients;
 
-mod circle;
 mod closed_form;
-mod contact;
-mod free_arc;
-pub(crate) mod linalg;
-mod straight;
+mod linear;
 
 /// Rolling direction.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
@@ -303,14 +305,18 @@ pub struct Characteristics {
 }
 
 /// Computes the steady state at `point` by `method`.
+///
+/// Each theory is a module of its own with its straight and circle problems inside
+/// (`linear/`, `closed_form/`), and its `solve` chooses between them by
+/// [`OperatingPoint::path_radius`]. A further theory is one more [`SteadyMethod`] variant and
+/// one more arm here.
 pub fn solve(
     tyre: &RollingTyre,
     point: &OperatingPoint,
     method: SteadyMethod,
 ) -> Result<SteadyState, SteadyError> {
     match method {
-        SteadyMethod::Exact if point.path_radius.is_some() => circle::solve(tyre, point),
-        SteadyMethod::Exact => straight::solve_exact(tyre, point),
+        SteadyMethod::Exact => linear::solve(tyre, point),
         SteadyMethod::ClosedForm => closed_form::solve(tyre, point),
     }
 }
@@ -321,5 +327,5 @@ pub fn solve(
 /// vertical stiffness is a central difference of P at `P(1 ± 10⁻³)`. Speed does not enter
 /// (D3.14).
 pub fn characteristics(tyre: &RollingTyre, load: f64) -> Result<Characteristics, SteadyError> {
-    straight::characteristics(tyre, load)
+    linear::characteristics(tyre, load)
 }

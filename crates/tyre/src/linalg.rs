@@ -1,5 +1,9 @@
-//! A small dense solver (LU with partial pivoting) for the fixed-size systems of the steady
-//! problem (10×10 in-plane, 5×5 lateral, D3.10). Fixed-size arrays keep it allocation-free.
+//! Small dense solvers (Gaussian elimination with partial pivoting) shared by the crate: the
+//! fixed-size real systems of the exact steady problem (10×10 in-plane, 5×5 lateral, D3.10) and
+//! of the scenario's sine fit (3×3 normal equations), allocation-free, and the complex 8×8 edge system of the steady
+//! closed forms (D3.13).
+
+use num_complex::Complex64;
 
 /// Solves `A x = b` in place by Gaussian elimination with partial pivoting. Returns `None` when
 /// a pivot is zero or not finite (relative to the largest entry of its column), i.e. when the
@@ -45,6 +49,54 @@ pub(crate) fn solve<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Op
         x[i] = s / a[i][i];
     }
     x.iter().all(|v| v.is_finite()).then_some(x)
+}
+
+/// Solves the small dense complex system `a x = b` by Gaussian elimination with partial
+/// pivoting (`a` row-major, `n × n`).
+pub(crate) fn solve_complex(
+    mut a: Vec<Complex64>,
+    mut b: Vec<Complex64>,
+) -> Option<Vec<Complex64>> {
+    let n = b.len();
+    for col in 0..n {
+        let piv = (col..n).max_by(|&i, &j| {
+            a[i * n + col]
+                .norm()
+                .partial_cmp(&a[j * n + col].norm())
+                .unwrap_or(std::cmp::Ordering::Equal)
+        })?;
+        if a[piv * n + col].norm() == 0.0 || a[piv * n + col].is_nan() {
+            return None;
+        }
+        if piv != col {
+            for k in 0..n {
+                a.swap(piv * n + k, col * n + k);
+            }
+            b.swap(piv, col);
+        }
+        let inv = a[col * n + col].inv();
+        for row in col + 1..n {
+            let f = a[row * n + col] * inv;
+            if f.norm() == 0.0 {
+                continue;
+            }
+            for k in col..n {
+                let v = a[col * n + k];
+                a[row * n + k] -= f * v;
+            }
+            let v = b[col];
+            b[row] -= f * v;
+        }
+    }
+    let mut x = vec![Complex64::new(0.0, 0.0); n];
+    for row in (0..n).rev() {
+        let mut s = b[row];
+        for k in row + 1..n {
+            s -= a[row * n + k] * x[k];
+        }
+        x[row] = s / a[row * n + row];
+    }
+    Some(x)
 }
 
 #[cfg(test)]

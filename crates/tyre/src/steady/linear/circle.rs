@@ -29,14 +29,18 @@
 
 use std::f64::consts::TAU;
 
+use super::assemble::{assemble, Solution};
 use super::contact::{Geometry, LateralShape};
-use super::straight::{assemble, invalid, solve_edges, solve_lateral, validate, Model};
-use super::{Direction, OperatingPoint, RollingTyre, SteadyError, SteadyState};
+use super::edges::solve_edges;
+use super::lateral::solve_lateral;
+use super::model::Model;
+use super::validate::{invalid, validate};
+use crate::steady::{Direction, OperatingPoint, RollingTyre, SteadyError, SteadyState};
 
 /// The solution's pieces, for the outputs and the tests.
 #[derive(Debug, Clone, Copy)]
 pub(super) struct CircleSolution {
-    pub(super) inner: super::straight::Solution,
+    pub(super) inner: Solution,
     pub(super) kappa: f64,
     pub(super) delta: f64,
     pub(super) delta1: f64,
@@ -119,7 +123,7 @@ pub(super) fn solve_raw(
             && matches!(model.geometry, Geometry::Circle { cos_delta, .. } if cos_delta == delta_new.cos());
         if done {
             return Ok(CircleSolution {
-                inner: super::straight::Solution {
+                inner: Solution {
                     model,
                     inplane: ip,
                     lateral: lat,

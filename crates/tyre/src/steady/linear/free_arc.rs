@@ -12,7 +12,7 @@
 
 use num_complex::Complex64;
 
-use super::SteadyError;
+use crate::steady::SteadyError;
 use crate::stiffness::Coefficients;
 
 /// One real basis function `Re` or `Im` of `exp(λ (α − α0))`.

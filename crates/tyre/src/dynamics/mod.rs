@@ -64,6 +64,7 @@ mod integrator;
 mod rig;
 mod ring;
 mod scenario;
+mod sine_fit;
 
 pub use crate::steady::DiscLoads;
 pub use hub::{HubDrive, LoadSchedule, RigCommand, RigSchedule, Vertical};
@@ -71,11 +72,11 @@ pub use integrator::Rattle;
 pub use rig::{EventCounts, ReleaseRule, RigDrive, RigSample, RigSim, MAX_EVENTS};
 pub use ring::{DiscState, RingModel, State, TreadField, TreadSamples};
 pub use scenario::{
-    chatter_warning, fit_sinusoid, simulate, Channel, ContactEdges, FreeInputs, Inputs, Mode,
-    ResponsePoint, RigInputs, Run, Sample, Scenario, ScenarioError, SimOptions, SimulateError,
-    Simulation, SineFit, SineSteer, SlipAngleInput, TreadSnapshot, VerticalInput,
-    DEFAULT_STABILITY_FRACTION,
+    chatter_warning, simulate, Channel, ContactEdges, FreeInputs, Inputs, Mode, ResponsePoint,
+    RigInputs, Run, Sample, Scenario, ScenarioError, SimOptions, SimulateError, Simulation,
+    SineSteer, SlipAngleInput, TreadSnapshot, VerticalInput, DEFAULT_STABILITY_FRACTION,
 };
+pub use sine_fit::{fit_sinusoid, SineFit};
 
 /// Why a dynamics model, state or step was rejected.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

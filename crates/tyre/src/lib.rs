@@ -52,7 +52,7 @@ pub mod sidewall;
 pub mod steady;
 pub mod stiffness;
 pub mod stretched_string;
-mod toml_span;
+mod toml_file;
 mod trig_poly;
 mod vec3;
 
@@ -61,3 +61,4 @@ pub use geometry::{GeometryError, TorusGeometry};
 pub use params::{MassProperties, Preset, Tyre, TyreFileError, PRESETS};
 pub use sidewall::{Reading, Sidewall, SidewallDisplacement, TreadDisplacement};
 pub use stiffness::{Coefficients, Method};
+pub use toml_file::{FileKind, Location, TomlFileError};

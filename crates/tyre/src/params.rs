@@ -40,8 +40,6 @@
 //! Every error is a [`TyreFileError`] that names the file, the dotted key (`geometry.psi0_deg`),
 //! the offending value and the valid range.
 
-use crate::toml_span::{self, OutOfRange, Stage1};
-use std::fmt;
 use std::path::Path;
 
 use serde::Deserialize;
@@ -50,6 +48,8 @@ use crate::derived::{self, Derived};
 use crate::geometry::{GeometryError, TorusGeometry};
 use crate::sidewall::Reading;
 use crate::stiffness::{self, Coefficients, Method};
+pub use crate::toml_file::Location;
+use crate::toml_file::{self, FileKind, Format, TomlFileError};
 
 /// Mass properties of the wheel (section 2 of the paper).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
@@ -64,92 +64,14 @@ pub struct MassProperties {
     pub inertia_vertical: f64,
 }
 
-/// Where in a tyre file something went wrong: the file (or preset, or API call) and, when
-/// known, the 1-based line.
-#[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Location {
-    /// The file path, `preset `NAME``, or `Tyre::new(NAME)`.
-    pub origin: String,
-    /// 1-based line in the file, when known.
-    pub line: Option<usize>,
-}
-
-impl fmt::Display for Location {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self.line {
-            Some(line) => write!(f, "{}:{line}", self.origin),
-            None => write!(f, "{}", self.origin),
-        }
-    }
-}
-
 /// Why a tyre file (or a [`Tyre::new`] call) was rejected.
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum TyreFileError {
-    /// The file could not be read.
-    #[error("{origin}: cannot read tyre file: {source}")]
-    Io {
-        /// The path as given.
-        origin: String,
-        /// The underlying I/O error.
-        #[source]
-        source: std::io::Error,
-    },
-    /// The text is not valid TOML.
-    #[error("{location}: TOML syntax error: {message}")]
-    Syntax {
-        /// File and line.
-        location: Location,
-        /// What the TOML parser said.
-        message: String,
-    },
-    /// A key the format does not know.
-    #[error("{location}: unknown key `{key}`; valid keys here: {expected}")]
-    UnknownKey {
-        /// File and line.
-        location: Location,
-        /// Dotted key path, e.g. `geometry.radius`.
-        key: String,
-        /// The keys allowed at that place.
-        expected: String,
-    },
-    /// A required key (or table) is absent.
-    #[error("{location}: missing key `{key}`: expected {expected}")]
-    MissingKey {
-        /// File (and the line of the enclosing table, when known).
-        location: Location,
-        /// Dotted key path, e.g. `geometry.b`.
-        key: String,
-        /// What should be there, with unit and valid range.
-        expected: String,
-    },
-    /// A key has a value of the wrong TOML type.
-    #[error("{location}: `{key}` has the wrong type: {message}; expected {expected}")]
-    WrongType {
-        /// File and line.
-        location: Location,
-        /// Dotted key path.
-        key: String,
-        /// What the deserializer said (includes the value found).
-        message: String,
-        /// What should be there, with unit and valid range.
-        expected: String,
-    },
-    /// A numeric value outside its valid range (including NaN and ±inf).
-    #[error("{location}: `{key}` = {value} {unit} is not valid: valid range is {range}")]
-    OutOfRange {
-        /// File and line.
-        location: Location,
-        /// Dotted key path.
-        key: String,
-        /// The value given.
-        value: f64,
-        /// Its unit as written in the file.
-        unit: &'static str,
-        /// The valid range, e.g. `0 < ψ0 < 180 degrees`.
-        range: &'static str,
-    },
+    /// An error every TOML file can have: I/O, syntax, unknown or missing key, wrong type, a
+    /// number out of range.
+    #[error(transparent)]
+    File(#[from] TomlFileError),
     /// `a + b cos ψ0 ≤ 0`: the beads would sit on or across the wheel axis.
     #[error(
         "{location}: `geometry.a` = {a} m is too small for `geometry.b` = {b} m and `geometry.psi0_deg` = {psi0_deg}: \
@@ -315,61 +237,18 @@ fn expectation(key: &str) -> &'static str {
     }
 }
 
-/// Serde messages of a value of the wrong type (the rest, but unknown and missing keys, are
-/// reported as syntax errors).
-const WRONG_TYPE: [&str; 2] = ["invalid type", "invalid value"];
-
-/// A stage-1 error of the file `origin` as a [`TyreFileError`].
-fn stage1_error(origin: &str, (line, kind): (Option<usize>, Stage1)) -> TyreFileError {
-    let location = Location {
-        origin: origin.to_string(),
-        line,
-    };
-    match kind {
-        Stage1::UnknownKey { key, expected } => TyreFileError::UnknownKey {
-            location,
-            key,
-            expected: expected.unwrap_or_else(|| "see the tyre-file format".into()),
-        },
-        Stage1::MissingKey { key } => TyreFileError::MissingKey {
-            location,
-            expected: expectation(&key).to_string(),
-            key,
-        },
-        Stage1::WrongType { key, message } => TyreFileError::WrongType {
-            location,
-            expected: expectation(&key).to_string(),
-            key,
-            message,
-        },
-        Stage1::Syntax { message } => TyreFileError::Syntax { location, message },
-    }
-}
+/// Stage 1 of a tyre file: serde messages of a value of the wrong type, what each key holds.
+const FORMAT: Format = Format {
+    kind: FileKind::Tyre,
+    wrong_type: &["invalid type", "invalid value"],
+    expectation,
+};
 
 // ---------------------------------------------------------------------------------------------
 // Stage 2: values.
 
-impl OutOfRange for TyreFileError {
-    type Range = &'static str;
-    fn out_of_range(
-        location: Location,
-        key: &str,
-        value: f64,
-        unit: &'static str,
-        range: &'static str,
-    ) -> Self {
-        TyreFileError::OutOfRange {
-            location,
-            key: key.to_string(),
-            value,
-            unit,
-            range,
-        }
-    }
-}
-
 /// Checks the values of a tyre, with errors naming their keys.
-type Checker<'a> = toml_span::Checker<'a, TyreFileError>;
+type Checker<'a> = toml_file::Checker<'a, TyreFileError>;
 
 impl Checker<'_> {
     fn positive(&self, key: &str, value: f64, unit: &'static str) -> Result<f64, TyreFileError> {
@@ -438,7 +317,7 @@ impl Tyre {
     ) -> Result<Tyre, TyreFileError> {
         let name = name.into();
         let origin = format!("Tyre::new({name})");
-        let checker = Checker::new(&origin, &|_| None);
+        let checker = Checker::new(&origin, FileKind::Tyre, &|_| None);
         checker.positive("inflation.pressure", pressure, "Pa")?;
         checker.mass(&mass)?;
         Ok(Tyre {
@@ -457,7 +336,7 @@ impl Tyre {
     /// positive definite mode by mode ([`derived::stability`]).
     pub fn with_coefficients(self, c: Coefficients) -> Result<Tyre, TyreFileError> {
         let origin = format!("Tyre::with_coefficients({})", self.name);
-        Checker::new(&origin, &|_| None).coefficients(&c)?;
+        Checker::new(&origin, FileKind::Tyre, &|_| None).coefficients(&c)?;
         Ok(Tyre {
             coefficients_override: Some(c),
             ..self
@@ -475,10 +354,9 @@ impl Tyre {
     /// Parses and validates a tyre file. `origin` names the file in error messages (a path, or
     /// e.g. `preset `truck``); it is also the default name (its file stem).
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Tyre, TyreFileError> {
-        let (raw, doc): (RawFile, _) =
-            toml_span::parse(text, &WRONG_TYPE).map_err(|e| stage1_error(origin, e))?;
+        let (raw, doc): (RawFile, _) = toml_file::parse(text, origin, &FORMAT)?;
         let line = |key: &str| doc.key_line(key);
-        let checker = Checker::new(origin, &line);
+        let checker = Checker::new(origin, FileKind::Tyre, &line);
 
         let g = &raw.geometry;
         let a = checker.positive("geometry.a", g.a, "m")?;
@@ -527,7 +405,7 @@ impl Tyre {
                 Some(c)
             }
         };
-        let name = raw.name.unwrap_or_else(|| toml_span::default_name(origin));
+        let name = raw.name.unwrap_or_else(|| toml_file::default_name(origin));
         Ok(Tyre {
             name,
             description: raw.description.unwrap_or_default(),
@@ -541,12 +419,8 @@ impl Tyre {
 
     /// Reads and validates the tyre file at `path` (see the module docs for the format).
     pub fn from_path(path: &Path) -> Result<Tyre, TyreFileError> {
-        let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| TyreFileError::Io {
-            origin: origin.clone(),
-            source,
-        })?;
-        Tyre::from_toml_str(&text, &origin)
+        let text = toml_file::read(path, FileKind::Tyre)?;
+        Tyre::from_toml_str(&text, &path.display().to_string())
     }
 
     /// One of the built-in [`PRESETS`] by name.

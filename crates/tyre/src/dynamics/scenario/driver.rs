@@ -17,8 +17,9 @@ use crate::dynamics::ring::RingModel;
 use crate::dynamics::sine_fit::{amplitude_phase, SineFit};
 use crate::dynamics::DynamicsError;
 use crate::geometry::wrap_angle;
-use crate::params::{Location, MassProperties};
+use crate::params::MassProperties;
 use crate::steady::{self, RollingTyre, SteadyError};
+use crate::toml_file::{spaced, Location};
 
 /// Why a simulation could not be run or did not finish.
 #[derive(Debug, thiserror::Error)]
@@ -83,15 +84,6 @@ pub enum SimulateError {
         /// Time, s.
         time: f64,
     },
-}
-
-/// ` unit`, or nothing for a dimensionless number.
-pub(super) fn spaced(unit: &str) -> String {
-    if unit.is_empty() {
-        String::new()
-    } else {
-        format!(" {unit}")
-    }
 }
 
 impl SimulateError {

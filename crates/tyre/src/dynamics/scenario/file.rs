@@ -7,9 +7,7 @@ use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
 use serde::Deserialize;
 
 use super::inputs::Mode;
-use super::ScenarioError;
-use crate::params::Location;
-use crate::toml_span::Stage1;
+use crate::toml_file::{FileKind, Format};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -135,9 +133,9 @@ impl<'de> Deserialize<'de> for OneOrMany {
 }
 
 /// What each key holds (for missing-key and wrong-type messages).
-pub(super) fn expectation(key: &str) -> String {
+pub(super) fn expectation(key: &str) -> &'static str {
     let leaf = key.rsplit('.').next().unwrap_or(key);
-    let s: &str = match key {
+    match key {
         "name" | "description" => "a string (optional)",
         "mode" => "\"rig\" or \"free\" (optional, default \"rig\")",
         "duration" => "a number, s, > 0",
@@ -155,45 +153,21 @@ pub(super) fn expectation(key: &str) -> String {
         _ if leaf == "amplitude_deg" => "a number, degrees",
         _ if leaf == "frequency_hz" || leaf == "wavelength_m" => "a number or an array of numbers",
         _ => CHANNEL_EXPECTED,
-    };
-    s.to_string()
-}
-
-/// Serde messages of a value of the wrong type or shape (the rest, but unknown and missing keys,
-/// are reported as syntax errors).
-pub(super) const WRONG_TYPE: [&str; 4] = [
-    "invalid type",
-    "invalid value",
-    "invalid length",
-    "unknown variant",
-];
-
-/// A stage-1 error of the file `origin` as a [`ScenarioError`].
-pub(super) fn stage1_error(origin: &str, (line, kind): (Option<usize>, Stage1)) -> ScenarioError {
-    let location = Location {
-        origin: origin.to_string(),
-        line,
-    };
-    match kind {
-        Stage1::UnknownKey { key, expected } => ScenarioError::UnknownKey {
-            location,
-            key,
-            expected: expected.unwrap_or_else(|| "see the scenario format".into()),
-        },
-        Stage1::MissingKey { key } => ScenarioError::MissingKey {
-            location,
-            expected: expectation(&key),
-            key,
-        },
-        Stage1::WrongType { key, message } => ScenarioError::WrongType {
-            location,
-            expected: expectation(&key),
-            key,
-            message,
-        },
-        Stage1::Syntax { message } => ScenarioError::Syntax { location, message },
     }
 }
+
+/// Stage 1 of a scenario file: serde messages of a value of the wrong type or shape, what
+/// each key holds.
+pub(super) const FORMAT: Format = Format {
+    kind: FileKind::Scenario,
+    wrong_type: &[
+        "invalid type",
+        "invalid value",
+        "invalid length",
+        "unknown variant",
+    ],
+    expectation,
+};
 
 #[cfg(test)]
 mod tests {

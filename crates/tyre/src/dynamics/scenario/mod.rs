@@ -48,10 +48,8 @@ pub use records::{
 
 use std::path::Path;
 
-use crate::params::Location;
-use crate::toml_span;
-use driver::spaced;
-use file::{stage1_error, RawScenario, WRONG_TYPE};
+use crate::toml_file::{self, FileKind, Location, TomlFileError};
+use file::{RawScenario, FORMAT};
 use validate::Checker;
 
 /// Default number of tread nodes.
@@ -313,21 +311,16 @@ impl Scenario {
 
     /// Reads and validates the scenario file at `path`.
     pub fn from_path(path: &Path) -> Result<Scenario, ScenarioError> {
-        let origin = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
-            origin: origin.clone(),
-            source,
-        })?;
-        Scenario::from_toml_str(&text, &origin)
+        let text = toml_file::read(path, FileKind::Scenario)?;
+        Scenario::from_toml_str(&text, &path.display().to_string())
     }
 
     /// Parses and validates a scenario. `origin` names the file in error messages; its stem is
     /// the default name.
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Scenario, ScenarioError> {
-        let (raw, doc): (RawScenario, _) =
-            toml_span::parse(text, &WRONG_TYPE).map_err(|e| stage1_error(origin, e))?;
+        let (raw, doc): (RawScenario, _) = toml_file::parse(text, origin, &FORMAT)?;
         let line = |key: &str| doc.nearest_key_line(key);
-        Checker::new(origin, &line).validate(raw)
+        Checker::new(origin, FileKind::Scenario, &line).validate(raw)
     }
 }
 
@@ -338,69 +331,10 @@ impl Scenario {
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum ScenarioError {
-    /// The file could not be read.
-    #[error("{origin}: cannot read scenario file: {source}")]
-    Io {
-        /// The path as given.
-        origin: String,
-        /// The underlying error.
-        #[source]
-        source: std::io::Error,
-    },
-    /// The text is not valid TOML.
-    #[error("{location}: TOML syntax error: {message}")]
-    Syntax {
-        /// File and line.
-        location: Location,
-        /// What the TOML parser said.
-        message: String,
-    },
-    /// A key the format does not know.
-    #[error("{location}: unknown key `{key}`; valid keys here: {expected}")]
-    UnknownKey {
-        /// File and line.
-        location: Location,
-        /// Dotted key, e.g. `rig.slip_angle`.
-        key: String,
-        /// The keys allowed there.
-        expected: String,
-    },
-    /// A required key is absent.
-    #[error("{location}: missing key `{key}`: expected {expected}")]
-    MissingKey {
-        /// File (and the line of the enclosing table, when known).
-        location: Location,
-        /// Dotted key.
-        key: String,
-        /// What should be there.
-        expected: String,
-    },
-    /// A value of the wrong TOML type or shape.
-    #[error("{location}: `{key}` has the wrong type: {message}; expected {expected}")]
-    WrongType {
-        /// File and line.
-        location: Location,
-        /// Dotted key.
-        key: String,
-        /// What the parser said.
-        message: String,
-        /// What should be there.
-        expected: String,
-    },
-    /// A number outside its valid range.
-    #[error("{location}: `{key}` = {value}{} is out of range: valid range is {range}", spaced(.unit))]
-    OutOfRange {
-        /// File and line.
-        location: Location,
-        /// Dotted key (with the breakpoint, e.g. `rig.load.table[2]`).
-        key: String,
-        /// The value given.
-        value: f64,
-        /// Its unit.
-        unit: &'static str,
-        /// The valid range.
-        range: String,
-    },
+    /// An error every TOML file can have: I/O, syntax, unknown or missing key, wrong type, a
+    /// number out of range.
+    #[error(transparent)]
+    File(#[from] TomlFileError),
     /// Keys that do not go together (or a required one of several is missing).
     #[error("{location}: `{key}`: {message}")]
     Inconsistent {

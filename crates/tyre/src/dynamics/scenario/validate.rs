@@ -10,8 +10,7 @@ use super::inputs::{
     Channel, FreeInputs, Inputs, Mode, RigInputs, SineSteer, SlipAngleInput, VerticalInput,
 };
 use super::{Scenario, ScenarioError, DEFAULT_DAMPING, DEFAULT_NODES, MAX_NODES, MAX_RUNS};
-use crate::params::Location;
-use crate::toml_span::{self, OutOfRange};
+use crate::toml_file::{self, TomlFileError};
 
 /// Whether `nodes` is a valid number of tread nodes (the file's `numerics.nodes`, the option).
 pub(super) fn valid_nodes(nodes: usize) -> bool {
@@ -82,27 +81,8 @@ const CURVATURE: ChannelSpec = ChannelSpec {
     ok: |_| true,
 };
 
-impl OutOfRange for ScenarioError {
-    type Range = String;
-    fn out_of_range(
-        location: Location,
-        key: &str,
-        value: f64,
-        unit: &'static str,
-        range: String,
-    ) -> Self {
-        ScenarioError::OutOfRange {
-            location,
-            key: key.to_string(),
-            value,
-            unit,
-            range,
-        }
-    }
-}
-
 /// Checks the values of a scenario, with errors naming their keys.
-pub(super) type Checker<'a> = toml_span::Checker<'a, ScenarioError>;
+pub(super) type Checker<'a> = toml_file::Checker<'a, ScenarioError>;
 
 impl Checker<'_> {
     /// Fails unless the load `channel` at `key` is > 0 at t = 0.
@@ -248,23 +228,25 @@ impl Checker<'_> {
                 ))
             }
             (Mode::Rig, None, None) => {
-                return Err(ScenarioError::MissingKey {
+                return Err(TomlFileError::MissingKey {
                     location: self.location("mode"),
                     key: "rig".into(),
-                    expected: expectation("rig"),
-                })
+                    expected: expectation("rig").into(),
+                }
+                .into())
             }
             (Mode::Free, None, None) => {
-                return Err(ScenarioError::MissingKey {
+                return Err(TomlFileError::MissingKey {
                     location: self.location("mode"),
                     key: "free".into(),
-                    expected: expectation("free"),
-                })
+                    expected: expectation("free").into(),
+                }
+                .into())
             }
         };
         let name = raw
             .name
-            .unwrap_or_else(|| toml_span::default_name(self.origin));
+            .unwrap_or_else(|| toml_file::default_name(self.origin));
         Ok(Scenario {
             name,
             description: raw.description.unwrap_or_default(),
@@ -311,11 +293,12 @@ impl Checker<'_> {
                 }
                 (None, Some(z)) => VerticalInput::Height(self.channel("rig.height", z, HEIGHT)?),
                 (None, None) => {
-                    return Err(ScenarioError::MissingKey {
+                    return Err(TomlFileError::MissingKey {
                         location: self.location("rig"),
                         key: "rig.load".into(),
                         expected: "load (N, load control) or height (m, position control)".into(),
-                    })
+                    }
+                    .into())
                 }
             };
         let spin_torque = match raw.spin_torque {

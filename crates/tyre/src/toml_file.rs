@@ -177,20 +177,18 @@ pub(crate) fn read(path: &Path, kind: FileKind) -> Result<String, TomlFileError>
 /// A stage-1 error, without the file's name and wording.
 #[derive(Debug)]
 enum Stage1 {
-    Syntax {
-        message: String,
-    },
+    /// Not valid TOML, or a serde error of none of the other kinds: what the parser said.
+    Syntax { message: String },
+    /// A key the format does not know (dotted), and the keys allowed there if serde lists
+    /// them.
     UnknownKey {
         key: String,
         expected: Option<String>,
     },
-    MissingKey {
-        key: String,
-    },
-    WrongType {
-        key: String,
-        message: String,
-    },
+    /// A required key (dotted) is absent.
+    MissingKey { key: String },
+    /// A value of the wrong type or shape at the dotted key, and what serde said.
+    WrongType { key: String, message: String },
 }
 
 /// The parsed file, for the lines of its keys.

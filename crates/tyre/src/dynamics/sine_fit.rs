@@ -1,7 +1,6 @@
 //! Least-squares fit of a sinusoid of known frequency, for the frequency response of a
 //! simulation ([`super::Simulation::frequency_response`]).
 
-
 /// Least-squares fit of `y ≈ a sin(ωt) + b cos(ωt) + c`, accumulated sample by sample.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct SineFit {

@@ -89,3 +89,100 @@ impl<'m> RigSim<'m> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::test_rig::{self, set_free_state};
+    use super::super::{RigDrive, RigSim};
+    use crate::dynamics::ring::{DiscState, TreadField};
+
+    /// The power of the damping forces at the current state, W: on the free nodes,
+    /// `Σ m_j a_j·Ṙ_j`, and on the five disc coordinates, `Σ I_k a_k q̇_k` (`a` the damping
+    /// accelerations `damp` and `damp_hub`).
+    fn damping_force_power(sim: &RigSim<'_>) -> f64 {
+        let m = sim.model.node_mass();
+        let nodes: f64 = (sim.damp.iter().zip(&sim.state.vel))
+            .map(|(a, v)| m * (a[0] * v[0] + a[1] * v[1] + a[2] * v[2]))
+            .sum();
+        let (md, j1, j2) = sim.model.disc_mass_properties();
+        let d = sim.state.disc;
+        let rates = [
+            d.velocity[0],
+            d.velocity[1],
+            d.velocity[2],
+            d.yaw_rate,
+            d.spin_rate,
+        ];
+        let inertia = [md, md, md, j1, j2];
+        let hub: f64 = (0..5)
+            .map(|k| inertia[k] * sim.damp_hub[k] * rates[k])
+            .sum();
+        nodes + hub
+    }
+
+    #[test]
+    fn damping_only_removes_energy() {
+        // D5.24: the forces are −∂R/∂q̇ of a Rayleigh function R that is a quadratic form in the
+        // rates, so their power on the whole system (nodes and disc) is −2R ≤ 0, the power
+        // `damping_power` reports. Checked during a transient (a drive 10 % faster than the
+        // steady one, at another slip angle and 1 % lower), where R is far from zero.
+        let model = test_rig::model(64);
+        let steady = test_rig::steady();
+        let dt = model.link_length() / steady.operating_point.speed / 3.618;
+        let drive = RigDrive {
+            speed: 22.0,
+            slip_angle: 0.03,
+            height: 0.99 * model.radius() * (1.0 - steady.d2),
+        };
+        let mut sim = RigSim::new(&model, drive, &steady, dt)
+            .unwrap()
+            .with_damping(240.0);
+        for _ in 0..12 {
+            sim.step().unwrap();
+            sim.compute_damping();
+            let dissipated = sim.damping_power();
+            let power = damping_force_power(&sim);
+            assert!(dissipated > 0.0);
+            assert!(power <= 0.0, "the damping does work {power} W");
+            assert!(
+                (power + dissipated).abs() < 1e-12 * dissipated,
+                "power {power} W, 2R = {dissipated} W"
+            );
+            for (a, &stuck) in sim.damp.iter().zip(&sim.contact.stuck) {
+                assert!(!stuck || *a == [0.0; 3], "a stuck node is damped");
+            }
+        }
+    }
+
+    #[test]
+    fn damping_vanishes_on_rigid_rolling_to_second_order() {
+        // The rigid rate removed from a node is `Ẋ + θ̇ (DR)_j` with the central difference
+        // `(DR)_j = (R_{j+1} − R_{j−1})/2h`, which is `∂R/∂φ (sin h)/h`: on a ring rolling
+        // rigidly the remaining rate is `(1 − sin h/h) rθ̇ ≈ h²rθ̇/6`, so the dissipated power
+        // `c_E h Σ|rate|²` falls as h⁴ (16 times per doubling of N; measured 15.954 from 32 to
+        // 64 nodes, 15.988 from 64 to 128).
+        let steady = test_rig::steady();
+        let power = |n: usize| {
+            let model = test_rig::model(n);
+            let mut sim = test_rig::rig(&model, &steady);
+            let r = model.radius();
+            let disc = DiscState {
+                position: [0.0, 0.0, 2.0 * r],
+                velocity: [20.0, 0.0, 0.0],
+                spin_rate: 20.0 / r,
+                ..DiscState::default()
+            };
+            let rolling = model.state_from_tread(disc, &TreadField::zeros(n)).unwrap();
+            set_free_state(&mut sim, rolling);
+            sim.damping_power()
+        };
+        let (p32, p64, p128) = (power(32), power(64), power(128));
+        assert!(p32 > 0.0);
+        assert!((p32 / p64 / 16.0 - 1.0).abs() < 0.02, "ratio {}", p32 / p64);
+        assert!(
+            (p64 / p128 / 16.0 - 1.0).abs() < 0.005,
+            "ratio {}",
+            p64 / p128
+        );
+    }
+}

@@ -130,3 +130,69 @@ impl<'m> RigSim<'m> {
         Some((minus, sum / LEADING_EDGE_SAMPLES as f64))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::f64::consts::FRAC_PI_2;
+
+    use super::super::test_rig;
+    use crate::geometry::wrap_angle;
+
+    #[test]
+    fn the_sub_node_edge_recovers_a_known_edge() {
+        // D5.16: beyond an edge α_e the gap of the free tread is `g = c(α − α_e)²` to leading
+        // order, and the estimator is the double root through the gaps of the first two free
+        // nodes. On a synthetic configuration whose free nodes lie exactly on such parabolas it
+        // returns α_e to round-off. The stuck run crosses node 0, and a shorter run elsewhere
+        // must not be taken for the contact. At the trailing edge (+α, forward rolling) the
+        // estimator reads the heights corrected for the lag of Störmer–Verlet, `z + (Δt²/12)a_z`,
+        // so the parabola is laid through the corrected heights there, and the accelerations
+        // at the leading edge must not enter.
+        let model = test_rig::model(64);
+        let steady = test_rig::steady();
+        let mut sim = test_rig::rig(&model, &steady);
+        let (n, h) = (model.nodes(), model.spacing());
+        let (first, len) = (n - 3, 6);
+        sim.contact.stuck.iter_mut().for_each(|s| *s = false);
+        for k in 0..len {
+            sim.contact.stuck[(first + k) % n] = true;
+        }
+        sim.contact.stuck[20] = true;
+        sim.contact.stuck[21] = true;
+        sim.state.disc.spin = 0.4;
+        assert!(sim.state.disc.spin_rate > 0.0);
+        let alpha_first = wrap_angle(0.4 + h * first as f64 - FRAC_PI_2);
+        let (e1, e2) = (alpha_first - 0.3 * h, alpha_first + (len as f64 - 0.45) * h);
+        let c = 0.5;
+        let lag = sim.dt * sim.dt / 12.0;
+        for k in 1..=2 {
+            let lead = (first + n - k) % n;
+            let alpha = alpha_first - k as f64 * h;
+            sim.state.pos[lead][2] = c * (alpha - e1).powi(2);
+            sim.z_accel[lead] = 3e4 * k as f64;
+            let trail = (first + len - 1 + k) % n;
+            let alpha = alpha_first + (len - 1 + k) as f64 * h;
+            sim.z_accel[trail] = -2e4 * k as f64;
+            sim.state.pos[trail][2] = c * (alpha - e2).powi(2) - lag * sim.z_accel[trail];
+        }
+        let run = sim.longest_run();
+        assert_eq!(run, Some((first, len)));
+        let [a1, a2, whole1, whole2] = sim.edges(run);
+        assert!((a1 - e1).abs() < 1e-14, "α1 = {a1}, laid at {e1}");
+        assert!((a2 - e2).abs() < 1e-14, "α2 = {a2}, laid at {e2}");
+        assert_eq!(whole1, alpha_first - 0.5 * h);
+        assert_eq!(whole2, alpha_first + (len as f64 - 0.5) * h);
+    }
+
+    #[test]
+    fn a_wheel_with_every_node_or_none_stuck_has_no_edges() {
+        let model = test_rig::model(32);
+        let steady = test_rig::steady();
+        let mut sim = test_rig::rig(&model, &steady);
+        for all in [false, true] {
+            sim.contact.stuck.iter_mut().for_each(|s| *s = all);
+            assert_eq!(sim.longest_run(), None);
+            assert!(sim.edges(None).iter().all(|e| e.is_nan()));
+        }
+    }
+}

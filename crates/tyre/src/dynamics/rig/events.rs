@@ -220,3 +220,122 @@ impl<'m> RigSim<'m> {
         self.refresh(moved);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::test_rig::{self, length_residual, velocity_residual};
+    use super::{first_root, Event};
+
+    #[test]
+    fn first_root_is_the_smallest_positive_root() {
+        // (τ − 1)(τ − 3), both roots ahead: the first.
+        assert_eq!(first_root(1.0, -4.0, 3.0), Some(1.0));
+        // (τ + 1)(τ − 2): the positive one.
+        assert_eq!(first_root(1.0, -1.0, -2.0), Some(2.0));
+        // Linear: a node falling at 2 m/s from 1 m.
+        assert_eq!(first_root(0.0, -2.0, 1.0), Some(0.5));
+        // Rising, or decelerating before the plane: no landing.
+        assert_eq!(first_root(0.0, 2.0, 1.0), None);
+        assert_eq!(first_root(1.0, -1.0, 1.0), None);
+        assert_eq!(first_root(1.0, 3.0, 2.0), None);
+        // Nearly linear: the stable pair keeps the small root to round-off, where
+        // `(−b − √(b² − 4ac))/2a` would lose all its digits.
+        let (a, b, c): (f64, f64, f64) = (1e-12, -1.0, 1e-3);
+        let exact = 2.0 * c / (-b + (b * b - 4.0 * a * c).sqrt());
+        let tau = first_root(a, b, c).unwrap();
+        assert!((tau / exact - 1.0).abs() < 1e-15, "{tau} vs {exact}");
+    }
+
+    #[test]
+    fn a_touchdown_leaves_the_node_on_the_plane_with_the_links_satisfied() {
+        // D5.14: the node that lands is put at height 0 and stopped, and the velocities are
+        // projected onto the new constraint set, so `J q̇ = 0` holds to round-off after the
+        // event. Moving the node by its remaining height z (the piece ends at the predicted
+        // touchdown, D5.15c) changes the lengths of its links by at most `2z/ℓ0` relative to
+        // ℓ0² (measured: z = 2.5e-7 m, residual 5.1e-7 against a bound of 1.6e-5); the
+        // projection of the next piece takes them back to the rig's tolerance.
+        let model = test_rig::model(64);
+        let steady = test_rig::steady();
+        let mut sim = test_rig::rig(&model, &steady);
+        let dt = sim.dt;
+        let (tau, j) = loop {
+            sim.step().unwrap();
+            if let Some(p) = sim.predict_touchdown(dt) {
+                break p;
+            }
+        };
+        sim.save();
+        sim.trial(tau).unwrap();
+        let height = sim.state.pos[j][2];
+        let before = (sim.counts.touchdowns, sim.contact.count());
+        sim.apply(Event::Touchdown(j));
+        assert!(
+            height.abs() < 1e-3 * model.link_length(),
+            "z = {height} m at the touchdown"
+        );
+        assert!(sim.contact.stuck[j]);
+        assert_eq!(sim.state.pos[j][2], 0.0);
+        assert_eq!(sim.state.vel[j], [0.0; 3]);
+        assert_eq!(sim.contact.anchor[j], sim.state.pos[j]);
+        assert_eq!(sim.contact.landed_at[j], sim.state.time);
+        let landed = sim.counts.touchdowns - before.0;
+        assert!(landed >= 1);
+        assert_eq!(sim.contact.count(), before.1 + landed);
+        assert_eq!(sim.sample.stuck, sim.contact.count());
+        let stuck = &sim.contact.stuck;
+        let velocity = velocity_residual(&model, &sim.state, stuck);
+        assert!(velocity < 1e-13, "J q̇ = {velocity:e} after the touchdown");
+        let length = length_residual(&model, &sim.state, stuck);
+        let moved = 2.0 * height.abs() / model.link_length();
+        assert!(
+            length < 1e-7 + moved,
+            "link residual {length:e}, z = {height:e} m"
+        );
+        sim.step().unwrap();
+        let length = length_residual(&model, &sim.state, &sim.contact.stuck);
+        assert!(
+            length < 2e-7,
+            "link residual {length:e} after the next step"
+        );
+        assert_eq!(sim.state.pos[j], sim.contact.anchor[j]);
+    }
+
+    #[test]
+    fn a_released_node_is_at_rest_and_needs_no_projection() {
+        // D5.15: a stuck node is at rest, so releasing it moves nothing and the velocities
+        // still satisfy `J q̇ = 0` with the new (larger) free set: a velocity projection with
+        // the new weights changes them only by round-off (measured 3.6e-16 of the tread speed).
+        let model = test_rig::model(64);
+        let steady = test_rig::steady();
+        let mut sim = test_rig::rig(&model, &steady);
+        for _ in 0..5 {
+            sim.step().unwrap();
+        }
+        let n = model.nodes();
+        let (first, len) = sim.run.unwrap();
+        // The trailing edge of forward rolling: the last node of the run.
+        let j = (first + len - 1) % n;
+        let vel = sim.state.vel.clone();
+        let (releases, stuck) = (sim.counts.releases, sim.contact.count());
+        sim.apply(Event::Release(j));
+        assert!(!sim.contact.stuck[j] && !sim.contact.lifted[j]);
+        assert_eq!(sim.state.vel, vel);
+        assert_eq!(sim.state.vel[j], [0.0; 3]);
+        assert_eq!(sim.counts.releases, releases + 1);
+        assert_eq!(sim.sample.stuck, stuck - 1);
+        let mut projected = sim.state.vel.clone();
+        sim.solver
+            .project_velocities(&mut projected, &sim.links, sim.w.as_slice());
+        let speed = model.radius() * sim.state.disc.spin_rate;
+        let change = projected
+            .iter()
+            .zip(&sim.state.vel)
+            .flat_map(|(p, v)| (0..3).map(move |c| (p[c] - v[c]).abs()))
+            .fold(0.0, f64::max);
+        assert!(
+            change < 1e-12 * speed,
+            "the projection moves a velocity by {change:e} m/s"
+        );
+        assert!(velocity_residual(&model, &sim.state, &sim.contact.stuck) < 1e-13);
+    }
+}

@@ -278,3 +278,104 @@ impl<'m> RigSim<'m> {
         &self.f
     }
 }
+
+/// A small rig for the unit tests of the rig's files: the passenger tyre at the operating point
+/// of check 1 (300 N, ε = 1°, 20 m/s), started from its exact steady state.
+#[cfg(test)]
+mod test_rig {
+    use super::RigSim;
+    use crate::dynamics::constraints::{dot, links, sub};
+    use crate::dynamics::contact::ContactSet;
+    use crate::dynamics::ring::{DiscState, RingModel, State, TreadField};
+    use crate::steady::{solve, OperatingPoint, RollingTyre, SteadyMethod, SteadyState};
+    use crate::{Reading, Tyre};
+
+    fn passenger() -> (RollingTyre, crate::MassProperties) {
+        let t = Tyre::preset("passenger").unwrap();
+        (RollingTyre::new(&t, Reading::Consistent), *t.mass())
+    }
+
+    /// The ring model of the passenger tyre with `n` nodes.
+    pub(super) fn model(n: usize) -> RingModel {
+        let (t, mass) = passenger();
+        RingModel::new(&t, &mass, n).unwrap()
+    }
+
+    /// The exact steady state (problem E) at 300 N, ε = 1°, 20 m/s.
+    pub(super) fn steady() -> SteadyState {
+        let (t, _) = passenger();
+        let mut point = OperatingPoint::straight(300.0, 1f64.to_radians());
+        point.speed = 20.0;
+        solve(&t, &point, SteadyMethod::Exact).unwrap()
+    }
+
+    /// The rig at the steady state with the benchmark's 3.62 steps per node passage (the
+    /// contact events fall at changing phases of the step, D5.15c) and the check-1 damping
+    /// `c_E = 240` N·s/(m·rad) (D5.26).
+    pub(super) fn rig<'m>(model: &'m RingModel, steady: &SteadyState) -> RigSim<'m> {
+        let dt = model.link_length() / steady.operating_point.speed / 3.618;
+        RigSim::from_steady(model, steady, dt)
+            .unwrap()
+            .with_damping(240.0)
+    }
+
+    /// `max_k |Δ_k·Δ̇_k| / (ℓ0 · v)` over the links with a free end, `v` the tread speed
+    /// `r|θ̇|`: the relative violation of the velocity constraints `J q̇ = 0` (D5.6).
+    pub(super) fn velocity_residual(model: &RingModel, state: &State, stuck: &[bool]) -> f64 {
+        let n = state.pos.len();
+        let speed = model.radius() * state.disc.spin_rate.abs();
+        (0..n)
+            .filter(|&k| !(stuck[k] && stuck[(k + 1) % n]))
+            .map(|k| {
+                let kp = (k + 1) % n;
+                let d = sub(state.pos[kp], state.pos[k]);
+                dot(d, sub(state.vel[kp], state.vel[k])).abs()
+            })
+            .fold(0.0, f64::max)
+            / (model.link_length() * speed)
+    }
+
+    /// `max_k |c_k| / ℓ0²` over the links with a free end (D5.6).
+    pub(super) fn length_residual(model: &RingModel, state: &State, stuck: &[bool]) -> f64 {
+        let n = state.pos.len();
+        let l0sq = model.link_length().powi(2);
+        (0..n)
+            .filter(|&k| !(stuck[k] && stuck[(k + 1) % n]))
+            .map(|k| {
+                let d = sub(state.pos[(k + 1) % n], state.pos[k]);
+                (dot(d, d) - l0sq).abs() / l0sq
+            })
+            .fold(0.0, f64::max)
+    }
+
+    /// A wheel in the air: an m = 2 lateral wave of amplitude `10⁻³r` on the tread, spinning at
+    /// `speed/r` with the hub moving at `speed` (m/s) along `x1` at the height `2r`, so that no
+    /// node comes near the plane.
+    pub(super) fn airborne_state(model: &RingModel, speed: f64) -> State {
+        let n = model.nodes();
+        let mut field = TreadField::zeros(n);
+        for j in 0..n {
+            field.w[j] = 1e-3 * (2.0 * model.spacing() * j as f64).cos();
+        }
+        let r = model.radius();
+        let disc = DiscState {
+            position: [0.0, 0.0, 2.0 * r],
+            velocity: [speed, 0.0, 0.0],
+            spin_rate: speed / r,
+            ..DiscState::default()
+        };
+        model.state_from_tread(disc, &field).unwrap()
+    }
+
+    /// Puts `sim` in `state` with no node stuck, its damping and outputs recomputed.
+    pub(super) fn set_free_state(sim: &mut RigSim<'_>, state: State) {
+        let n = state.pos.len();
+        sim.state = state;
+        sim.contact = ContactSet::new(n);
+        sim.contact_changed = true;
+        sim.contact.weights(sim.model.inv_node_mass(), &mut sim.w);
+        links(&sim.state.pos, &mut sim.links);
+        sim.compute_damping();
+        sim.refresh(false);
+    }
+}

@@ -189,3 +189,48 @@ impl<'m> RigSim<'m> {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::super::test_rig;
+    use super::super::RigSim;
+    use crate::dynamics::hub::{HubDrive, LoadSchedule};
+    use crate::dynamics::DiscLoads;
+
+    #[test]
+    fn free_mode_reports_the_applied_loads_at_any_yaw() {
+        // D5.23, D5.17: on a free coordinate the sample reports the applied load. F1 and F2 act
+        // in the wheel's axes; they are turned into the inertial axes by the yaw to be applied
+        // (2.8) and back to be reported, so they must come back unchanged at any yaw.
+        let model = test_rig::model(32);
+        let steady = test_rig::steady();
+        let dt = model.link_length() / steady.operating_point.speed / 3.618;
+        let loads = DiscLoads {
+            f1: 30.0,
+            f2: -45.0,
+            p: 300.0,
+            m2: 4.0,
+            m3: -2.5,
+        };
+        let schedule: Arc<dyn LoadSchedule> = Arc::new(move |_t: f64| loads);
+        let mut sim = RigSim::start(&model, &steady, HubDrive::Free(schedule), dt).unwrap();
+        for yaw in [0.0, 0.7, -2.9] {
+            sim.state.disc.yaw = yaw;
+            sim.state.accel_valid = false;
+            sim.refresh(false);
+            let got = sim.sample().loads;
+            let pairs = [
+                (got.f1, loads.f1),
+                (got.f2, loads.f2),
+                (got.p, loads.p),
+                (got.m2, loads.m2),
+                (got.m3, loads.m3),
+            ];
+            for (g, l) in pairs {
+                assert!((g - l).abs() < 1e-12 * loads.p, "{got:?} at β = {yaw}");
+            }
+        }
+    }
+}

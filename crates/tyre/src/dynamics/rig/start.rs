@@ -219,3 +219,48 @@ impl<'m> RigSim<'m> {
         Ok(sim)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::f64::consts::{FRAC_PI_2, TAU};
+
+    use super::super::test_rig::{self, length_residual, velocity_residual};
+
+    #[test]
+    fn the_start_lies_on_the_constraints_with_the_contact_nodes_on_the_plane() {
+        // D5.24: the nodes with α_j = φ_j − π/2 in [α1, α2] are stuck at height 0 and at rest
+        // where they were laid; the links with a free end are at their lengths
+        // (the initial projection goes to the round-off tolerance of the free ring), the
+        // velocities satisfy `J q̇ = 0`, and the hub starts at the steady operating point with
+        // the discrete rolling rate `θ̇ = c h/ℓ0`.
+        let model = test_rig::model(256);
+        let steady = test_rig::steady();
+        let sim = test_rig::rig(&model, &steady);
+        let (n, h) = (model.nodes(), model.spacing());
+        let (a1, a2) = (steady.alpha1, steady.alpha2);
+        let st = &sim.state;
+        let mut contact = 0;
+        for j in 0..n {
+            let alpha = a1 + (h * j as f64 - FRAC_PI_2 - a1).rem_euclid(TAU);
+            assert_eq!(sim.contact.stuck[j], alpha <= a2, "node {j} at α = {alpha}");
+            if sim.contact.stuck[j] {
+                assert_eq!(st.pos[j][2], 0.0);
+                assert_eq!(st.vel[j], [0.0; 3]);
+                assert_eq!(sim.contact.anchor[j], st.pos[j]);
+                contact += 1;
+            }
+        }
+        assert!(contact >= 6, "{contact} nodes in contact");
+        let stuck = &sim.contact.stuck;
+        let length = length_residual(&model, st, stuck);
+        assert!(length < 1e-12, "link residual {length:e}");
+        assert!(velocity_residual(&model, st, stuck) < 1e-13);
+        let op = steady.operating_point;
+        let (s, c) = op.slip_angle.sin_cos();
+        let radius = model.radius();
+        assert_eq!(st.disc.position, [0.0, 0.0, radius * (1.0 - steady.d2)]);
+        assert_eq!(st.disc.velocity, [op.speed * c, op.speed * s, 0.0]);
+        assert_eq!(st.disc.spin_rate, op.speed * h / model.link_length());
+        assert_eq!(sim.max_frozen_link_error(), 0.0);
+    }
+}

@@ -188,7 +188,7 @@ impl<'m> RigSim<'m> {
     }
 
     /// One trial RATTLE step of length `dt` with the current contact set.
-    fn trial(&mut self, dt: f64) -> Result<(), DynamicsError> {
+    pub(super) fn trial(&mut self, dt: f64) -> Result<(), DynamicsError> {
         let model = self.model;
         let half = 0.5 * dt;
         // `w` follows the contact set: every change of it recomputes the weights.
@@ -344,7 +344,7 @@ impl<'m> RigSim<'m> {
 
     /// Keeps the current state as the backup of the piece about to begin (the contact set only
     /// if it changed since the last save or restore).
-    fn save(&mut self) {
+    pub(super) fn save(&mut self) {
         debug_assert!(self.contact_changed || self.backup_contact == self.contact);
         self.backup.copy_from(&self.state);
         self.backup_path = self.path;
@@ -370,5 +370,146 @@ impl<'m> RigSim<'m> {
         self.f.copy_from_slice(&self.backup_f);
         self.z_accel.copy_from_slice(&self.backup_z_accel);
         self.mu.copy_from_slice(&self.backup_mu);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::super::test_rig::{self, airborne_state, set_free_state};
+    use super::super::{EventCounts, RigSample, RigSim};
+    use crate::dynamics::hub::HubDrive;
+    use crate::dynamics::{DiscLoads, Rattle};
+
+    #[test]
+    fn a_backup_and_a_restore_round_trip_the_whole_state() {
+        // A piece is redone from its backup when an event is found inside it (D5.15c): the
+        // restore must return every field a trial reads, bit for bit, and the piece redone
+        // from it must be the same piece.
+        let model = test_rig::model(32);
+        let steady = test_rig::steady();
+        let mut sim = test_rig::rig(&model, &steady);
+        for _ in 0..7 {
+            sim.step().unwrap();
+        }
+        let before = sim.clone();
+        sim.save();
+        let dt = sim.dt;
+        sim.trial(dt).unwrap();
+        assert_ne!(sim.state, before.state);
+        let first = (sim.state.clone(), sim.f.clone(), sim.mu.clone(), sim.sample);
+        sim.restore();
+        assert_eq!(sim.state, before.state);
+        assert_eq!(sim.contact, before.contact);
+        assert_eq!(sim.path, before.path);
+        assert_eq!(sim.links, before.links);
+        assert_eq!(sim.f, before.f);
+        assert_eq!(sim.z_accel, before.z_accel);
+        assert_eq!(sim.mu, before.mu);
+        sim.trial(dt).unwrap();
+        assert_eq!(
+            (sim.state.clone(), sim.f.clone(), sim.mu.clone(), sim.sample),
+            first
+        );
+    }
+
+    #[test]
+    fn a_step_without_contact_agrees_with_the_free_integrator() {
+        // With no node stuck, no damping and no applied loads, a rig step in free mode is the
+        // RATTLE step of the free ring (D5.18). The two differ only in the Newton iteration of
+        // the position projection: the rig starts it from the multipliers of the index-1 form
+        // and stops at |c_k|/ℓ0² ≤ 1e-7, the free ring starts from 0 and goes to round-off.
+        // Newton converges quadratically, so the rig's last iterate is far below its stopping
+        // test: measured over 40 steps, 4.0e-13 m in position (hub 3.3e-13 m), 2.2e-11 m/s in
+        // velocity.
+        let model = test_rig::model(32);
+        let steady = test_rig::steady();
+        let speed = 20.0;
+        let dt = model.link_length() / speed / 3.618;
+        let zero: Arc<dyn crate::dynamics::LoadSchedule> = Arc::new(|_t: f64| DiscLoads::default());
+        let mut sim = RigSim::start(&model, &steady, HubDrive::Free(zero), dt).unwrap();
+        let mut reference = airborne_state(&model, speed);
+        set_free_state(&mut sim, reference.clone());
+        let mut rattle = Rattle::new(&model, dt).unwrap();
+        let (mut dx, mut dv, mut dd) = (0.0f64, 0.0f64, 0.0f64);
+        for _ in 0..40 {
+            sim.step().unwrap();
+            rattle.step(&mut reference).unwrap();
+            let st = &sim.state;
+            for j in 0..model.nodes() {
+                for c in 0..3 {
+                    dx = dx.max((st.pos[j][c] - reference.pos[j][c]).abs());
+                    dv = dv.max((st.vel[j][c] - reference.vel[j][c]).abs());
+                }
+            }
+            let (a, b) = (st.disc, reference.disc);
+            for c in 0..3 {
+                dd = dd.max((a.position[c] - b.position[c]).abs());
+            }
+            dd = dd.max((a.spin - b.spin).abs() * model.radius());
+            assert_eq!(st.time, reference.time);
+        }
+        assert_eq!(sim.event_counts(), EventCounts::default());
+        assert_eq!(sim.sample().stuck, 0);
+        assert!(
+            dx < 1e-11 && dd < 1e-11,
+            "positions differ by {dx:e} m, hub by {dd:e} m"
+        );
+        assert!(dv < 1e-9, "velocities differ by {dv:e} m/s");
+    }
+
+    #[test]
+    fn a_rig_started_in_its_steady_state_stays_there() {
+        // Constant inputs from the steady state (D5.24, D5.25): the start transient decays (the
+        // damping rate of c_E = 240 is 383 s⁻¹; 50 node passages are 37 ms at N = 128), and the
+        // means over five node passages then settle to a periodic state of the discrete model and
+        // stay there. Its offsets from the continuous steady state are the discretisation error
+        // of N = 128 under position control (measured: P −4.3 %, F2 −7.4 %; at most 5.4 % and
+        // 9.1 % during the transient); check 1 (tests/dynamics_contact.rs) converges them. The
+        // spin stays at the discrete rolling rate `c h/ℓ0` (measured within 2.3e-4).
+        let model = test_rig::model(128);
+        let steady = test_rig::steady();
+        let mut sim = test_rig::rig(&model, &steady);
+        let rolling_rate = steady.operating_point.speed * model.spacing() / model.link_length();
+        let steps = (5.0 * sim.passage_period() / sim.dt).round() as usize;
+        let blocks: Vec<_> = (0..30).map(|_| sim.run_mean(steps).unwrap()).collect();
+        let rel = |a: f64, b: f64| a / b - 1.0;
+        for b in &blocks {
+            assert!(
+                rel(b.loads.p, steady.loads.p).abs() < 0.08,
+                "P = {} N",
+                b.loads.p
+            );
+            assert!(
+                rel(b.loads.f2, steady.loads.f2).abs() < 0.12,
+                "F2 = {} N",
+                b.loads.f2
+            );
+            assert!(
+                rel(b.spin_rate, rolling_rate).abs() < 5e-4,
+                "θ̇ = {}",
+                b.spin_rate
+            );
+        }
+        // The settled blocks (after 50 passages) agree to a few 1e-4 of the steady values
+        // (measured spreads: P 3.7e-4, F2 2.9e-4, M3 2.5e-3).
+        let spread = |f: &dyn Fn(&RigSample) -> f64, scale: f64| {
+            let values = blocks[10..].iter().map(f);
+            let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+                (lo.min(x), hi.max(x))
+            });
+            (hi - lo) / scale.abs()
+        };
+        let spreads = [
+            spread(&|b| b.loads.p, steady.loads.p),
+            spread(&|b| b.loads.f2, steady.loads.f2),
+            spread(&|b| b.loads.m3, steady.loads.m3),
+        ];
+        assert!(
+            spreads[0] < 2e-3 && spreads[1] < 2e-3,
+            "P, F2 spreads {spreads:?}"
+        );
+        assert!(spreads[2] < 3e-2, "M3 spread {spreads:?}");
     }
 }

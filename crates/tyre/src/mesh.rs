@@ -884,23 +884,99 @@ mod tests {
             .fold(0.0, f64::max)
     }
 
+    /// The mesh of a steady state against an expected mesh built here from the formulas:
+    /// the surface (1.1), `R = a e_x(φ) + b[(1 + u1) η1 + u2 η2 + u3 η3]` with
+    /// `e_x = (cos φ, 0, −sin φ)`, `η1 = cos ψ e_x + sin ψ e_y`, `η2 = −sin ψ e_x + cos ψ e_y`,
+    /// `η3 = (sin φ, 0, cos φ)`; the first-order field (1.9), (1.10) written out,
+    /// `f = (r/b)/Δ [Δ1 + (1 − cos ψ0)ψ − Δ1 cos ψ + Δ2 sin ψ]` (odd),
+    /// `g = (r/b)/Δ [−Δ2 − sin ψ0 ψ + (cos ψ0 − 1) cos ψ + sin ψ0 sin ψ]` (even) on ψ ≥ 0, with
+    /// `Δ = ψ0 sin ψ0 − 2 + 2 cos ψ0`, `Δ1 = ψ0 cos ψ0 − sin ψ0`, `Δ2 = 1 − cos ψ0 − ψ0 sin ψ0`,
+    /// `u1 = −u f' − w g'`, `u2 = u f + w g`, `u3 = −v (1 − |ψ|/ψ0) r/b`; plus the second-order
+    /// corrections `z1`, `z2` (D1.6, D1.6b; checked against the volume in
+    /// tests/second_order_potential.rs). The tread fields at each column come from
+    /// [`TreadInterpolator`] (checked against the samples in
+    /// `interpolation_reproduces_the_samples`); the frame (lifted by `r(1 − d2)`), the layout
+    /// and the scale are those of the module docs.
     #[test]
-    fn deformed_sidewall_is_deformed_sidewall_of_the_steady_shape() {
+    fn deformed_sidewall_is_the_surface_formula_of_the_steady_shape() {
         let c = straight();
         let g = c.tyre.geometry();
-        let m = mesh(&c, 90, 11, 3.0);
-        let of = deformed_sidewall_of(
-            g,
-            &c.sidewall,
-            &c.state.shape,
-            (c.state.alpha1, c.state.alpha2),
-            g.tread_radius() * (1.0 - c.state.d2),
-            90,
-            11,
-            3.0,
-        )
-        .unwrap();
-        assert_eq!(m, of);
+        let (n_phi, n_psi, scale) = (90, 11, 3.0);
+        let m = mesh(&c, n_phi, n_psi, scale);
+        let (a, b, psi0) = (g.torus_radius(), g.tube_radius(), g.bead_half_angle());
+        let rb = (a + b) / b;
+        let (s0, c0) = psi0.sin_cos();
+        let delta = psi0 * s0 - 2.0 + 2.0 * c0;
+        let delta1 = psi0 * c0 - s0;
+        let delta2 = 1.0 - c0 - psi0 * s0;
+        let k = rb / delta;
+        // f, f', g, g' on the whole fibre from the right half and the parities (E1.1).
+        let f = |p: f64| {
+            let q = p.abs();
+            p.signum() * k * (delta1 + (1.0 - c0) * q - delta1 * q.cos() + delta2 * q.sin())
+        };
+        let df = |p: f64| {
+            let q = p.abs();
+            k * ((1.0 - c0) + delta1 * q.sin() + delta2 * q.cos())
+        };
+        let gf = |p: f64| {
+            let q = p.abs();
+            k * (-delta2 - s0 * q + (c0 - 1.0) * q.cos() + s0 * q.sin())
+        };
+        let dg = |p: f64| {
+            let q = p.abs();
+            p.signum() * k * (-s0 - (c0 - 1.0) * q.sin() + s0 * q.cos())
+        };
+        let surface = |phi: f64, psi: f64, [u1, u2, u3]: [f64; 3]| {
+            let (sf, cf) = phi.sin_cos();
+            let (sp, cp) = psi.sin_cos();
+            let ex = [cf, 0.0, -sf];
+            let ey = [0.0, 1.0, 0.0];
+            let eta1 = [cp * ex[0] + sp * ey[0], cp * ex[1] + sp * ey[1], cp * ex[2]];
+            let eta2 = [-sp * ex[0], cp * ey[1], -sp * ex[2]];
+            let eta3 = [sf, 0.0, cf];
+            let mut r = [0.0; 3];
+            for i in 0..3 {
+                r[i] = a * ex[i] + b * ((1.0 + u1) * eta1[i] + u2 * eta2[i] + u3 * eta3[i]);
+            }
+            r[2] += g.tread_radius() * (1.0 - c.state.d2);
+            r
+        };
+        let tread = TreadInterpolator::new(&c.state.shape).unwrap();
+        let (alpha1, alpha2) = (c.state.alpha1, c.state.alpha2);
+        let mut worst: f64 = 0.0;
+        let mut largest: f64 = 0.0;
+        for i in 0..n_phi {
+            let alpha = -PI + TAU * i as f64 / n_phi as f64;
+            let phi = alpha + 0.5 * PI;
+            let t = tread.at(alpha);
+            let (u, v, w) = (t.radial, t.circumferential, t.lateral);
+            let contact = (alpha1..=alpha2).contains(&alpha);
+            for j in 0..n_psi {
+                let psi = psi0 * (2.0 * j as f64 / (n_psi - 1) as f64 - 1.0);
+                let u1 = -u * df(psi) - w * dg(psi) + c.sidewall.normal_correction(psi, t);
+                let u2 = u * f(psi) + w * gf(psi) + c.sidewall.meridional_correction(psi, t);
+                let u3 = -v * (1.0 - psi.abs() / psi0) * rb;
+                let p0 = surface(phi, psi, [0.0; 3]);
+                let p1 = surface(phi, psi, [u1, u2, u3]);
+                let want: Vec<f64> = (0..3).map(|x| p0[x] + scale * (p1[x] - p0[x])).collect();
+                let idx = m.index(i, j);
+                for x in 0..3 {
+                    worst = worst.max((m.positions[idx][x] - want[x]).abs());
+                    worst = worst.max((m.undeformed[idx][x] - p0[x]).abs());
+                    largest = largest.max((p1[x] - p0[x]).abs());
+                }
+                let d = [p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]];
+                let magnitude = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                assert!((m.displacement_magnitude[idx] - magnitude).abs() < 1e-12);
+                assert_eq!(m.in_contact[idx], contact, "column {i}");
+            }
+        }
+        // Round-off of different orders of the same sums on coordinates of 0.3 m; the
+        // displacements themselves are millimetres.
+        assert!(worst < 1e-12, "largest difference {worst} m");
+        assert!(largest > 1e-3, "largest displacement {largest} m");
+        assert_eq!(m.centre_height, g.tread_radius() * (1.0 - c.state.d2));
     }
 
     #[test]

@@ -37,7 +37,7 @@ fn simulate(n: usize, st: &SteadyState, c_e: f64, travel: f64, stability: f64) -
 /// Check 1b on R = 30 m at 300 N, N = 256, c_E = 240: the centripetal bookkeeping and the turn
 /// force. Measured: F2(10 m/s) − F2(2 m/s) = 63.98 N against `m(c₁² − c₀²)/R` = 64.00 N (the
 /// whole wheel's mass: the disc's through the rig, the tread's through the sidewall); the turn
-/// force `F2 − mRω²` is 2.460 N at 2 m/s and 2.440 N at 10 m/s (speed independent, as in the
+/// force `F2 − mRω²` is 2.460 N at 2 m/s and 2.441 N at 10 m/s (speed independent, as in the
 /// steady solver, 2.797 and 2.830 N); its discretisation error, −12 % at N = 256 and N = 512,
 /// is that of the straight-rolling F2 at these N (check 1, `dynamics_contact.rs`).
 #[test]
@@ -65,6 +65,24 @@ fn circle_turn_force_and_centripetal_bookkeeping() {
     assert!((fast.1 / slow.1 - 1.0).abs() < 0.03);
     for (sim, steady) in [(slow.1, slow.2), (fast.1, fast.2)] {
         assert!((sim / steady - 1.0).abs() < 0.2, "{sim} vs {steady}");
+    }
+    // The figures above (and D5.25, "On a circle") to their published digits.
+    assert!(
+        (fast.0 - slow.0 - 63.98).abs() <= 0.005,
+        "{}",
+        fast.0 - slow.0
+    );
+    assert!((expected - 64.00).abs() <= 0.005, "{expected}");
+    for (got, published) in [
+        (slow.1, 2.460),
+        (fast.1, 2.441),
+        (slow.2, 2.797),
+        (fast.2, 2.830),
+    ] {
+        assert!(
+            (got - published).abs() <= 5e-4,
+            "turn force {got:.4} N, published {published} N"
+        );
     }
     // The hub follows the circle: yaw rate c/R, and no M3 beyond round-off of the averaging.
     assert!((fast.3.hub.yaw_rate - 10.0 / radius).abs() < 1e-9);
@@ -110,6 +128,20 @@ fn check1b_coarse_on_a_circle() {
         (0.15..0.20).contains(&a1) && (0.16..0.21).contains(&a2),
         "{a1} {a2}"
     );
+    // The N = 1024 row of D5.25's check-1b table, which this run reproduces, to its digits
+    // (±0.005 points of per cent).
+    for (name, got, published) in [
+        ("P", p, -0.51),
+        ("turn force", turn, -0.61),
+        ("α1", a1, 17.25),
+        ("α2", a2, 18.79),
+    ] {
+        assert!(
+            (100.0 * got - published).abs() <= 0.005,
+            "{name}: {:+.4} %, published {published:+} %",
+            100.0 * got
+        );
+    }
 }
 
 /// Check 1b (issue 4) on a circle at a load where the linearised model holds: 10 N, R = 5 m,

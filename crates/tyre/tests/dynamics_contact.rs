@@ -360,7 +360,7 @@ fn richardson(coarse: f64, fine: f64) -> (f64, f64) {
 /// Check 1, coarse version for CI: 30 N, ε = 0.25°, 5 m/s, N = 1024 and 2048. Measured
 /// (N = 2048): P −0.77 %, F2 −1.04 %, M3 −1.15 % (at 30 N the geometric nonlinearity of D5.25
 /// is about −0.8 % in P and −1 % in F2); the edges converge at first order (α1 +3.84 → +1.88 %,
-/// α2 +9.37 → +4.73 %, ratios 2.04 and 1.98; Richardson −0.08 % and +0.09 %). Energy: the rig's
+/// α2 +9.37 → +4.73 %, ratios 2.04 and 1.98; Richardson −0.08 % and +0.08 %). Energy: the rig's
 /// power equals the damping's (0.22 W; D5.26, the peel-off loss at the trailing kink).
 #[test]
 fn check1_coarse_at_30_n() {
@@ -387,6 +387,39 @@ fn check1_coarse_at_30_n() {
             o.input_power
         );
     }
+    // The measured figures above (D5.25) to their published digits, ±0.005 points of per
+    // cent: P, F2, M3 at N = 2048, the edges at both N and extrapolated.
+    let published = [
+        ("P", fine.rel[0], -0.77),
+        ("F2", fine.rel[1], -1.04),
+        ("M3", fine.rel[2], -1.15),
+        ("α1, N = 1024", coarse.rel[3], 3.84),
+        ("α1, N = 2048", fine.rel[3], 1.88),
+        ("α2, N = 1024", coarse.rel[4], 9.37),
+        ("α2, N = 2048", fine.rel[4], 4.73),
+        (
+            "α1 extrapolated",
+            richardson(coarse.rel[3], fine.rel[3]).0,
+            -0.08,
+        ),
+        (
+            "α2 extrapolated",
+            richardson(coarse.rel[4], fine.rel[4]).0,
+            0.08,
+        ),
+    ];
+    for (name, got, want) in published {
+        assert!(
+            (100.0 * got - want).abs() <= 0.005 + 1e-9,
+            "{name}: {:+.4} %, published {want:+} %",
+            100.0 * got
+        );
+    }
+    assert!(
+        (fine.input_power - 0.22).abs() <= 0.005,
+        "rig power {} W",
+        fine.input_power
+    );
 }
 
 /// Check 1 (issue 4): straight rolling at 10 N (where the linearised model holds: the
@@ -492,30 +525,41 @@ fn study_standing_tyre() {
 
 /// The time-step error of the speed benchmark's case (benches/dynamics.rs): 300 N, ε = 1°,
 /// 20 m/s, N = 128, c_E = 240, at 2, 3, 4, 6, 8 and 16 steps per node passage plus `PHASE`,
-/// and at 3 plus `GOLDEN` (2.38 is ≈ 0.7·dt_max), averaged over 1 s (1350 passages) after 1 s.
-/// Prints each row against the steady state, then the difference from 32.38 steps per passage
-/// in per cent of the quantity (D5.27).
+/// and at 3 plus `GOLDEN` (2.38 is ≈ 0.7·dt_max), averaged over 1 s (1350 passages) after 1 s,
+/// against 32.38 steps per passage, in per cent of the quantity. Asserts the table of D5.27
+/// to its published digits (±0.005 points) and the claim it backs: 3.62 steps per passage is
+/// the coarsest step with all five quantities within 0.5 % (3.38 is not).
 #[test]
 #[ignore]
 fn study_benchmark_time_step() {
     eprintln!("{HEADER}");
     let case = |steps| Case::benchmark(steps, 20.0, 1.0);
     let reference = check1(case(32.0 + PHASE));
-    let steps = [2.0, 3.0, 4.0, 6.0, 8.0, 16.0].map(|m| m + PHASE);
-    for steps in steps.into_iter().chain([3.0 + GOLDEN]) {
+    // (steps per passage, P, F2, M3, α1, α2 in per cent) of D5.27.
+    let published = [
+        (2.0 + PHASE, [0.01, -0.00, 1.21, -0.31, -1.36]),
+        (3.0 + PHASE, [-0.01, -0.00, 0.53, -0.09, -0.51]),
+        (3.0 + GOLDEN, [-0.01, -0.00, 0.46, -0.06, -0.42]),
+        (4.0 + PHASE, [-0.01, 0.01, 0.33, -0.02, -0.23]),
+        (6.0 + PHASE, [-0.01, 0.01, 0.19, 0.02, -0.06]),
+        (8.0 + PHASE, [-0.01, 0.01, 0.12, 0.02, -0.02]),
+        (16.0 + PHASE, [-0.00, 0.00, 0.02, 0.01, -0.00]),
+    ];
+    for (steps, want) in published {
         let o = check1(case(steps));
-        let d: Vec<String> = (0..5)
-            .map(|k| {
-                format!(
-                    "{:+.2} %",
-                    100.0 * ((1.0 + o.rel[k]) / (1.0 + reference.rel[k]) - 1.0)
-                )
-            })
-            .collect();
-        eprintln!(
-            "{steps:.2} steps per passage: P, F2, M3, α1, α2 against 32.38: {}",
-            d.join(", ")
-        );
+        let d: [f64; 5] =
+            std::array::from_fn(|k| 100.0 * ((1.0 + o.rel[k]) / (1.0 + reference.rel[k]) - 1.0));
+        eprintln!("{steps:.2} steps per passage: P, F2, M3, α1, α2 against 32.38: {d:+.3?} %");
+        for k in 0..5 {
+            assert!(
+                (d[k] - want[k]).abs() <= 0.005 + 1e-9,
+                "{steps:.2} steps, quantity {k}: {:+.4} %, published {:+.2} %",
+                d[k],
+                want[k]
+            );
+        }
+        let within = d.iter().all(|x| x.abs() < 0.5);
+        assert_eq!(within, steps > 3.5, "{steps:.2} steps: {d:?}");
     }
 }
 

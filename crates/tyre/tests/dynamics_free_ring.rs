@@ -370,6 +370,8 @@ fn free_vibration_at_rest_matches_the_analytic_frequencies() {
         eprintln!(
             "  {name:24} simulated {got:9.3} rad/s, analytic {want:9.3} rad/s, error {err:+.2e}"
         );
+        // The claimed level (README, D5.27): within 0.1 % (measured worst 8.9e-4).
+        assert!(err.abs() < 1e-3, "{name}: {got} vs {want}");
         assert!(err.abs() < 5e-3, "{name}: {got} vs {want}");
     }
 }
@@ -445,6 +447,8 @@ fn free_vibration_at_20_m_s_in_the_disc_frame() {
         eprintln!(
             "  {name:28} simulated {got:9.3} rad/s, analytic {want:9.3} rad/s, error {err:+.2e}"
         );
+        // The claimed level (README, D5.27): within 0.1 % (measured worst 8.9e-4).
+        assert!(err.abs() < 1e-3, "{name}: {got} vs {want}");
         assert!(err.abs() < 5e-3, "{name}: {got} vs {want}");
     }
 }
@@ -844,6 +848,8 @@ fn free_vibration_at_n_128_and_energy_over_a_long_run() {
                 "N = 128, rest, {family:?} m = {m}: {got:.3} vs {w:.3} rad/s, error {err:+.2e}"
             );
             assert!(err.abs() < 5e-3);
+            // D5.13's claim at N = 128: ≤ 0.13 % for m ≤ 5.
+            assert!(err.abs() < 1.3e-3, "{family:?} m = {m}: {err:+.2e}");
         }
     }
     let dt = 0.8 * 2.0 / model.omega_max(20.0);

@@ -176,6 +176,27 @@ fn slip_step_builds_up_over_the_string_relaxation_length() {
     }
     // Not the steady solution's σ, and not the exponential of the first-order model.
     assert!(s.simulated[1] > 1.5 * 0.049283);
+    // The figures of D5.27 (check 4a) to the digits published (mm to 0.1, a to 0.01 mm).
+    let (simulated, string) = ([70.5, 84.0, 134.2], [70.6, 85.7, 135.1]);
+    for k in 0..3 {
+        assert!(
+            (1e3 * s.simulated[k] - simulated[k]).abs() <= 0.05,
+            "fraction {k}: {} mm, published {} mm",
+            1e3 * s.simulated[k],
+            simulated[k]
+        );
+        assert!(
+            (1e3 * s.string[k] - string[k]).abs() <= 0.05,
+            "fraction {k}: string {} mm, published {} mm",
+            1e3 * s.string[k],
+            string[k]
+        );
+    }
+    assert!(
+        (1e3 * s.half_length - 29.87).abs() <= 0.005,
+        "a = {} mm",
+        1e3 * s.half_length
+    );
 }
 
 /// Gain `|F2|/(C_Fα ε0)` and phase (deg) of F2 relative to ε under `ε0 sin(2π c t/λ)`, fitted
@@ -216,8 +237,13 @@ fn steady_response(n: usize, speed: f64, c_e: f64) -> (f64, f64) {
 /// Measured gain |F2/ε|/C_Fα (C_Fα the simulation's own, 3823.7 N/rad) and phase:
 /// 0.9948/−7.13°, 0.9840/−14.20°, 0.9437/−27.99°, 0.8137/−53.22° against the string's
 /// 0.9962/−7.16°, 0.9849/−14.27°, 0.9423/−28.15°, 0.8044/−53.67° and the first-order lag's
-/// 0.9923/−7.14°, 0.9701/−14.06°, 0.8942/−26.60°, 0.7066/−45.04°: the simulation follows the
-/// string (within 0.01 in gain and 0.5°), not the exponential model.
+/// 0.9923/−7.14°, 0.9701/−14.06°, 0.8942/−26.60°, 0.7066/−45.04° (docs/derivation-dynamics.md
+/// D5.27). Asserted: the published figures to their last digit (the run is deterministic);
+/// the string within the claimed 0.01 in gain and 0.5°; and that the string, not the lag, is
+/// what the simulation follows: at 4 m both models are within 0.01 and 0.5° of each other,
+/// so the test that tells them apart is that the simulation is nearer the string at every
+/// wavelength from 2 m down, in gain, and at 1 and 0.5 m, in phase (the lag misses the
+/// simulated gain by more than 0.01 from 2 m down and the phase by more than 1° from 1 m).
 #[test]
 fn sinusoidal_steer_follows_the_string_frequency_response() {
     let (n, speed, c_e) = (256, 2.0, 240.0);
@@ -225,27 +251,54 @@ fn sinusoidal_steer_follows_the_string_frequency_response() {
     let (tyre, _) = rolling();
     let string = StretchedString::of_tyre(&tyre, a).unwrap();
     eprintln!("C_Fα (simulated) = {c_fa:.1} N/rad, a = {:.2} mm", a * 1e3);
-    for wavelength in [4.0, 2.0, 1.0, 0.5] {
+    // (λ m, gain, phase deg) of D5.27.
+    let published = [
+        (4.0, 0.9948, -7.13),
+        (2.0, 0.9840, -14.20),
+        (1.0, 0.9437, -27.99),
+        (0.5, 0.8137, -53.22),
+    ];
+    for (wavelength, published_gain, published_phase) in published {
         let (gain, phase) = sine_response(n, speed, c_e, wavelength, c_fa);
         let k = TAU / wavelength;
         let s = string.frequency_response(k);
         let lag =
             tyre::stretched_string::first_order_lag(k, string.first_order_relaxation_length());
+        let (string_gain, string_phase) = (s.norm(), s.arg().to_degrees());
+        let (lag_gain, lag_phase) = (lag.norm(), lag.arg().to_degrees());
         eprintln!(
-            "λ = {wavelength} m: simulated {gain:.4} {phase:+.2}°; string {:.4} {:+.2}°; lag {:.4} {:+.2}°",
-            s.norm(),
-            s.arg().to_degrees(),
-            lag.norm(),
-            lag.arg().to_degrees()
+            "λ = {wavelength} m: simulated {gain:.4} {phase:+.2}°; string {string_gain:.4} {string_phase:+.2}°; lag {lag_gain:.4} {lag_phase:+.2}°"
         );
         assert!(
-            (gain - s.norm()).abs() < 0.025,
-            "λ = {wavelength}: gain {gain}"
+            (gain - published_gain).abs() < 5e-5,
+            "λ = {wavelength}: gain {gain:.5}, published {published_gain}"
         );
         assert!(
-            (phase - s.arg().to_degrees()).abs() < 1.0,
-            "λ = {wavelength}: phase {phase}"
+            (phase - published_phase).abs() < 5e-3,
+            "λ = {wavelength}: phase {phase:.3}°, published {published_phase}°"
         );
+        assert!(
+            (gain - string_gain).abs() < 0.01,
+            "λ = {wavelength}: gain {gain}, string {string_gain}"
+        );
+        assert!(
+            (phase - string_phase).abs() < 0.5,
+            "λ = {wavelength}: phase {phase}, string {string_phase}"
+        );
+        if wavelength <= 2.0 {
+            assert!(
+                (gain - string_gain).abs() < (gain - lag_gain).abs(),
+                "λ = {wavelength}: gain {gain} nearer the lag's {lag_gain}"
+            );
+            assert!((gain - lag_gain).abs() > 0.01, "λ = {wavelength}");
+        }
+        if wavelength <= 1.0 {
+            assert!(
+                (phase - string_phase).abs() < (phase - lag_phase).abs(),
+                "λ = {wavelength}: phase {phase} nearer the lag's {lag_phase}"
+            );
+            assert!((phase - lag_phase).abs() > 1.0, "λ = {wavelength}");
+        }
     }
 }
 
@@ -280,27 +333,13 @@ fn constant_slip(n: usize, speed: f64, c_e: f64, travel: f64) -> [f64; 5] {
     ]
 }
 
-/// Prints check 5's table: the constant-slip state at 2, 10 and 20 m/s for N = 256, 512.
-#[test]
-#[ignore]
-fn study_speed_independence() {
-    for n in [256, 512] {
-        for speed in [2.0, 10.0, 20.0] {
-            let x = constant_slip(n, speed, 240.0, 0.6);
-            eprintln!(
-                "N = {n}, c = {speed:4} m/s: P {:.3} N, F2 {:.3} N, M3 {:.4} N·m, α1 {:.5}, α2 {:.5}",
-                x[0], x[1], x[2], x[3], x[4]
-            );
-        }
-    }
-}
-
 /// Check 5: in straight rolling the loads and edges do not depend on speed (D3.14: the g0 terms
 /// cancel exactly in the continuum). The simulation shows the same in the limit h → 0: the
 /// spread between 2, 10 and 20 m/s roughly halves when N doubles (first order, from the contact
-/// edges, D5.16). Measured spread (max − min over the three speeds, relative to the 2 m/s
-/// value) from N = 256 to 512: P 0.23 % → 0.13 %, F2 0.47 % → 0.11 %, M3 2.9 % → 1.7 %,
-/// α1 2.0 % → 0.96 %, α2 5.1 % → 2.7 %.
+/// edges, D5.16). The spread is the largest minus the smallest value over the three speeds,
+/// divided by their mean (D5.27). Published (D5.27), N = 256 → 512: P 0.24 → 0.13 %,
+/// F2 0.47 → 0.21 %, M3 2.8 → 1.1 %, α1 2.0 → 0.97 %, α2 4.9 → 2.6 %; asserted to those
+/// digits, with the halving.
 #[test]
 fn steady_loads_do_not_depend_on_speed_in_the_limit() {
     let spread = |n: usize| {
@@ -308,6 +347,12 @@ fn steady_loads_do_not_depend_on_speed_in_the_limit() {
             .iter()
             .map(|&c| constant_slip(n, c, 240.0, 0.6))
             .collect();
+        for (v, c) in x.iter().zip([2.0, 10.0, 20.0]) {
+            eprintln!(
+                "N = {n}, c = {c:4} m/s: P {:.3} N, F2 {:.3} N, M3 {:.4} N·m, α1 {:.5}, α2 {:.5}",
+                v[0], v[1], v[2], v[3], v[4]
+            );
+        }
         let mut out = [0.0; 5];
         for k in 0..5 {
             let (lo, hi) = x
@@ -315,16 +360,37 @@ fn steady_loads_do_not_depend_on_speed_in_the_limit() {
                 .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
                     (lo.min(v[k]), hi.max(v[k]))
                 });
-            out[k] = (hi - lo) / x[0][k].abs();
+            let mean = x.iter().map(|v| v[k]).sum::<f64>() / 3.0;
+            out[k] = (hi - lo) / mean.abs();
         }
         out
     };
     let (coarse, fine) = (spread(256), spread(512));
     eprintln!("speed spread P, F2, M3, α1, α2: N = 256 {coarse:.4?}, N = 512 {fine:.4?}");
+    // (quantity, published spread at N = 256 and 512 in per cent, half a unit of the last
+    // published digit in per cent).
+    let published = [
+        ("P", [0.24, 0.13], [0.005, 0.005]),
+        ("F2", [0.47, 0.21], [0.005, 0.005]),
+        ("M3", [2.8, 1.1], [0.05, 0.05]),
+        ("α1", [2.0, 0.97], [0.05, 0.005]),
+        ("α2", [4.9, 2.6], [0.05, 0.05]),
+    ];
+    for (k, (name, value, half_digit)) in published.iter().enumerate() {
+        for (i, got) in [coarse[k], fine[k]].iter().enumerate() {
+            assert!(
+                (100.0 * got - value[i]).abs() <= half_digit[i],
+                "{name}, N = {}: spread {:.4} %, published {} %",
+                [256, 512][i],
+                100.0 * got,
+                value[i]
+            );
+        }
+        let ratio = coarse[k] / fine[k];
+        assert!(ratio > 1.5, "{name}: ratio {ratio}");
+    }
     assert!(coarse[1] < 6e-3 && fine[1] < 3e-3, "F2");
     for (k, limit) in [(0, 2e-3), (2, 0.025), (3, 0.015), (4, 0.04)] {
-        let ratio = coarse[k] / fine[k];
-        assert!(ratio > 1.5, "quantity {k}: ratio {ratio}");
         assert!(fine[k] < limit, "quantity {k}: {}", fine[k]);
     }
 }

@@ -11,11 +11,13 @@
 //!
 //! Samples are instantaneous and carry the node-passage ripple (period `ℓ0/c`), so the
 //! comparisons use means over whole passages. The N-discretisation error of the rolling contact
-//! is large at N = 64 and 128 (`tests/dynamics_contact.rs`: F2 −23 % / −14 % at 300 N), so
+//! is large at N = 64 and 128 (F2 −4.0 % / −5.7 % at 300 N and 20 m/s, −6.3 % at N = 128 and
+//! 2 m/s; `tests/dynamics_contact.rs`), so
 //! agreement with the *steady solver* is stated with the measured error; the transient
 //! statements are checked against the model's own constant state at the same N.
 //!
-//! The printed study at N = 64 and 128 (every built-in at full length, a few seconds):
+//! Ignored (the built-ins at full length, N = 128): the README's sine-steer table, asserted,
+//! and a printed study of every built-in at N = 64 and 128:
 //! `cargo test -p tyre --release --test simulate_scenarios -- --ignored --nocapture`.
 
 use std::f64::consts::PI;
@@ -107,10 +109,11 @@ fn mean_last(s: &[Sample], period: f64, k: usize, f: impl Fn(&Sample) -> f64) ->
 fn constant_state_stays_near_the_steady_state() {
     // Started in the steady state at 300 N, ε = 1°, 20 m/s, under load control, the rolling
     // wheel stays there up to the discretisation error. Measured over the last 60 node passages
-    // of 0.15 s: F2/F2_steady = 0.852 at N = 64, 0.909 at N = 128; M3 negative (aligning);
-    // one touchdown and one release per passage.
+    // of 0.15 s: F2 = 69.454 N at N = 64 and 68.201 N at N = 128 against the steady 72.331 N
+    // (F2/F2_steady = 0.9602 and 0.9429); M3 negative (aligning); one touchdown and one release
+    // per passage.
     let mut ratios = Vec::new();
-    for n in [64, 128] {
+    for (n, published) in [(64, 69.454), (128, 68.201)] {
         let sim = builtin("constant", n, Some(0.15));
         let r = &sim.runs[0];
         let s = &r.samples;
@@ -135,11 +138,16 @@ fn constant_state_stays_near_the_steady_state() {
         );
         assert!(r.events.releases.abs_diff(passages) <= 2, "{:?}", r.events);
         assert_eq!(r.events.overflows, 0);
+        assert!((f2 - published).abs() <= 5e-4, "N = {n}: F2 {f2} N");
+        assert!((st.loads.f2 - 72.331).abs() <= 5e-4, "{}", st.loads.f2);
         ratios.push(f2 / st.loads.f2);
     }
     // Within 10 % at N = 64 and 128 (measured −4.0 % and −5.7 %: with one to three nodes in
     // the contact the difference is not yet monotonic in N; check 1 is in dynamics_contact.rs).
     assert!(ratios.iter().all(|r| (r - 1.0).abs() < 0.1), "{ratios:?}");
+    for (r, published) in ratios.iter().zip([-4.0, -5.7]) {
+        assert!((100.0 * (r - 1.0) - published).abs() <= 0.05, "{ratios:?}");
+    }
 }
 
 #[test]
@@ -147,11 +155,10 @@ fn slip_step_relaxes_to_the_constant_state() {
     // ε steps from 0 to 1° (over 1 mm of travel, at t = 0.01 s) at 2 m/s and 300 N. The
     // passage-averaged F2 rises from 0 to the F2 of the model's own constant state at ε = 1°
     // (run here from the steady state) over the relaxation length. N = 128: at N = 64 the
-    // 60 mm contact holds only two nodes. Measured: end F2 61.73 N against the constant state's
-    // 61.73 N (the steady solver's 72.33 N is 14.6 % higher: the N = 128 error); the first
-    // passage after the step dips to about −3 N; F2 reaches 63 % of its final value after
-    // 85–100 mm of travel (depending on the details of the D5.24 start; stretched string:
-    // 86.3 mm, script L; one passage is 7.7 mm of travel).
+    // 60 mm contact holds only two nodes. Measured: end F2 67.80 N against the constant state's
+    // 67.80 N (6.26 % below the steady solver's 72.33 N: the N = 128 error); F2 reaches 63 % of
+    // its final value after 100.0 mm of travel (passage means, so to within a passage of
+    // 7.7 mm of travel; stretched string: 86.3 mm, script L).
     let n = 128;
     let sim = builtin("slip-step", n, None);
     let s = &sim.runs[0].samples;
@@ -169,6 +176,12 @@ fn slip_step_relaxes_to_the_constant_state() {
         .all(|x| x.loads.f2.abs() < 0.5));
     assert!((f_end / f_constant - 1.0).abs() < 0.01);
     assert!((f_end / steady - 1.0).abs() < 0.2);
+    assert!((f_end - 67.802).abs() <= 5e-4, "end F2 {f_end} N");
+    assert!(
+        (f_constant - 67.801).abs() <= 5e-4,
+        "constant {f_constant} N"
+    );
+    assert!((100.0 * (f_end / steady - 1.0) + 6.26).abs() <= 0.005);
     // Passage means after the step: a small dip, then a rise without setbacks larger than
     // 6 % of the final value (measured 2.6 %), to the end value.
     let t_step = 0.01025;
@@ -188,6 +201,7 @@ fn slip_step_relaxes_to_the_constant_state() {
     let s63 = (k63 as f64 + 0.5) * tp * 2.0;
     eprintln!("s63 ≈ {:.1} mm", 1e3 * s63);
     assert!((s63 - 0.0863).abs() < 4.0 * tp * 2.0, "s63 = {s63} m");
+    assert!((1e3 * s63 - 100.0).abs() <= 0.05, "s63 = {s63} m");
 }
 
 #[test]
@@ -271,6 +285,9 @@ fn curve_entry_follows_the_path_and_builds_the_circle_force() {
     assert!(straight.abs() < 0.5);
     assert!(circle.loads.f2 > 60.0);
     assert!((end / circle.loads.f2 - 1.0).abs() < 0.03);
+    // Measured: 69.075 N against the steady circle's 69.496 N (−0.61 %).
+    assert!((end - 69.075).abs() <= 5e-4, "end F2 {end} N");
+    assert!((circle.loads.f2 - 69.496).abs() <= 5e-4);
 }
 
 #[test]
@@ -341,10 +358,10 @@ fn speed_ramp_needs_the_force_of_mass_and_spin_inertia() {
 fn sine_steer_lags_like_the_stretched_string() {
     // ε = 1° sin(2π c t/λ) at λ = 1 m, 2 m/s, 300 N, N = 64, 2 s (two whole periods of 0.5 s
     // fitted in the last half). The phase of F2 behind ε is the relaxation lag: −28.1° for the
-    // stretched string (script L), measured −28.0°. The gain relative to the model's own static
-    // gain (its constant state at ε = 1°) is that of the string, 0.942 at λ = 1 m (measured
-    // 0.963–0.972); relative to the steady solver's C_Fα it carries the N = 64 error (measured
-    // 0.67).
+    // stretched string (script L), measured −27.33°. The gain relative to the model's own
+    // static gain (its constant state at ε = 1°) is that of the string, 0.942 at λ = 1 m
+    // (measured 0.9445); relative to the steady solver's C_Fα it carries the N = 64 error
+    // (measured 0.8716).
     let n = 64;
     let sim = from_text(
         "duration = 2.0\n[rig]\nspeed = 2.0\nload = 300.0\nslip_angle_deg = { amplitude_deg = 1.0, wavelength_m = [1.0] }\n",
@@ -375,6 +392,13 @@ fn sine_steer_lags_like_the_stretched_string() {
     );
     assert!((p.phase_deg + 28.1).abs() < 2.0);
     assert!((p.gain / static_gain - 0.942).abs() < 0.05);
+    // The string within 1° and 0.005 at N = 64 (the first-order lag, 0.894 and −26.6°, is
+    // outside both); the measured figures to their digits.
+    assert!((p.phase_deg + 28.1).abs() < 1.0, "{}", p.phase_deg);
+    assert!((p.gain / static_gain - 0.942).abs() < 0.005);
+    assert!((p.phase_deg + 27.33).abs() <= 5e-3, "{}", p.phase_deg);
+    assert!((p.gain / static_gain - 0.9445).abs() <= 5e-5);
+    assert!((p.gain_ratio - 0.8716).abs() <= 5e-5, "{}", p.gain_ratio);
     assert!(p.f2_mean.abs() < 1.0);
 }
 
@@ -523,4 +547,42 @@ fn contact_chatter_at_large_n_near_the_stability_limit_is_reported() {
     assert!(clean.warnings.is_empty(), "{:?}", clean.warnings);
     let per_passage = clean.events.touchdowns as f64 / clean.passages;
     assert!((0.8..2.0).contains(&per_passage), "{per_passage}");
+}
+
+/// The README's `sine-steer` table: the built-in scenario as `tyre simulate --scenario
+/// sine-steer` runs it (its own numerics: N = 128, the default step and output interval),
+/// gain `|F2|/|ε|/C_Fα` and phase at λ = 4, 2, 1, 0.5 m, to the digits the README gives
+/// (±0.0005 in gain, ±0.005° in phase). The fast version is
+/// `sine_steer_lags_like_the_stretched_string` above (N = 64, λ = 1 m, 2 s).
+#[test]
+#[ignore]
+fn sine_steer_scenario_gives_the_readme_table() {
+    let (t, m) = passenger();
+    let scenario = Scenario::builtin("sine-steer").unwrap();
+    let sim = simulate(&t, &m, &scenario, &SimOptions::default(), &mut |_| {}).unwrap();
+    let response = sim.frequency_response().unwrap();
+    let published = [
+        (4.0, 0.935, -7.10),
+        (2.0, 0.924, -14.13),
+        (1.0, 0.884, -27.69),
+        (0.5, 0.765, -52.29),
+    ];
+    assert_eq!(response.len(), published.len());
+    for (p, (wavelength, gain, phase)) in response.iter().zip(published) {
+        eprintln!(
+            "λ = {:?} m: gain/C_Fα {:.4}, phase {:.3}°",
+            p.wavelength, p.gain_ratio, p.phase_deg
+        );
+        assert_eq!(p.wavelength, Some(wavelength));
+        assert!(
+            (p.gain_ratio - gain).abs() <= 5e-4,
+            "λ = {wavelength} m: gain {}",
+            p.gain_ratio
+        );
+        assert!(
+            (p.phase_deg - phase).abs() <= 5e-3,
+            "λ = {wavelength} m: phase {}",
+            p.phase_deg
+        );
+    }
 }

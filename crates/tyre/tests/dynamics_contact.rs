@@ -468,17 +468,38 @@ fn check1_straight_rolling_converges_to_the_steady_state() {
 }
 
 /// The tables of D5.25–D5.26: the difference from the steady state against load (geometric
-/// nonlinearity), slip angle (the peel-off loss ∝ ε²), speed and damping.
+/// nonlinearity), slip angle (the peel-off loss ∝ ε²), speed and damping. Asserts D5.25's
+/// table (P, F2, M3 at ε = 0.25° and 1°, per load) and the damping dependence of the peel-off
+/// loss (30 N, ε = 1°: P −1.77/−1.34/−1.22 % at c_E = 60/240/960) to their published digits:
+/// ±0.005 points of per cent (±0.05 where one decimal is published).
 #[test]
 #[ignore]
 fn study_check1_tables() {
     eprintln!("{HEADER}");
-    for (load, n) in [(10.0, 4096), (30.0, 2048), (100.0, 1024), (300.0, 512)] {
-        for eps_deg in [0.25, 1.0] {
-            check1(Case {
+    // (load N, N, [P, F2, M3] at ε = 0.25°, [P, F2, M3] at ε = 1°), per cent.
+    let table = [
+        (10.0, 4096, [-0.38, -0.37, -0.20], [-1.86, -0.34, -0.65]),
+        (30.0, 2048, [-0.77, -1.04, -1.15], [-1.34, -0.97, -1.32]),
+        (100.0, 1024, [-1.77, -2.84, -3.55], [-2.01, -2.71, -3.30]),
+        (300.0, 512, [-3.06, -6.44, -8.52], [-3.20, -6.35, -8.54]),
+    ];
+    // Every mismatch is collected, so that one run lists them all.
+    let mut mismatches = Vec::new();
+    for (load, n, quarter, one) in table {
+        for (eps_deg, want) in [(0.25, quarter), (1.0, one)] {
+            let o = check1(Case {
                 eps_deg,
                 ..Case::small(load, n)
             });
+            for k in 0..3 {
+                if (100.0 * o.rel[k] - want[k]).abs() > 0.005 + 1e-9 {
+                    mismatches.push(format!(
+                        "{load} N, ε = {eps_deg}°, quantity {k}: {:+.4} %, published {:+} %",
+                        100.0 * o.rel[k],
+                        want[k]
+                    ));
+                }
+            }
         }
     }
     for speed in [2.0, 20.0] {
@@ -487,23 +508,36 @@ fn study_check1_tables() {
             ..Case::small(30.0, 2048)
         });
     }
-    for c_e in [60.0, 960.0] {
-        check1(Case {
+    for (c_e, p) in [(60.0, -1.77), (960.0, -1.22)] {
+        let o = check1(Case {
             c_e,
             eps_deg: 1.0,
             ..Case::small(30.0, 2048)
         });
+        if (100.0 * o.rel[0] - p).abs() > 0.005 + 1e-9 {
+            mismatches.push(format!(
+                "c_E = {c_e}: P {:+.4} %, published {p:+} %",
+                100.0 * o.rel[0]
+            ));
+        }
     }
+    assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
 }
 
 /// The standing tyre (c = 0, ε = 0) at the steady X3, damped (c_E = 240), mean over the second
 /// half of 0.4 s: the static discrete model against the linear theory, i.e. the geometric
-/// nonlinearity alone. Measured P/steady − 1: −0.27 % (10 N, N = 4096), −0.75 % (30 N,
-/// N = 2048), −1.74 % (100 N, N = 1024), symmetric edges.
+/// nonlinearity alone. Asserts D5.25's P/steady − 1: −0.27 % (10 N, N = 4096), −0.75 % (30 N,
+/// N = 2048), −1.74 % (100 N, N = 1024) and −3.12 % (300 N, N = 512), ±0.005 points; the
+/// edges symmetric.
 #[test]
 #[ignore]
 fn study_standing_tyre() {
-    for (load, n) in [(10.0, 4096), (30.0, 2048), (100.0, 1024)] {
+    for (load, n, published, half_digit) in [
+        (10.0, 4096, -0.27, 0.005),
+        (30.0, 2048, -0.75, 0.005),
+        (100.0, 1024, -1.74, 0.005),
+        (300.0, 512, -3.12, 0.005),
+    ] {
         let model = model(n);
         let st = steady(load, 0.0, 0.0);
         let dt = 0.5 * model.dt_max(0.0);
@@ -513,12 +547,20 @@ fn study_standing_tyre() {
         let steps = (0.2 / dt) as usize;
         sim.run_mean(steps).unwrap();
         let mean = sim.run_mean(steps).unwrap();
+        let p = 100.0 * (mean.loads.p / load - 1.0);
         eprintln!(
-            "standing {load} N, N = {n}: P/steady − 1 = {:+.3} %, α1 {:.6}, α2 {:.6} (steady ±{:.6})",
-            100.0 * (mean.loads.p / load - 1.0),
+            "standing {load} N, N = {n}: P/steady − 1 = {p:+.3} %, α1 {:.6}, α2 {:.6} (steady ±{:.6})",
+            mean.alpha1, mean.alpha2, st.alpha2
+        );
+        assert!(
+            (p - published).abs() <= half_digit + 1e-9,
+            "{load} N: {p:+.4} %, published {published:+} %"
+        );
+        assert!(
+            (mean.alpha1 + mean.alpha2).abs() < 1e-3 * mean.alpha2,
+            "edges {} {}",
             mean.alpha1,
-            mean.alpha2,
-            st.alpha2
+            mean.alpha2
         );
     }
 }

@@ -25,19 +25,55 @@ pub fn wrap_angle(angle: f64) -> f64 {
     }
 }
 
+/// Smallest bead half-angle ψ0 accepted, degrees.
+///
+/// The shape functions (1.9) divide by `Δ = ψ0 sin ψ0 − 2 + 2 cos ψ0 ≈ −ψ0⁴/12`, and their
+/// numerators cancel to the same order, so about `2 log10(12/ψ0⁴)` digits are lost: n0 (which
+/// scales as ψ0³ for small ψ0) is off by 0.3 % at ψ0 = 1°, by 12 % at 0.5°, is noise (changing
+/// sign) below 0.05°, and Δ rounds to zero (non-finite coefficients) below about 0.02°. At 5° the
+/// loss is below 1e-6 relative. No tyre has beads this close together: ψ0 = 5° puts the rim
+/// width `2b sin ψ0` at 0.17 b.
+pub const MIN_BEAD_HALF_ANGLE_DEG: f64 = 5.0;
+
+/// Range of the lengths `a`, `b` accepted, m: a micrometre to a thousand kilometres, so that
+/// `r³` and the coefficients' powers of the size stay far inside the f64 range.
+pub const LENGTH_RANGE_M: (f64, f64) = (1e-6, 1e6);
+
+/// Largest aspect ratio `a/b` accepted: the dimensionless coefficients grow as `(a/b)³`
+/// (D1.10), and a/b = 1e4 (a tube of 1 mm on a wheel of 10 m) is already no tyre.
+pub const MAX_ASPECT_RATIO: f64 = 1e4;
+
 /// Why a geometry was rejected.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum GeometryError {
-    /// A length is not a finite positive number.
-    #[error("{name} = {value} m is not valid: it must be a finite length > 0 m")]
+    /// A length is not a finite positive number within [`LENGTH_RANGE_M`].
+    #[error(
+        "{name} = {value:e} m is not valid: it must be a finite length from {min:e} m to {max:e} m",
+        min = LENGTH_RANGE_M.0,
+        max = LENGTH_RANGE_M.1
+    )]
     NonPositiveLength {
         /// Name of the field.
         name: &'static str,
         /// Value given, m.
         value: f64,
     },
-    /// The bead half-angle is outside (0, π).
-    #[error("bead half-angle ψ0 = {value} rad ({deg:.3}°) is not valid: it must lie in (0°, 180°)", deg = value.to_degrees())]
+    /// `a/b` exceeds [`MAX_ASPECT_RATIO`].
+    #[error("a/b = {ratio:e} (a = {a:e} m, b = {b:e} m) is not valid: it must be at most {MAX_ASPECT_RATIO:e}")]
+    AspectRatioTooLarge {
+        /// `a/b`.
+        ratio: f64,
+        /// Torus centre-circle radius, m.
+        a: f64,
+        /// Tube radius, m.
+        b: f64,
+    },
+    /// The bead half-angle is outside [[`MIN_BEAD_HALF_ANGLE_DEG`], 180°).
+    #[error(
+        "bead half-angle ψ0 = {value:.6} rad ({deg:.4}°) is not valid: it must lie in [{MIN_BEAD_HALF_ANGLE_DEG}°, 180°) \
+         (below {MIN_BEAD_HALF_ANGLE_DEG}° the shape functions (1.9) lose their digits to cancellation)",
+        deg = value.to_degrees()
+    )]
     BeadAngleOutOfRange {
         /// Value given, rad.
         value: f64,
@@ -75,18 +111,30 @@ impl TorusGeometry {
     ///
     /// * `torus_radius` — `a`, m: wheel axis to the centre circle of the tube.
     /// * `tube_radius` — `b`, m: radius of the tube (the meridian circle).
-    /// * `bead_half_angle` — `ψ0`, rad, in (0, π): the beads sit at `ψ = ±ψ0`.
+    /// * `bead_half_angle` — `ψ0`, rad, in [[`MIN_BEAD_HALF_ANGLE_DEG`] (in rad), π): the beads
+    ///   sit at `ψ = ±ψ0`.
     pub fn new(
         torus_radius: f64,
         tube_radius: f64,
         bead_half_angle: f64,
     ) -> Result<Self, GeometryError> {
         for (name, value) in [("a", torus_radius), ("b", tube_radius)] {
-            if !(value.is_finite() && value > 0.0) {
+            if !(value.is_finite() && (LENGTH_RANGE_M.0..=LENGTH_RANGE_M.1).contains(&value)) {
                 return Err(GeometryError::NonPositiveLength { name, value });
             }
         }
-        if !(bead_half_angle.is_finite() && bead_half_angle > 0.0 && bead_half_angle < PI) {
+        let ratio = torus_radius / tube_radius;
+        if ratio > MAX_ASPECT_RATIO {
+            return Err(GeometryError::AspectRatioTooLarge {
+                ratio,
+                a: torus_radius,
+                b: tube_radius,
+            });
+        }
+        if !(bead_half_angle.is_finite()
+            && bead_half_angle >= MIN_BEAD_HALF_ANGLE_DEG.to_radians()
+            && bead_half_angle < PI)
+        {
             return Err(GeometryError::BeadAngleOutOfRange {
                 value: bead_half_angle,
             });
@@ -173,5 +221,43 @@ impl TorusGeometry {
         let area = b * b * (p0 - p0.sin() * p0.cos());
         let moment = 2.0 / 3.0 * b.powi(3) * p0.sin().powi(3);
         2.0 * PI * (a * area + moment)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Regression (issue 15): ψ0 = 0.01° made the coefficients panic in `TrigPoly::mul` and
+    /// ψ0 = 0.05° gave noise; both are now rejected with the bound in the message.
+    #[test]
+    fn bead_half_angle_below_the_bound_is_rejected_naming_it() {
+        for deg in [0.01, 0.05, 1.0, 4.999] {
+            let e = TorusGeometry::new(0.2285, 0.085, f64::to_radians(deg)).unwrap_err();
+            assert!(
+                matches!(e, GeometryError::BeadAngleOutOfRange { .. }),
+                "{e}"
+            );
+            assert!(e.to_string().contains("[5°, 180°)"), "{e}");
+        }
+        assert!(TorusGeometry::new(0.2285, 0.085, MIN_BEAD_HALF_ANGLE_DEG.to_radians()).is_ok());
+    }
+
+    /// Regression (issue 15): a = 1e200, b = 1e199 was a valid geometry whose coefficients
+    /// overflowed; lengths and a/b now have documented bounds.
+    #[test]
+    fn lengths_and_aspect_ratio_out_of_range_are_rejected() {
+        let psi0 = 1.0;
+        for (a, b) in [(1e200, 1e199), (0.2, 1e-300), (1e-7, 1e-7), (2e6, 1.0)] {
+            let e = TorusGeometry::new(a, b, psi0).unwrap_err();
+            assert!(matches!(e, GeometryError::NonPositiveLength { .. }), "{e}");
+        }
+        let e = TorusGeometry::new(1e3, 1e-5, psi0).unwrap_err();
+        assert!(
+            matches!(e, GeometryError::AspectRatioTooLarge { .. }),
+            "{e}"
+        );
+        assert!(TorusGeometry::new(1e6, 1e6, psi0).is_ok());
+        assert!(TorusGeometry::new(1e-6, 1e-6, psi0).is_ok());
     }
 }

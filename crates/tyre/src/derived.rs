@@ -50,9 +50,11 @@ pub struct Stability {
 }
 
 impl Stability {
-    /// Whether every mode has positive energy.
+    /// Whether every mode has positive, finite energy: false for non-finite coefficients, whose
+    /// minima are NaN or ±∞.
     pub fn is_stable(&self) -> bool {
-        self.in_plane_min > 0.0 && self.lateral_min > 0.0
+        let positive = |x: f64| x.is_finite() && x > 0.0;
+        positive(self.in_plane_min) && positive(self.lateral_min)
     }
 }
 
@@ -116,16 +118,22 @@ pub fn complete_potential(n: &Coefficients, v: &[f64], w: &[f64]) -> Option<f64>
 const STABILITY_MODES: u32 = 64;
 
 /// Mode-by-mode stability of the complete second-order potential (D1.11).
+///
+/// A mode whose energy is NaN (non-finite coefficients) is the minimum, and stays it, so that
+/// [`Stability::is_stable`] is false and the mode is named.
 pub fn stability(n: &Coefficients) -> Stability {
+    // `candidate` replaces `best` if it is lower or NaN; a NaN best is kept.
+    let lower =
+        |candidate: f64, best: f64| !best.is_nan() && (candidate.is_nan() || candidate < best);
     let mut best_v = (f64::INFINITY, 0);
     let mut best_w = (f64::INFINITY, 0);
     for m in 0..=STABILITY_MODES {
         let kv = in_plane_mode_stiffness(n, m);
-        if kv < best_v.0 {
+        if lower(kv, best_v.0) {
             best_v = (kv, m);
         }
         let kw = lateral_mode_stiffness(n, m);
-        if kw < best_w.0 {
+        if lower(kw, best_w.0) {
             best_w = (kw, m);
         }
     }
@@ -189,6 +197,48 @@ mod tests {
         for d in in_plane_roots(&n) {
             assert!((d * d + 1.0).norm() < 1e-12, "{d}");
         }
+    }
+
+    /// Regression (issue 15): NaN coefficients left both minima at +∞ (`NaN < ∞` is false), so
+    /// a tyre whose coefficients overflowed was reported stable.
+    #[test]
+    fn non_finite_coefficients_are_not_stable() {
+        let good = Coefficients {
+            n0: -134.9,
+            n1: 6466.0,
+            n2: 1024.0,
+            n3: 1126.0,
+            n12: -89.5,
+        };
+        assert!(stability(&good).is_stable());
+        let all_nan = Coefficients {
+            n0: f64::NAN,
+            n1: f64::NAN,
+            n2: f64::NAN,
+            n3: f64::NAN,
+            n12: f64::NAN,
+        };
+        let overflowed = Coefficients {
+            n0: f64::NEG_INFINITY,
+            n1: f64::INFINITY,
+            n2: f64::INFINITY,
+            n3: f64::INFINITY,
+            n12: f64::INFINITY,
+        };
+        let one_nan_late = Coefficients {
+            n1: f64::NAN,
+            ..good
+        };
+        let infinite_n3 = Coefficients {
+            n3: f64::INFINITY,
+            ..good
+        };
+        for n in [all_nan, overflowed, one_nan_late, infinite_n3] {
+            let s = stability(&n);
+            assert!(!s.is_stable(), "{n:?}: {s:?}");
+            assert!(!Derived::new(&n, 0.3135).stability.is_stable());
+        }
+        assert!(stability(&one_nan_late).in_plane_min.is_nan());
     }
 
     #[test]

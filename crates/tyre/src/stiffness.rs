@@ -46,6 +46,11 @@ impl Coefficients {
         [self.n0, self.n1, self.n2, self.n3, self.n12]
     }
 
+    /// Whether all five are finite.
+    pub fn is_finite(&self) -> bool {
+        self.to_array().iter().all(|x| x.is_finite())
+    }
+
     /// Multiplies every coefficient by `factor`.
     pub fn scaled(&self, factor: f64) -> Self {
         Self {
@@ -84,8 +89,100 @@ pub fn coefficients(
     dimensionless.scaled(scale)
 }
 
+/// Why [`checked_coefficients`] failed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum CoefficientsError {
+    /// The pressure is not a finite positive number.
+    #[error("pressure p = {pressure:e} Pa is not valid: it must be finite and > 0 Pa")]
+    InvalidPressure {
+        /// Value given, Pa.
+        pressure: f64,
+    },
+    /// The coefficients' scale `p b³` (N·m) overflows or underflows, so the coefficients would be
+    /// infinite, or zero and their ratios NaN.
+    #[error(
+        "the coefficients' scale p b³ = {scale:e} N·m (p = {pressure:e} Pa, b = {tube_radius:e} m) \
+         is not valid: it must lie in [{min:e}, {max:e}] N·m for the coefficients and their ratios to be finite",
+        min = MIN_SCALE,
+        max = MAX_SCALE
+    )]
+    ScaleOutOfRange {
+        /// `p b³`, N·m.
+        scale: f64,
+        /// Pressure, Pa.
+        pressure: f64,
+        /// Tube radius `b`, m.
+        tube_radius: f64,
+    },
+    /// A coefficient came out non-finite (not reached for geometries that
+    /// [`TorusGeometry::new`] accepts and a scale in range; kept so no caller sees one).
+    #[error("coefficient {name} = {value} N·m is not finite (a = {a:e} m, b = {b:e} m, ψ0 = {psi0:e} rad, p = {pressure:e} Pa)")]
+    NotFinite {
+        /// `n0`, `n1`, `n2`, `n3` or `n12`.
+        name: &'static str,
+        /// Its value, N·m.
+        value: f64,
+        /// Torus centre-circle radius, m.
+        a: f64,
+        /// Tube radius, m.
+        b: f64,
+        /// Bead half-angle, rad.
+        psi0: f64,
+        /// Pressure, Pa.
+        pressure: f64,
+    },
+}
+
+/// Range of `p b³` (N·m) accepted by [`checked_coefficients`]: the dimensionless coefficients
+/// reach about 1e11 in magnitude (ψ0 near the bound, large a/b) and the derived quantities take
+/// ratios and products of two of them, so the scale stays well inside the f64 range.
+const MIN_SCALE: f64 = 1e-100;
+const MAX_SCALE: f64 = 1e100;
+
+/// [`coefficients`], but failing instead of returning non-finite values: the pressure must be
+/// finite and positive and the scale `p b³` (N·m) must lie in [1e-100, 1e100]. Within that
+/// range every valid [`TorusGeometry`] gives finite coefficients (`tests/hostile_inputs.rs`).
+pub fn checked_coefficients(
+    geometry: &TorusGeometry,
+    pressure: f64,
+    reading: Reading,
+    method: Method,
+) -> Result<Coefficients, CoefficientsError> {
+    if !(pressure.is_finite() && pressure > 0.0) {
+        return Err(CoefficientsError::InvalidPressure { pressure });
+    }
+    let tube_radius = geometry.tube_radius();
+    let scale = pressure * tube_radius.powi(3);
+    if !(MIN_SCALE..=MAX_SCALE).contains(&scale) {
+        return Err(CoefficientsError::ScaleOutOfRange {
+            scale,
+            pressure,
+            tube_radius,
+        });
+    }
+    let n = coefficients(geometry, pressure, reading, method);
+    let names = ["n0", "n1", "n2", "n3", "n12"];
+    if let Some((name, value)) = names
+        .into_iter()
+        .zip(n.to_array())
+        .find(|(_, v)| !v.is_finite())
+    {
+        return Err(CoefficientsError::NotFinite {
+            name,
+            value,
+            a: geometry.torus_radius(),
+            b: tube_radius,
+            psi0: geometry.bead_half_angle(),
+            pressure,
+        });
+    }
+    Ok(n)
+}
+
 /// The dimensionless coefficients `n_k / (p b³)`, which depend on `ψ0` (rad) and `a/b` only
-/// (D1.10). Fails where the geometry is invalid (`a/b ≤ 1`, ψ0 outside (0, π)).
+/// (D1.10). Fails where [`TorusGeometry::new`] does (beads across the axle, ψ0 outside
+/// [[`crate::geometry::MIN_BEAD_HALF_ANGLE_DEG`], 180°)).
 pub fn dimensionless_coefficients(
     bead_half_angle: f64,
     aspect_ratio: f64,
@@ -202,6 +299,38 @@ mod tests {
                 n.n12
             );
         }
+    }
+
+    /// Regression (issue 15): a = 1e200, b = 1e199 gave p b³ = ∞ and infinite coefficients
+    /// without an error; b = 1e-300 gave zero coefficients and NaN ratios.
+    #[test]
+    fn checked_coefficients_reject_an_overflowing_scale() {
+        let method = Method::ClosedForm;
+        for (a, b, p) in [
+            (1e6, 1e5, 1e300),
+            (1e-6, 1e-6, 1e-100),
+            (0.2285, 0.085, 1e300),
+        ] {
+            let g = TorusGeometry::new(a, b, 116.6_f64.to_radians()).unwrap();
+            let e = checked_coefficients(&g, p, Reading::Consistent, method).unwrap_err();
+            assert!(
+                matches!(e, CoefficientsError::ScaleOutOfRange { .. }),
+                "{e}"
+            );
+            assert!(e.to_string().contains("p b³"), "{e}");
+        }
+        let g = TorusGeometry::new(0.2285, 0.085, 116.6_f64.to_radians()).unwrap();
+        for p in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let e = checked_coefficients(&g, p, Reading::Consistent, method).unwrap_err();
+            assert!(
+                matches!(e, CoefficientsError::InvalidPressure { .. }),
+                "{e}"
+            );
+        }
+        let huge = TorusGeometry::new(1e6, 1e6, 116.6_f64.to_radians()).unwrap();
+        assert!(!coefficients(&huge, f64::MAX, Reading::Consistent, method).is_finite());
+        let n = checked_coefficients(&g, 2.2e5, Reading::Consistent, method).unwrap();
+        assert_eq!(n, coefficients(&g, 2.2e5, Reading::Consistent, method));
     }
 
     #[test]

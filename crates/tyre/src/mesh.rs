@@ -54,8 +54,18 @@ use std::f64::consts::{PI, TAU};
 pub const DEFAULT_N_PHI: usize = 360;
 /// Default number of rows across the sidewall, bead to bead (odd).
 pub const DEFAULT_N_PSI: usize = 41;
-/// Largest number of points of one mesh.
-pub const MAX_POINTS: usize = 20_000_000;
+/// Largest number of points of one mesh. A point costs about 170 bytes of VTU (positions,
+/// displacements, flags and its two triangles as text) and 85 bytes of binary glTF, plus about
+/// 120 bytes of [`SurfaceMesh`] while it is built: 2 million points make a 0.34 GB VTU file.
+pub const MAX_POINTS: usize = 2_000_000;
+/// Output bytes a point costs in the largest format (VTU), for the estimate in the messages.
+const VTU_BYTES_PER_POINT: f64 = 170.0;
+/// Range of the displacement scale factor: beyond it the drawing is either the undeformed
+/// tyre to within a micrometre or leaves the f32 range of the output formats.
+pub const SCALE_RANGE: (f64, f64) = (1e-6, 1e6);
+/// Largest drawn displacement (scale × true displacement), in tread radii: a drawing whose
+/// points move further than this from the tyre is not a picture of it.
+pub const MAX_DRAWN_DISPLACEMENT: f64 = 10.0;
 
 /// Why a mesh could not be built.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -69,7 +79,7 @@ pub enum MeshError {
         /// Value given.
         value: f64,
         /// Valid range.
-        range: &'static str,
+        range: String,
     },
     /// The tread shape (of a steady state or built from node samples) cannot be interpolated.
     #[error("the tread shape is not usable: {reason}")]
@@ -336,32 +346,49 @@ pub fn deformed_sidewall(
 /// and at most [`MAX_POINTS`] points. [`deformed_sidewall_of`] checks them too; callers that
 /// mesh after a long computation can check them first.
 pub fn check_mesh_inputs(n_phi: usize, n_psi: usize, scale: f64) -> Result<(), MeshError> {
+    let (min_scale, max_scale) = SCALE_RANGE;
     if !(scale.is_finite() && scale > 0.0) {
         return Err(MeshError::InvalidInput {
             field: "scale",
             value: scale,
-            range: "finite, > 0",
+            range: "finite, > 0".into(),
+        });
+    }
+    if !(min_scale..=max_scale).contains(&scale) {
+        return Err(MeshError::InvalidInput {
+            field: "scale",
+            value: scale,
+            range: format!(
+                "from {min_scale:e} to {max_scale:e} (outside it the drawing is the undeformed tyre \
+                 or leaves the range of the output formats)"
+            ),
         });
     }
     if n_phi < 3 {
         return Err(MeshError::InvalidInput {
             field: "n_phi",
             value: n_phi as f64,
-            range: "at least 3",
+            range: "at least 3".into(),
         });
     }
     if n_psi < 3 || n_psi % 2 == 0 {
         return Err(MeshError::InvalidInput {
             field: "n_psi",
             value: n_psi as f64,
-            range: "odd (a row on the tread line ψ = 0), at least 3",
+            range: "odd (a row on the tread line ψ = 0), at least 3".into(),
         });
     }
-    if n_phi.saturating_mul(n_psi) > MAX_POINTS {
+    let points = n_phi as f64 * n_psi as f64;
+    if points > MAX_POINTS as f64 {
         return Err(MeshError::InvalidInput {
             field: "n_phi × n_psi",
-            value: n_phi as f64 * n_psi as f64,
-            range: "at most 20000000 points",
+            value: points,
+            range: format!(
+                "at most {MAX_POINTS} points ({n_phi} × {n_psi} points would make a VTU file of \
+                 about {:.3} GB; the limit is about {:.2} GB)",
+                points * VTU_BYTES_PER_POINT / 1e9,
+                MAX_POINTS as f64 * VTU_BYTES_PER_POINT / 1e9
+            ),
         });
     }
     Ok(())
@@ -399,7 +426,7 @@ pub fn deformed_sidewall_of(
         return Err(MeshError::InvalidInput {
             field: "centre_height",
             value: centre_height,
-            range: "finite, > 0 (m)",
+            range: "finite, > 0 (m)".into(),
         });
     }
     let (alpha1, alpha2) = contact;
@@ -409,14 +436,14 @@ pub fn deformed_sidewall_of(
             return Err(MeshError::InvalidInput {
                 field: "alpha1",
                 value: alpha1,
-                range: "finite (rad), or α1 and α2 both NaN for no contact",
+                range: "finite (rad), or α1 and α2 both NaN for no contact".into(),
             });
         }
         if !(alpha2.is_finite() && alpha2 >= alpha1 && alpha2 - alpha1 <= TAU) {
             return Err(MeshError::InvalidInput {
                 field: "alpha2",
                 value: alpha2,
-                range: "finite (rad), α1 ≤ α2 ≤ α1 + 2π",
+                range: "finite (rad), α1 ≤ α2 ≤ α1 + 2π".into(),
             });
         }
     }
@@ -467,6 +494,22 @@ pub fn deformed_sidewall_of(
             magnitude.push(dot(d, d).sqrt());
             in_contact.push(contact);
         }
+    }
+
+    let largest = magnitude.iter().fold(0.0_f64, |m, &x| m.max(x));
+    let drawn_limit = MAX_DRAWN_DISPLACEMENT * geometry.tread_radius();
+    let drawn = scale * largest;
+    if drawn.is_nan() || drawn > drawn_limit {
+        return Err(MeshError::InvalidInput {
+            field: "scale",
+            value: scale,
+            range: format!(
+                "at most {:.4e} for this state: its largest displacement {largest:.4e} m would be \
+                 drawn as {:.4e} m, more than {MAX_DRAWN_DISPLACEMENT} tread radii ({drawn_limit:.4} m)",
+                drawn_limit / largest,
+                drawn
+            ),
+        });
     }
 
     let mut triangles = Vec::with_capacity(2 * n_phi * (n_psi - 1));
@@ -525,7 +568,7 @@ pub fn tread_shape_from_nodes(
         return Err(MeshError::InvalidInput {
             field: "phi",
             value: n as f64,
-            range: "at least 2 nodes",
+            range: "at least 2 nodes".into(),
         });
     }
     for (field, values) in [("u", u), ("v", v), ("w", w)] {
@@ -541,7 +584,7 @@ pub fn tread_shape_from_nodes(
         return Err(MeshError::InvalidInput {
             field: "spin",
             value: spin,
-            range: "finite (rad)",
+            range: "finite (rad)".into(),
         });
     }
     for (field, values) in [("phi", phi), ("u", u), ("v", v), ("w", w)] {
@@ -549,7 +592,7 @@ pub fn tread_shape_from_nodes(
             return Err(MeshError::InvalidInput {
                 field,
                 value: bad,
-                range: "finite",
+                range: "finite".into(),
             });
         }
     }
@@ -564,7 +607,7 @@ pub fn tread_shape_from_nodes(
         return Err(MeshError::InvalidInput {
             field: "phi",
             value: phi[p[1].1],
-            range: "nodes at distinct angles modulo 2π",
+            range: "nodes at distinct angles modulo 2π".into(),
         });
     }
     let pick = |f: &[f64]| order.iter().map(|&(_, j)| f[j]).collect::<Vec<f64>>();
@@ -1126,5 +1169,59 @@ mod tests {
         )
         .unwrap_err();
         assert!(matches!(e, MeshError::InvalidShape { .. }), "{e}");
+    }
+
+    /// Regression (issue 15): `--scale 1e300` wrote a glTF whose f32 positions were infinite,
+    /// and a scale within the range can still draw the tyre kilometres away; both are refused,
+    /// the second with the largest scale this state allows.
+    #[test]
+    fn scales_whose_drawing_is_not_the_tyre_are_rejected() {
+        let c = straight();
+        let g = c.tyre.geometry();
+        for scale in [1e300, 1e7, 1e-7, 1e-300] {
+            let e = check_mesh_inputs(36, 5, scale).unwrap_err();
+            assert!(
+                matches!(e, MeshError::InvalidInput { field: "scale", .. }),
+                "{e}"
+            );
+        }
+        // The largest displacement of this state is a few mm: ×1e5 draws it hundreds of metres out.
+        let e = deformed_sidewall(g, &c.sidewall, &c.state, 36, 5, 1e5).unwrap_err();
+        let text = e.to_string();
+        assert!(
+            text.starts_with("scale = 100000 is not valid: at most "),
+            "{text}"
+        );
+        assert!(text.contains("tread radii"), "{text}");
+        let ok = mesh(&c, 36, 5, 500.0);
+        let drawn = ok
+            .positions
+            .iter()
+            .zip(&ok.undeformed)
+            .map(|(p, q)| dot(sub(*p, *q), sub(*p, *q)).sqrt())
+            .fold(0.0_f64, f64::max);
+        assert!(drawn <= MAX_DRAWN_DISPLACEMENT * g.tread_radius());
+    }
+
+    /// Regression (issue 15): 4 000 000 × 5 points (just under the old cap of 2e7) exhausted the
+    /// machine before writing anything; the cap is now from the output size, which the message
+    /// estimates.
+    #[test]
+    fn meshes_beyond_the_output_budget_are_rejected_with_the_estimate() {
+        let e = check_mesh_inputs(4_000_000, 5, 5.0).unwrap_err();
+        let text = e.to_string();
+        assert!(
+            matches!(
+                e,
+                MeshError::InvalidInput {
+                    field: "n_phi × n_psi",
+                    ..
+                }
+            ),
+            "{text}"
+        );
+        assert!(text.contains("about 3.400 GB"), "{text}");
+        assert!(check_mesh_inputs(usize::MAX, 3, 5.0).is_err());
+        assert!(check_mesh_inputs(200_000, 9, 5.0).is_ok());
     }
 }

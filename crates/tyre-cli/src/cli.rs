@@ -3,6 +3,9 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use tyre::steady::DEFAULT_SPEED;
+
+use crate::defaults;
 
 /// Coefficients and derived quantities of the Vil'ke–Dvornikov pneumatic-tyre model.
 ///
@@ -148,7 +151,7 @@ pub struct SteadyPointArgs {
     #[arg(
         long = "slip-angle-deg",
         value_name = "DEG",
-        default_value_t = 0.0,
+        default_value_t = defaults::SLIP_ANGLE_DEG,
         allow_negative_numbers = true
     )]
     pub slip_angle_deg: f64,
@@ -157,7 +160,7 @@ pub struct SteadyPointArgs {
     #[arg(
         long,
         value_name = "V",
-        default_value_t = 10.0,
+        default_value_t = DEFAULT_SPEED,
         allow_negative_numbers = true
     )]
     pub speed: f64,
@@ -198,9 +201,6 @@ pub enum Sweepable {
         step: f64,
     },
 }
-
-/// Largest number of points of one sweep.
-pub const MAX_SWEEP_POINTS: usize = 10_000_000;
 
 impl Sweepable {
     /// The values, in order.
@@ -251,10 +251,11 @@ pub fn parse_sweepable(s: &str) -> Result<Sweepable, String> {
                 ));
             }
             let n = ((stop - start) / step).abs();
-            if n + 1.0 > MAX_SWEEP_POINTS as f64 {
+            if n + 1.0 > defaults::MAX_SWEEP_POINTS as f64 {
                 return Err(format!(
-                    "the range has {} points, more than the maximum {MAX_SWEEP_POINTS}",
-                    n.floor() + 1.0
+                    "the range has {} points, more than the maximum {}",
+                    n.floor() + 1.0,
+                    defaults::MAX_SWEEP_POINTS
                 ));
             }
             Ok(Sweepable::Range { start, stop, step })
@@ -442,9 +443,6 @@ pub struct PlotArgs {
     pub size: Option<PlotSize>,
 }
 
-/// Default displacement scale factor of `tyre shape`.
-pub const DEFAULT_SHAPE_SCALE: f64 = 5.0;
-
 /// Options of `tyre shape`.
 #[derive(Debug, Args, Clone)]
 pub struct ShapeArgs {
@@ -467,12 +465,33 @@ pub struct ShapeArgs {
 
     /// Mesh resolution: NPHI columns around the circumference (≥ 3), NPSI rows across the
     /// sidewall from bead to bead (odd, ≥ 3, so a row lies on the tread line).
-    #[arg(long, value_name = "NPHI,NPSI", value_parser = parse_resolution, default_value = "360,41")]
-    pub resolution: (usize, usize),
+    #[arg(
+        long,
+        value_name = "NPHI,NPSI",
+        value_parser = parse_resolution,
+        default_value_t = defaults::SHAPE_RESOLUTION
+    )]
+    pub resolution: Resolution,
+}
+
+/// A mesh resolution `NPHI,NPSI`: columns around the circumference, rows across the sidewall.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Resolution {
+    /// NPHI, columns around the circumference.
+    pub n_phi: usize,
+    /// NPSI, rows across the sidewall from bead to bead.
+    pub n_psi: usize,
+}
+
+impl std::fmt::Display for Resolution {
+    /// `NPHI,NPSI`, as typed on the command line.
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{},{}", self.n_phi, self.n_psi)
+    }
 }
 
 /// Parses `NPHI,NPSI` (clap value parser; the ranges are checked by the mesh builder).
-pub fn parse_resolution(s: &str) -> Result<(usize, usize), String> {
+pub fn parse_resolution(s: &str) -> Result<Resolution, String> {
     let parts: Vec<&str> = s.split(',').map(str::trim).collect();
     match parts.as_slice() {
         [a, b] => {
@@ -480,7 +499,10 @@ pub fn parse_resolution(s: &str) -> Result<(usize, usize), String> {
                 x.parse::<usize>()
                     .map_err(|_| format!("{what} `{x}` is not a whole number (expected NPHI,NPSI)"))
             };
-            Ok((n(a, "NPHI")?, n(b, "NPSI")?))
+            Ok(Resolution {
+                n_phi: n(a, "NPHI")?,
+                n_psi: n(b, "NPSI")?,
+            })
         }
         _ => Err(format!(
             "`{s}` is not NPHI,NPSI (two whole numbers separated by `,`)"
@@ -559,14 +581,6 @@ impl ScenarioArgs {
     }
 }
 
-/// Default number of frames of `tyre simulate --pvd` when neither `--snapshots` nor the
-/// scenario's `snapshot_interval` sets them.
-pub const DEFAULT_PVD_FRAMES: usize = 50;
-
-/// Default mesh (NPHI, NPSI) of the frames of `tyre simulate --pvd`: coarser than `tyre
-/// shape`'s, since there is one mesh per frame.
-pub const DEFAULT_PVD_RESOLUTION: (usize, usize) = (180, 21);
-
 /// Options of `tyre simulate`.
 #[derive(Debug, Args, Clone)]
 pub struct SimulateArgs {
@@ -611,7 +625,7 @@ pub struct SimulateArgs {
     /// Mesh of the --pvd frames: NPHI columns around the circumference (≥ 3), NPSI rows
     /// across the sidewall (odd, ≥ 3) (default 180,21).
     #[arg(long, value_name = "NPHI,NPSI", value_parser = parse_resolution, requires = "pvd")]
-    pub resolution: Option<(usize, usize)>,
+    pub resolution: Option<Resolution>,
 
     /// Print a JSON summary on standard output instead of the summary table (the CSV is then
     /// written only with --out).

@@ -3,67 +3,24 @@
 //! Exit status: 0 on success, 2 for bad user input (command line, tyre files, preset names,
 //! inputs the steady solver rejects, tyres it cannot roll), 1 for anything else (e.g. a steady
 //! state that did not converge, failing to write the output).
+//!
+//! Layers, each importing only from those below it: `main` → `commands` (one leaf per
+//! subcommand) → `figures` (the data of the pictures) → `inputs` (flags to library inputs) →
+//! `cli` (clap definitions), `defaults`, `error`; the numbers come from `tyre`, the outputs
+//! from `tyre_output`.
 
 mod cli;
 mod commands;
-mod export;
-mod output;
-mod plot;
-mod report;
+mod defaults;
+mod error;
+mod figures;
+mod inputs;
 
 use std::process::ExitCode;
 
 use clap::Parser;
 
-/// Why a command failed; decides the exit status.
-#[derive(Debug)]
-pub enum Failure {
-    /// Bad user input: a tyre file or preset name (exit status 2).
-    User(tyre::TyreFileError),
-    /// Bad user input found after parsing the command line (exit status 2).
-    Usage(String),
-    /// The steady solver refused or failed: exit status 2 for invalid input or an unsuitable
-    /// tyre, 1 when it did not converge.
-    Steady(tyre::steady::SteadyError),
-    /// Anything else (exit status 1).
-    Other(anyhow::Error),
-}
-
-impl std::fmt::Display for Failure {
-    /// The message printed after `error: ` (an `Other` error with its chain of causes).
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            Failure::User(e) => write!(f, "{e}"),
-            Failure::Usage(message) => f.write_str(message),
-            Failure::Steady(e) => write!(f, "{e}"),
-            Failure::Other(e) => write!(f, "{e:#}"),
-        }
-    }
-}
-
-impl From<tyre::steady::SteadyError> for Failure {
-    fn from(e: tyre::steady::SteadyError) -> Self {
-        Failure::Steady(e)
-    }
-}
-
-impl From<tyre::TyreFileError> for Failure {
-    fn from(e: tyre::TyreFileError) -> Self {
-        Failure::User(e)
-    }
-}
-
-impl From<std::io::Error> for Failure {
-    fn from(e: std::io::Error) -> Self {
-        Failure::Other(anyhow::Error::new(e).context("cannot write the output"))
-    }
-}
-
-impl From<serde_json::Error> for Failure {
-    fn from(e: serde_json::Error) -> Self {
-        Failure::Other(anyhow::Error::new(e).context("cannot serialise the JSON output"))
-    }
-}
+use crate::error::Failure;
 
 fn run(cli: cli::Cli) -> Result<(), Failure> {
     match cli.command {
@@ -86,20 +43,8 @@ fn main() -> ExitCode {
     let Err(failure) = run(cli) else {
         return ExitCode::SUCCESS;
     };
-    let status = match &failure {
-        Failure::User(_) | Failure::Usage(_) => 2,
-        Failure::Steady(e) => commands::steady::exit_status(e),
-        Failure::Other(e) => {
-            // A closed pipe (`tyre | head`) is not worth a message.
-            let broken_pipe = e
-                .chain()
-                .filter_map(|c| c.downcast_ref::<std::io::Error>())
-                .any(|io| io.kind() == std::io::ErrorKind::BrokenPipe);
-            if broken_pipe {
-                return ExitCode::SUCCESS;
-            }
-            1
-        }
+    let Some(status) = failure.exit_status() else {
+        return ExitCode::SUCCESS;
     };
     eprintln!("error: {failure}");
     ExitCode::from(status)

@@ -43,6 +43,7 @@
 //! assert!(n.n0 < 0.0 && n.n3 > 0.0);
 //! ```
 
+pub mod coefficient_report;
 pub mod derived;
 pub mod dynamics;
 pub mod geometry;
@@ -52,6 +53,7 @@ pub mod sidewall;
 pub mod steady;
 pub mod stiffness;
 pub mod stretched_string;
+pub mod text;
 mod toml_span;
 mod trig_poly;
 mod vec3;

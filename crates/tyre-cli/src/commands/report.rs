@@ -3,34 +3,36 @@
 //! against load (as `tyre characteristics`), the four steady-rolling plots of `tyre plot`
 //! (inline SVG), the time history of the `slip-step` simulation (as `tyre plot history`), the
 //! errata summary and a 3D view of the deformed tyre at the default operating point (the GLB
-//! of `tyre shape`, drawn by the vendored three.js). See [`crate::report`].
+//! of `tyre shape`, drawn by the vendored three.js). See [`tyre_output::report`].
 
 use std::io::Write;
 
+use tyre::coefficient_report::CoefficientReport;
+use tyre::dynamics::DEFAULT_NODES;
 use tyre::mesh;
-use tyre::steady::{self, RollingTyre, SteadyMethod};
-use tyre::{Reading, Sidewall};
-
-use super::plot::DEFAULT_SPEED;
-use crate::cli::{
-    PlotArgs, PlotKind, PointArgs, ReportArgs, ScenarioArgs, TyreArgs, DEFAULT_SHAPE_SCALE,
+use tyre::steady::{
+    self, characteristics_row, RollingTyre, SteadyMethod, DEFAULT_CHARACTERISTICS_LOADS,
+    DEFAULT_LOAD, DEFAULT_SPEED,
 };
-use crate::export::glb;
-use crate::output::num;
-use crate::report::{self, errata, Model, Page, Plot};
-use crate::Failure;
+use tyre::{Reading, Sidewall};
+use tyre_output::export::glb;
+use tyre_output::report::{self, errata, Model, Page, Plot};
+use tyre_output::text::{num, warning_line};
+
+use crate::cli::{PlotArgs, PlotKind, PointArgs, ReportArgs, ScenarioArgs, TyreArgs};
+use crate::defaults;
+use crate::error::Failure;
+use crate::figures::picture;
+use crate::inputs::{load_tyre, operating_point};
 
 /// Load of the 3D view, N (the default operating point of `tyre plot tread-shape`).
-pub const VIEW_LOAD: f64 = super::plot::DEFAULT_LOAD;
+const VIEW_LOAD: f64 = DEFAULT_LOAD;
 /// Slip angle of the 3D view, degrees.
-pub const VIEW_SLIP_DEG: f64 = super::plot::DEFAULT_SHAPE_SLIP_DEG;
-/// Mesh of the 3D view (NPHI, NPSI): coarser than `tyre shape`'s default, to keep the page
-/// small.
-pub const VIEW_RESOLUTION: (usize, usize) = (180, 21);
+const VIEW_SLIP_DEG: f64 = defaults::SHAPE_SLIP_ANGLE_DEG;
 /// The scenario of the simulation section.
 pub const SIM_SCENARIO: &str = "slip-step";
 /// Tread nodes of the simulation section.
-pub const SIM_NODES: usize = 128;
+pub const SIM_NODES: usize = DEFAULT_NODES;
 /// Duration of the simulation section's run, s: the built-in's 0.3 s (0.6 m of travel, about
 /// 50 ms of computing in release), enough for F2 to relax (63 % after about 90 mm).
 pub const SIM_DURATION: f64 = 0.3;
@@ -58,11 +60,8 @@ fn plot_args(kind: PlotKind, tyre: &TyreArgs) -> PlotArgs {
 
 /// The four pictures, each with its caption.
 fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plot> {
-    let (a, b, s) = super::plot::DEFAULT_SLIP_RANGE_DEG;
-    let loads: Vec<String> = super::plot::DEFAULT_CURVE_LOADS
-        .iter()
-        .map(|p| num(*p, 4))
-        .collect();
+    let (a, b, s) = defaults::SLIP_RANGE_DEG;
+    let loads: Vec<String> = defaults::CURVE_LOADS.iter().map(|p| num(*p, 4)).collect();
     let shape_point = format!(
         "P = {} N, ε = {}°, c = {} m/s",
         num(VIEW_LOAD, 4),
@@ -110,7 +109,7 @@ fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plo
     ]
     .into_iter()
     .map(|(kind, id, heading, caption)| {
-        let svg = super::plot::picture(&plot_args(kind, &args.tyre), tyre, rolling)
+        let svg = picture(&plot_args(kind, &args.tyre), tyre, rolling)
             .map_err(|e| e.to_string())
             .and_then(|p| p.to_svg(None).map_err(|e| e.to_string()));
         Plot {
@@ -133,7 +132,7 @@ fn simulation(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Pl
         output_interval: Some(SIM_OUTPUT_INTERVAL),
         ..ScenarioArgs::default()
     };
-    let svg = super::plot::picture(&plot, tyre, rolling)
+    let svg = picture(&plot, tyre, rolling)
         .map_err(|e| e.to_string())
         .and_then(|p| p.to_svg(None).map_err(|e| e.to_string()));
     Plot {
@@ -155,7 +154,7 @@ fn simulation(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Pl
 
 /// The deformed tyre at the default operating point, as GLB.
 fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<Model, String> {
-    let point = super::steady::operating_point(
+    let point = operating_point(
         VIEW_LOAD,
         VIEW_SLIP_DEG,
         DEFAULT_SPEED,
@@ -164,14 +163,14 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
     .map_err(|e| e.to_string())?;
     let state = steady::solve(rolling, &point, SteadyMethod::Exact).map_err(|e| e.to_string())?;
     let sidewall = Sidewall::new(tyre.geometry(), reading);
-    let (n_phi, n_psi) = VIEW_RESOLUTION;
+    let crate::cli::Resolution { n_phi, n_psi } = defaults::COARSE_RESOLUTION;
     let surface = mesh::deformed_sidewall(
         tyre.geometry(),
         &sidewall,
         &state,
         n_phi,
         n_psi,
-        DEFAULT_SHAPE_SCALE,
+        defaults::SHAPE_SCALE,
     )
     .map_err(|e| e.to_string())?;
     let glb = glb::encode(&surface).map_err(|e| format!("{e:#}"))?;
@@ -189,7 +188,7 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
             num(DEFAULT_SPEED, 4),
             num(VIEW_LOAD, 4),
             num(VIEW_SLIP_DEG, 4),
-            num(DEFAULT_SHAPE_SCALE, 4),
+            num(defaults::SHAPE_SCALE, 4),
             num(
                 surface.max_displacement()
                     * 1e3,
@@ -203,26 +202,26 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
         warnings: state
             .warnings
             .iter()
-            .map(super::steady::warning_line)
+            .map(warning_line)
             .collect(),
     })
 }
 
 /// Runs `tyre report`.
 pub fn run(args: &ReportArgs) -> Result<(), Failure> {
-    let tyre = super::load_tyre(&args.tyre)?;
+    let tyre = load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
-    let characteristics = super::characteristics::DEFAULT_LOADS
+    let characteristics = DEFAULT_CHARACTERISTICS_LOADS
         .iter()
-        .map(|&p| super::characteristics::row(&rolling, p))
+        .map(|&p| characteristics_row(&rolling, p))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| e.to_string());
     let plots = plots(args, &tyre, &rolling);
     let simulation = simulation(args, &tyre, &rolling);
     let model = model(&tyre, reading, &rolling);
-    let coeffs = super::coeffs::compute(tyre, reading);
-    let coeffs_json = serde_json::to_string_pretty(&super::coeffs::json(&coeffs))?;
+    let coeffs = CoefficientReport::new(tyre, reading);
+    let coeffs_json = serde_json::to_string_pretty(&tyre_output::json::coeffs::coeffs(&coeffs))?;
     let page = Page {
         coeffs: &coeffs,
         coeffs_json,
@@ -233,11 +232,7 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
         errata: errata::parse(errata::ERRATA_MD),
     };
     let html = report::html(&page);
-    std::fs::write(&args.html, &html).map_err(|e| {
-        Failure::Other(
-            anyhow::Error::new(e).context(format!("cannot write {}", args.html.display())),
-        )
-    })?;
+    std::fs::write(&args.html, &html).map_err(|e| Failure::write(e, &args.html))?;
 
     let mut out = std::io::stdout().lock();
     writeln!(

@@ -5,36 +5,27 @@
 //! with empty values and the error in the `warnings` column; the sweep goes on, the exit status
 //! stays 0 and the number of failed points is printed on standard error.
 
-use std::fmt::Write as _;
 use std::io::{IsTerminal, Write};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
-use tyre::steady::{self, RollingTyre, SteadyError, SteadyMethod, SteadyState};
+use tyre::steady::{self, RollingTyre, SteadyMethod, DEFAULT_SPEED};
 use tyre::Reading;
+use tyre_output::csv::sweep::{row as csv_row, CIRCLE_HEADER, HEADER};
 
 use crate::cli::{SweepArgs, Sweepable};
-use crate::output::{csv_field, csv_number};
-use crate::Failure;
+use crate::defaults;
+use crate::error::Failure;
+use crate::inputs::{load_tyre, operating_point};
 
 /// Progress bar only for sweeps longer than this (and only on a terminal).
 const PROGRESS_MIN_POINTS: usize = 200;
-
-/// Default slip angle, deg, and speed, m/s, when not given.
-const DEFAULT_SLIP_ANGLE_DEG: f64 = 0.0;
-const DEFAULT_SPEED: f64 = 10.0;
-
-/// The CSV header of straight rolling: each column with its unit.
-pub const HEADER: &str = "slip_angle_deg,load_n,speed_m_s,alpha1_rad,alpha2_rad,contact_length_m,d1,d2,d3,F1_n,F2_n,P_n,M2_n_m,M3_n_m";
-
-/// Extra columns on a circle (`--path-radius`).
-const CIRCLE_HEADER: &str = "delta,delta1,spin_ratio";
 
 /// Runs `tyre sweep`.
 pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     let slip = args
         .slip_angle_deg
-        .unwrap_or(Sweepable::Fixed(DEFAULT_SLIP_ANGLE_DEG));
+        .unwrap_or(Sweepable::Fixed(defaults::SLIP_ANGLE_DEG));
     let speed = args.speed.unwrap_or(Sweepable::Fixed(DEFAULT_SPEED));
     let load = args.load;
     let swept = [
@@ -54,12 +45,12 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         }));
     }
 
-    let tyre = super::load_tyre(&args.tyre)?;
+    let tyre = load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
     let method = SteadyMethod::from(args.point.method);
     // Checks --closure / --lateral-force once, before any work.
-    super::steady::operating_point(1.0, 0.0, 0.0, &args.point)?;
+    operating_point(1.0, 0.0, 0.0, &args.point)?;
 
     let mut points = Vec::new();
     for &e in &slip.values() {
@@ -89,8 +80,7 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     let rows: Vec<(String, Option<String>)> = points
         .par_iter()
         .map(|&(e, p, c)| {
-            let point = super::steady::operating_point(p, e, c, &args.point)
-                .expect("checked before the sweep");
+            let point = operating_point(p, e, c, &args.point).expect("checked before the sweep");
             let r = steady::solve(&rolling, &point, method);
             if let Some(bar) = &progress {
                 bar.inc(1);
@@ -120,11 +110,7 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     }
 
     match &args.out {
-        Some(path) => std::fs::write(path, &text).map_err(|e| {
-            Failure::Other(
-                anyhow::Error::new(e).context(format!("cannot write {}", path.display())),
-            )
-        })?,
+        Some(path) => std::fs::write(path, &text).map_err(|e| Failure::write(e, path))?,
         None => {
             let mut out = std::io::stdout().lock();
             out.write_all(text.as_bytes())?;
@@ -139,66 +125,4 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         );
     }
     Ok(())
-}
-
-/// The CSV line (with its newline) of the point `(ε in deg, P, c)` and its result, and the
-/// error message if it failed.
-fn csv_row(
-    (e, p, c): (f64, f64, f64),
-    r: &Result<SteadyState, SteadyError>,
-    circle: bool,
-) -> (String, Option<String>) {
-    let mut text = String::with_capacity(320);
-    let _ = write!(
-        text,
-        "{},{},{}",
-        csv_number(e),
-        csv_number(p),
-        csv_number(c)
-    );
-    match r {
-        Ok(s) => {
-            let l = &s.loads;
-            for x in [
-                s.alpha1,
-                s.alpha2,
-                s.contact_length,
-                s.d1,
-                s.d2,
-                s.d3,
-                l.f1,
-                l.f2,
-                l.p,
-                l.m2,
-                l.m3,
-            ] {
-                let _ = write!(text, ",{}", csv_number(x));
-            }
-            if circle {
-                for x in [s.delta, s.delta1, s.spin_ratio] {
-                    let _ = write!(text, ",{}", x.map(csv_number).unwrap_or_default());
-                }
-            }
-            let warnings: Vec<String> = s
-                .warnings
-                .iter()
-                .map(|w| {
-                    format!(
-                        "{} = {} > {}",
-                        w.quantity,
-                        csv_number(w.value),
-                        csv_number(w.limit)
-                    )
-                })
-                .collect();
-            let _ = writeln!(text, ",{}", csv_field(&warnings.join("; ")));
-            (text, None)
-        }
-        Err(err) => {
-            let empty = if circle { 14 } else { 11 };
-            text.push_str(&",".repeat(empty));
-            let _ = writeln!(text, ",{}", csv_field(&format!("error: {err}")));
-            (text, Some(err.to_string()))
-        }
-    }
 }

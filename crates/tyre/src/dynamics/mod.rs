@@ -59,6 +59,7 @@
 
 mod constraints;
 mod contact;
+mod final_point;
 mod hub;
 mod integrator;
 mod rig;
@@ -66,6 +67,7 @@ mod ring;
 mod scenario;
 
 pub use crate::steady::DiscLoads;
+pub use final_point::final_point;
 pub use hub::{HubDrive, LoadSchedule, RigCommand, RigSchedule, Vertical};
 pub use integrator::Rattle;
 pub use rig::{EventCounts, ReleaseRule, RigDrive, RigSample, RigSim, MAX_EVENTS};
@@ -76,6 +78,7 @@ pub use scenario::{
     Simulation, SineFit, SineSteer, SlipAngleInput, TreadSnapshot, VerticalInput,
     DEFAULT_STABILITY_FRACTION,
 };
+pub use scenario::{DEFAULT_DAMPING, DEFAULT_NODES};
 
 /// Why a dynamics model, state or step was rejected.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -23,12 +23,20 @@ use crate::params::Tyre;
 use crate::sidewall::Reading;
 use crate::stiffness::Coefficients;
 
+mod against_load;
 mod circle;
 mod closed_form;
 mod contact;
+mod defaults;
 mod free_arc;
 pub(crate) mod linalg;
 mod straight;
+
+pub use against_load::{
+    characteristics_row, load_sweep, vertical_stiffness, CharacteristicsRow, LoadSweepPoint,
+    DEFAULT_CHARACTERISTICS_LOADS, VALIDITY_SLIP_ANGLE_DEG, VERTICAL_STIFFNESS_STEP,
+};
+pub use defaults::{DEFAULT_LOAD, DEFAULT_SPEED};
 
 /// Rolling direction.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
@@ -90,13 +98,13 @@ pub struct OperatingPoint {
 
 impl OperatingPoint {
     /// Straight rolling at load `load` (N) and slip angle `slip_angle` (rad), forward, at
-    /// 10 m/s, with no longitudinal force and the leading-edge closure.
+    /// [`DEFAULT_SPEED`], with no longitudinal force and the leading-edge closure.
     pub fn straight(load: f64, slip_angle: f64) -> Self {
         Self {
             load,
             longitudinal_force: 0.0,
             slip_angle,
-            speed: 10.0,
+            speed: DEFAULT_SPEED,
             path_radius: None,
             direction: Direction::Forward,
             closure: LateralClosure::LeadingEdge,

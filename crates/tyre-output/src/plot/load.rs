@@ -23,6 +23,19 @@ pub struct LoadPoint {
     pub within_validity: bool,
 }
 
+impl From<&tyre::steady::LoadSweepPoint> for LoadPoint {
+    /// The point of a library load sweep, in the picture's units.
+    fn from(p: &tyre::steady::LoadSweepPoint) -> Self {
+        Self {
+            load: p.load,
+            contact_length_mm: p.contact_length * 1e3,
+            deflection_mm: p.deflection * 1e3,
+            vertical_stiffness_n_per_mm: p.vertical_stiffness * 1e-3,
+            within_validity: p.within_validity,
+        }
+    }
+}
+
 /// The whole picture.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LoadSweep {

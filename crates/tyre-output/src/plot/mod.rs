@@ -1,6 +1,6 @@
 //! Pictures of the model's results, drawn with `plotters` (SVG or PNG by the file's
 //! extension). The library stays free of plotting: each plot kind takes data the library
-//! computed (gathered by `commands::plot`) and draws it.
+//! computed (gathered by the front end, `tyre plot`) and draws it.
 //!
 //! Text is rendered with the embedded DejaVu Sans font (`assets/DejaVuSans.ttf`, registered
 //! with `plotters`' `ab_glyph` backend), so PNGs come out the same on a machine with no
@@ -32,7 +32,7 @@ impl Format {
     /// The format named by `path`'s extension (case-insensitive), or a message saying which
     /// extensions are understood.
     pub fn from_path(path: &Path) -> Result<Self, String> {
-        let ext = crate::output::lowercase_extension(path);
+        let ext = crate::text::lowercase_extension(path);
         match ext.as_deref() {
             Some("svg") => Ok(Format::Svg),
             Some("png") => Ok(Format::Png),
@@ -113,6 +113,19 @@ fn draw_on<F: Figure, DB: DrawingBackend>(
     figure.draw(root)?;
     root.present()?;
     Ok(())
+}
+
+/// The tread samples of `state` as (α wrapped to (−π, π], sample index), sorted by α.
+fn wrapped_order(state: &tyre::steady::SteadyState) -> Vec<(f64, usize)> {
+    let mut order: Vec<(f64, usize)> = state
+        .shape
+        .alpha
+        .iter()
+        .enumerate()
+        .map(|(i, &a)| (tyre::geometry::wrap_angle(a), i))
+        .collect();
+    order.sort_by(|a, b| a.0.total_cmp(&b.0));
+    order
 }
 
 #[cfg(test)]

@@ -115,7 +115,7 @@ pub fn tick(v: f64, span: f64) -> String {
     if v.abs() <= 1e-9 * span.abs() {
         "0".into()
     } else {
-        crate::output::num(v, 4)
+        crate::text::num(v, 4)
     }
 }
 

@@ -4,6 +4,7 @@
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use tyre::steady::SteadyState;
 
 use super::style;
 use super::{Figure, PlotError};
@@ -27,6 +28,24 @@ pub struct TreadShapePlot {
 
 /// Legend text of the contact shading.
 pub const CONTACT_LABEL: &str = "contact arc [α₁, α₂]";
+
+impl TreadShapePlot {
+    /// The tread shape of `state` (tread radius `r`, m) around the circumference, α wrapped to
+    /// (−180°, 180°], under `title`.
+    pub fn of_state(state: &SteadyState, r: f64, title: &str) -> Self {
+        let sh = &state.shape;
+        let order = super::wrapped_order(state);
+        let mm = |v: &[f64]| -> Vec<f64> { order.iter().map(|&(_, i)| r * v[i] * 1e3).collect() };
+        Self {
+            title: title.to_string(),
+            alpha_deg: order.iter().map(|&(a, _)| a.to_degrees()).collect(),
+            radial_mm: mm(&sh.radial),
+            circumferential_mm: mm(&sh.circumferential),
+            lateral_mm: mm(&sh.lateral),
+            contact_deg: (state.alpha1.to_degrees(), state.alpha2.to_degrees()),
+        }
+    }
+}
 
 impl Figure for TreadShapePlot {
     fn default_size(&self) -> (u32, u32) {

@@ -1,30 +1,37 @@
-//! Plain-text table helpers: number formatting and column alignment.
+//! Text helpers of every output: significant-digit numbers, aligned tables, validity-warning
+//! lines, CSV fields and HTML/XML escaping.
 
 use std::fmt::Write as _;
 
 use num_complex::Complex64;
+use tyre::steady::ValidityWarning;
 
-/// Formats `x` with `sig` significant digits: fixed notation for 1e-3 ≤ |x| < 1e7, otherwise
-/// scientific. Non-finite values print as `undefined`.
-pub fn num(x: f64, sig: usize) -> String {
-    if !x.is_finite() {
-        return "undefined".into();
-    }
-    if x == 0.0 {
-        return "0".into();
-    }
-    let exponent = x.abs().log10().floor() as i32;
-    if (-3..7).contains(&exponent) {
-        let decimals = (sig as i32 - 1 - exponent).max(0) as usize;
-        let s = format!("{x:.decimals$}");
-        if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            s
-        }
-    } else {
-        format!("{x:.prec$e}", prec = sig.saturating_sub(1))
-    }
+pub use tyre::text::significant as num;
+
+/// Significant digits of the tables of single values (`tyre coeffs`, `tyre steady`, the
+/// report page).
+pub const SIG: usize = 6;
+
+/// Significant digits of the tables with many columns (`tyre characteristics`, `tyre
+/// presets`, the summary of `tyre simulate`) and of the numbers in `tyre shape`'s lines.
+pub const SIG_COLUMNS: usize = 5;
+
+/// Significant digits of the numbers inside a validity warning.
+pub const SIG_WARNING: usize = 4;
+
+/// One line per validity warning, `quantity = value (limit …): message`.
+pub fn warning_line(w: &ValidityWarning) -> String {
+    format!("{}: {}", warning_short(w), w.message)
+}
+
+/// `quantity = value (limit …)`.
+pub fn warning_short(w: &ValidityWarning) -> String {
+    format!(
+        "{} = {} (limit {})",
+        w.quantity,
+        num(w.value, SIG_WARNING),
+        num(w.limit, SIG_WARNING)
+    )
 }
 
 /// `re ± im i` with `sig` significant digits each.
@@ -153,12 +160,7 @@ mod tests {
 
     #[test]
     fn numbers() {
-        assert_eq!(num(0.2285, 6), "0.2285");
-        assert_eq!(num(220000.0, 6), "220000");
         assert_eq!(num(-1234.56789, 6), "-1234.57");
-        assert_eq!(num(1.5e-5, 4), "1.500e-5");
-        assert_eq!(num(f64::NAN, 4), "undefined");
-        assert_eq!(num(0.0, 4), "0");
         assert_eq!(complex(Complex64::new(1.0, -2.0), 3), "1 − 2i");
         assert_eq!(complex(Complex64::new(-1.0, -0.0), 3), "-1 + 0i");
     }

@@ -36,6 +36,18 @@ pub struct SteadyReference {
     pub alpha2: f64,
 }
 
+impl From<&tyre::steady::SteadyState> for SteadyReference {
+    /// The loads and edges of a steady state.
+    fn from(state: &tyre::steady::SteadyState) -> Self {
+        Self {
+            f2: state.loads.f2,
+            m3: state.loads.m3,
+            alpha1: state.alpha1,
+            alpha2: state.alpha2,
+        }
+    }
+}
+
 /// The outputs of one run of a simulation, sampled at `time`. All arrays have the length of
 /// `time`; a non-finite value (e.g. NaN edges while the wheel has no contact) leaves a gap in
 /// its line.
@@ -55,6 +67,28 @@ pub struct TimeHistory {
     pub alpha2: Vec<f64>,
     /// The steady values to compare with, if any.
     pub steady: Option<SteadyReference>,
+}
+
+impl TimeHistory {
+    /// The time histories of `run`, NaN edges where it has no contact, with the reference
+    /// `steady`.
+    pub fn of_run(run: &tyre::dynamics::Run, steady: Option<SteadyReference>) -> Self {
+        let s = &run.samples;
+        let edge = |f: fn(&tyre::dynamics::ContactEdges) -> f64| -> Vec<f64> {
+            s.iter()
+                .map(|x| x.edges.as_ref().map_or(f64::NAN, f))
+                .collect()
+        };
+        Self {
+            label: run.label.clone(),
+            time: s.iter().map(|x| x.time).collect(),
+            f2: s.iter().map(|x| x.loads.f2).collect(),
+            m3: s.iter().map(|x| x.loads.m3).collect(),
+            alpha1: edge(|e| e.alpha1),
+            alpha2: edge(|e| e.alpha2),
+            steady,
+        }
+    }
 }
 
 /// Three stacked panels over time: F₂, M₃ and the contact edges α₁, α₂ (in degrees), one line
@@ -219,8 +253,8 @@ impl RelaxationModel {
     pub fn label(&self) -> String {
         format!(
             "first-order relaxation, σ_F = {} mm, c = {} m/s",
-            crate::output::num(1e3 * self.length, 4),
-            crate::output::num(self.speed, 4)
+            crate::text::num(1e3 * self.length, 4),
+            crate::text::num(self.speed, 4)
         )
     }
 }

@@ -1,6 +1,6 @@
 //! The HTML page of `tyre report`: one self-contained file (styles, pictures, model and viewer
-//! inlined; no network access needed to view it). The data are gathered by
-//! `commands::report`; this module only writes HTML.
+//! inlined; no network access needed to view it). The data are gathered by the
+//! front end (`tyre report`); this module only writes HTML.
 //!
 //! Numbers in the tables carry their full value (SI units, as in the JSON outputs) in a
 //! `data-value` attribute and a `data-key` naming the quantity, so that a reader of the page
@@ -15,12 +15,10 @@ use std::fmt::Write as _;
 use base64::Engine as _;
 use tyre::Reading;
 
-use crate::commands::characteristics::{Row, VALIDITY_SLIP_ANGLE_DEG};
-use crate::commands::coeffs;
-use crate::output::{complex, esc, num};
+use tyre::coefficient_report::{weakest_mode, CoefficientReport, WeakestMode};
+use tyre::steady::{CharacteristicsRow, VALIDITY_SLIP_ANGLE_DEG};
 
-/// Significant digits shown.
-const SIG: usize = 6;
+use crate::text::{complex, esc, num, warning_short, SIG};
 
 /// Styles of the page.
 const CSS: &str = include_str!("page.css");
@@ -50,11 +48,11 @@ pub struct Model {
 /// Everything on the page.
 pub struct Page<'a> {
     /// Parameters, coefficients, derived quantities, warnings.
-    pub coeffs: &'a coeffs::Report,
+    pub coeffs: &'a CoefficientReport,
     /// The JSON of `tyre coeffs --json` for the same tyre (embedded verbatim).
     pub coeffs_json: String,
     /// Characteristics against load, or why they are missing.
-    pub characteristics: Result<Vec<Row>, String>,
+    pub characteristics: Result<Vec<CharacteristicsRow>, String>,
     /// The pictures of the steady states.
     pub plots: Vec<Plot>,
     /// The time history of a simulation.
@@ -255,7 +253,7 @@ fn view3d(o: &mut String, page: &Page<'_>) {
     o.push_str("</section>\n");
 }
 
-fn parameters(o: &mut String, r: &coeffs::Report) {
+fn parameters(o: &mut String, r: &CoefficientReport) {
     let t = &r.tyre;
     let g = t.geometry();
     let m = t.mass();
@@ -455,7 +453,7 @@ fn coefficients(o: &mut String, page: &Page<'_>) {
     }
     o.push_str("</table>\n</div>\n");
     let s = &dv.stability;
-    let (kind, mode, energy) = coeffs::weakest(s);
+    let WeakestMode { kind, mode, energy } = weakest_mode(s);
     let _ = writeln!(
         o,
         "<p id=\"stability\">Stability of the complete second-order potential: <b>{}</b> \
@@ -522,11 +520,7 @@ fn characteristics(o: &mut String, page: &Page<'_>) {
                 let flag = if r.warnings.is_empty() {
                     "ok".to_string()
                 } else {
-                    let short: Vec<_> = r
-                        .warnings
-                        .iter()
-                        .map(crate::commands::steady::warning_short)
-                        .collect();
+                    let short: Vec<_> = r.warnings.iter().map(warning_short).collect();
                     format!("OUTSIDE: {}", short.join("; "))
                 };
                 let _ = writeln!(

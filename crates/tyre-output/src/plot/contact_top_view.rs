@@ -7,6 +7,7 @@
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+use tyre::steady::SteadyState;
 
 use super::style;
 use super::{Figure, PlotError};
@@ -36,6 +37,33 @@ pub const CONTACT_LABEL: &str = "contact line";
 pub const PLANE_LABEL: &str = "wheel plane";
 /// Legend text of the direction of travel.
 pub const TRAVEL_LABEL: &str = "direction of travel (ε)";
+
+impl TopView {
+    /// The lower half of the tread of `state` (tread radius `r`, m) seen from above, under
+    /// `title`: `x = −r sin α (1 + U) − r V cos α`, `y = r W`.
+    pub fn of_state(state: &SteadyState, r: f64, title: &str) -> Self {
+        let sh = &state.shape;
+        let mut v = TopView {
+            title: title.to_string(),
+            x_mm: Vec::new(),
+            y_mm: Vec::new(),
+            in_contact: Vec::new(),
+            slip_angle_deg: state.operating_point.slip_angle.to_degrees(),
+            radius_mm: r * 1e3,
+        };
+        for (a, i) in super::wrapped_order(state) {
+            if a.cos() <= 0.0 {
+                continue; // upper half of the wheel: not part of the picture
+            }
+            let (u, vv, w) = (sh.radial[i], sh.circumferential[i], sh.lateral[i]);
+            v.x_mm
+                .push((-r * a.sin() * (1.0 + u) - r * vv * a.cos()) * 1e3);
+            v.y_mm.push(r * w * 1e3);
+            v.in_contact.push(sh.in_contact[i]);
+        }
+        v
+    }
+}
 
 /// The smallest of 1, 2, 5 × 10ᵏ that is at least `x`.
 fn round_up_125(x: f64) -> f64 {
@@ -181,8 +209,8 @@ impl Figure for TopView {
 
         let note = format!(
             "lateral scale exaggerated ×{} (ε = {}°)",
-            crate::output::num(factor, 3),
-            crate::output::num(self.slip_angle_deg, 4)
+            crate::text::num(factor, 3),
+            crate::text::num(self.slip_angle_deg, 4)
         );
         let (rx, ry) = chart.plotting_area().get_pixel_range();
         root.draw(&Text::new(

@@ -35,7 +35,7 @@ use anyhow::{bail, Context as _};
 use tyre::mesh::SurfaceMesh;
 
 use super::vtu;
-use crate::output::esc;
+use crate::text::esc;
 
 /// One instant of a simulation.
 #[derive(Debug, Clone, PartialEq)]
@@ -137,7 +137,7 @@ pub fn frame_name(stem: &str, k: usize, count: usize) -> String {
 /// when the frames or the path are rejected.
 pub fn write_series(frames: &[Frame], pvd_path: &Path) -> anyhow::Result<Vec<PathBuf>> {
     check(frames)?;
-    if crate::output::lowercase_extension(pvd_path).as_deref() != Some("pvd") {
+    if crate::text::lowercase_extension(pvd_path).as_deref() != Some("pvd") {
         bail!(
             "{}: a time series is written as FILE.pvd (a ParaView collection)",
             pvd_path.display()

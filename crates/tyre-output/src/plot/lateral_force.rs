@@ -48,7 +48,7 @@ pub struct LateralForce {
 pub fn model_label(c: &LoadCurve) -> String {
     format!(
         "P = {} N{}",
-        crate::output::num(c.load, 4),
+        crate::text::num(c.load, 4),
         if c.outside_validity { " *" } else { "" }
     )
 }
@@ -111,7 +111,7 @@ impl Figure for LateralForce {
                 ))?
                 .label(format!(
                     "P = {} N, stretched string",
-                    crate::output::num(c.load, 4)
+                    crate::text::num(c.load, 4)
                 ))
                 .legend(style::dashed_key(col));
         }

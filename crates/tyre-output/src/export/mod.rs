@@ -23,7 +23,7 @@ impl Format {
     /// The format of `path` from its extension (case-insensitive), or a message naming the
     /// supported extensions.
     pub fn from_path(path: &Path) -> Result<Self, String> {
-        let ext = crate::output::lowercase_extension(path);
+        let ext = crate::text::lowercase_extension(path);
         match ext.as_deref() {
             Some("vtu") => Ok(Format::Vtu),
             Some("glb") => Ok(Format::Glb),

@@ -1,0 +1,49 @@
+//! The command line's own defaults, each declared once (clap's `default_value_t` and the
+//! commands name them). Physics and numerics defaults live in the library:
+//! [`tyre::steady::DEFAULT_LOAD`], [`tyre::steady::DEFAULT_SPEED`],
+//! [`tyre::steady::DEFAULT_CHARACTERISTICS_LOADS`], [`tyre::dynamics::DEFAULT_NODES`],
+//! [`tyre::dynamics::DEFAULT_DAMPING`].
+
+use crate::cli::Resolution;
+
+/// The preset used when neither `--tyre` nor `--preset` is given.
+pub const PRESET: &str = "passenger";
+
+/// Slip angle of `tyre steady`, `tyre shape`, `tyre sweep` and `tyre plot load`, deg.
+pub const SLIP_ANGLE_DEG: f64 = 0.0;
+
+/// Slip angle of `tyre plot tread-shape|contact-top-view` and of the report's 3D view, deg.
+pub const SHAPE_SLIP_ANGLE_DEG: f64 = 1.0;
+
+/// Loads of the `tyre plot lateral-force` curves, N.
+pub const CURVE_LOADS: [f64; 3] = [100.0, 300.0, 1000.0];
+
+/// Slip angles of `tyre plot lateral-force`, deg: (START, STOP, STEP).
+pub const SLIP_RANGE_DEG: (f64, f64, f64) = (-5.0, 5.0, 0.25);
+
+/// The load axis of `tyre plot load`: `LOAD_AXIS.2` loads from `LOAD_AXIS.0` to `LOAD_AXIS.1`
+/// N, evenly spaced on a log scale.
+pub const LOAD_AXIS: (f64, f64, usize) = (10.0, 3000.0, 40);
+
+/// Displacement scale factor of `tyre shape`, `tyre simulate --pvd` and the report's 3D view.
+pub const SHAPE_SCALE: f64 = 5.0;
+
+/// Mesh of `tyre shape` (NPHI, NPSI).
+pub const SHAPE_RESOLUTION: Resolution = Resolution {
+    n_phi: 360,
+    n_psi: 41,
+};
+
+/// Mesh of the frames of `tyre simulate --pvd` and of the report's 3D view: coarser than
+/// `tyre shape`'s, since there is one mesh per frame (and the page stays small).
+pub const COARSE_RESOLUTION: Resolution = Resolution {
+    n_phi: 180,
+    n_psi: 21,
+};
+
+/// Frames of `tyre simulate --pvd` when neither `--snapshots` nor the scenario's
+/// `snapshot_interval` sets them.
+pub const PVD_FRAMES: usize = 50;
+
+/// Largest number of points of one sweep range.
+pub const MAX_SWEEP_POINTS: usize = 10_000_000;

@@ -1,0 +1,196 @@
+//! The command line's inputs turned into library inputs (the second stage after `cli`'s
+//! parsing): the tyre, the operating point, the scenario and its numerics. Errors in the
+//! user's values name the flag and are usage errors (exit status 2).
+
+use std::io::IsTerminal;
+use std::path::Path;
+
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use tyre::dynamics::{simulate, Scenario, SimOptions, SimulateError, Simulation};
+use tyre::mesh::MeshError;
+use tyre::steady::{Direction, LateralClosure, OperatingPoint, RollingTyre};
+use tyre::{MassProperties, Tyre};
+
+use crate::cli::{ClosureArg, PointArgs, ScenarioArgs, SteadyPointArgs, TyreArgs};
+use crate::defaults;
+use crate::error::Failure;
+
+/// The tyre named by `--tyre` / `--preset` (default [`defaults::PRESET`]).
+pub fn load_tyre(args: &TyreArgs) -> Result<Tyre, tyre::TyreFileError> {
+    match &args.tyre {
+        Some(path) => Tyre::from_path(path),
+        None => Tyre::preset(args.preset.as_deref().unwrap_or(defaults::PRESET)),
+    }
+}
+
+/// The operating point from the command line: `load` in N, `slip_angle_deg` in degrees,
+/// `speed` in m/s, the rest from `point`.
+pub fn operating_point(
+    load: f64,
+    slip_angle_deg: f64,
+    speed: f64,
+    point: &PointArgs,
+) -> Result<OperatingPoint, Failure> {
+    // Checked here, in the unit the user typed; the library checks the radians again.
+    if !(slip_angle_deg.is_finite() && slip_angle_deg.abs() < 90.0) {
+        return Err(Failure::Usage(format!(
+            "--slip-angle-deg = {slip_angle_deg} deg is not valid: finite, |ε| < 90 deg"
+        )));
+    }
+    let closure = match (point.closure, point.lateral_force) {
+        (ClosureArg::LeadingEdge, None) => LateralClosure::LeadingEdge,
+        (ClosureArg::Paper, Some(f2)) => LateralClosure::Paper { lateral_force: f2 },
+        (ClosureArg::LeadingEdge, Some(f2)) => {
+            return Err(Failure::Usage(format!(
+                "--lateral-force {f2} is only an input with --closure paper; under the default \
+                 --closure leading-edge the lateral force F2 is an output"
+            )))
+        }
+        (ClosureArg::Paper, None) => {
+            return Err(Failure::Usage(
+                "--closure paper needs the lateral force F2: give --lateral-force F2 (N)".into(),
+            ))
+        }
+    };
+    Ok(OperatingPoint {
+        load,
+        longitudinal_force: point.longitudinal_force,
+        slip_angle: slip_angle_deg.to_radians(),
+        speed,
+        path_radius: point.path_radius,
+        direction: Direction::from(point.direction),
+        closure,
+    })
+}
+
+/// The operating point of `tyre steady` / `tyre shape` options.
+pub fn point_of(args: &SteadyPointArgs) -> Result<OperatingPoint, Failure> {
+    operating_point(args.load, args.slip_angle_deg, args.speed, &args.point)
+}
+
+/// The scenario named by `--scenario`: a built-in name, else a file.
+fn load_scenario(arg: &str) -> Result<Scenario, Failure> {
+    let user = |e: tyre::dynamics::ScenarioError| Failure::Usage(e.to_string());
+    if Scenario::builtin_names().contains(&arg) {
+        return Scenario::builtin(arg).map_err(user);
+    }
+    let path = Path::new(arg);
+    if path.exists() || arg.ends_with(".toml") || arg.contains(std::path::MAIN_SEPARATOR) {
+        Scenario::from_path(path).map_err(user)
+    } else {
+        Scenario::builtin(arg).map_err(user)
+    }
+}
+
+/// The scenario of `--scenario NAME|FILE`, which must be given.
+pub fn scenario_of(flags: &ScenarioArgs) -> Result<Scenario, Failure> {
+    let name = flags.scenario.as_deref().ok_or_else(|| {
+        Failure::Usage(
+            "--scenario NAME|FILE is required (see `tyre simulate --list` for the built-ins)"
+                .into(),
+        )
+    })?;
+    load_scenario(name)
+}
+
+/// Runs `scenario` on the tyre (`rolling`, `mass`) with the overrides of `flags` and tread
+/// snapshots every `snapshot_interval` seconds (none if `None`), with a progress bar on a
+/// terminal. Errors in the user's values (exit status 2) name the flag or the scenario key.
+pub fn run_simulation(
+    rolling: &RollingTyre,
+    mass: &MassProperties,
+    scenario: &Scenario,
+    flags: &ScenarioArgs,
+    snapshot_interval: Option<f64>,
+) -> Result<Simulation, Failure> {
+    let options = SimOptions {
+        nodes: flags.nodes,
+        dt: flags.dt,
+        damping: flags.damping,
+        duration: flags.duration,
+        output_interval: flags.output_interval,
+        snapshot_interval,
+    };
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let bar = ProgressBar::with_draw_target(Some(1000), ProgressDrawTarget::stderr());
+        if let Ok(style) =
+            ProgressStyle::with_template("{bar:40} {percent:>3}%  {msg}  {elapsed} (ETA {eta})")
+        {
+            bar.set_style(style);
+        }
+        bar.set_message(format!("simulating `{}`", scenario.name()));
+        bar
+    });
+    let mut progress = |f: f64| {
+        if let Some(b) = &bar {
+            b.set_position((1000.0 * f).round() as u64);
+        }
+    };
+    let result = simulate(rolling, mass, scenario, &options, &mut progress);
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    result.map_err(|e| {
+        if let SimulateError::InvalidOption {
+            option,
+            value,
+            unit,
+            range,
+        } = &e
+        {
+            // The library names the SimOptions field; the user typed a flag.
+            let flag = flags
+                .flags()
+                .into_iter()
+                .find(|&(field, _, given)| given && field == *option)
+                .map(|(_, flag, _)| flag)
+                .or(
+                    (*option == "snapshot_interval" && snapshot_interval.is_some())
+                        .then_some("--snapshots"),
+                );
+            if let Some(flag) = flag {
+                let unit = if unit.is_empty() {
+                    String::new()
+                } else {
+                    format!(" {unit}")
+                };
+                return Failure::Usage(format!(
+                    "{flag} {value}{unit} is not valid: valid range is {range}"
+                ));
+            }
+        }
+        if e.is_input_error() {
+            Failure::Usage(e.to_string())
+        } else {
+            Failure::Other(anyhow::Error::new(e).context(format!(
+                "the simulation of `{}` did not finish",
+                scenario.name()
+            )))
+        }
+    })
+}
+
+/// The command-line spelling of a mesh input.
+fn flag(field: &str) -> &'static str {
+    match field {
+        "scale" => "--scale",
+        "n_phi" => "--resolution NPHI",
+        "n_psi" => "--resolution NPSI",
+        _ => "--resolution",
+    }
+}
+
+/// A mesh error as the user should see it: a bad `--scale` or `--resolution` is a usage error
+/// (exit status 2) naming the flag; anything else is not the user's (exit status 1).
+pub fn mesh_failure(e: MeshError) -> Failure {
+    match e {
+        MeshError::InvalidInput {
+            field,
+            value,
+            range,
+        } if matches!(field, "scale" | "n_phi" | "n_psi" | "n_phi × n_psi") => {
+            Failure::Usage(format!("{} = {value} is not valid: {range}", flag(field)))
+        }
+        other => Failure::Other(anyhow::Error::new(other)),
+    }
+}

@@ -1,0 +1,61 @@
+//! The JSON object of `tyre characteristics --json`: one row per load, SI units in the keys.
+
+use serde::Serialize;
+use tyre::steady::{CharacteristicsRow, ValidityWarning, VALIDITY_SLIP_ANGLE_DEG};
+use tyre::{Reading, Tyre};
+
+#[derive(Serialize)]
+struct RowJson<'a> {
+    load_n: f64,
+    cornering_stiffness_n_per_rad: f64,
+    cornering_stiffness_n_per_deg: f64,
+    aligning_stiffness_n_m_per_rad: f64,
+    pneumatic_trail_m: f64,
+    relaxation_length_m: f64,
+    contact_length_m: f64,
+    vertical_stiffness_n_per_m: f64,
+    deflection_m: f64,
+    within_validity: bool,
+    warnings: &'a [ValidityWarning],
+}
+
+/// The JSON object of `tyre characteristics --json`.
+#[derive(Serialize)]
+pub struct CharacteristicsJson<'a> {
+    tyre: &'a str,
+    reading: &'static str,
+    validity_slip_angle_deg: f64,
+    rows: Vec<RowJson<'a>>,
+}
+
+/// The JSON object of `tyre characteristics --json` for `rows` of `tyre` under `reading`.
+pub fn characteristics<'a>(
+    tyre: &'a Tyre,
+    reading: Reading,
+    rows: &'a [CharacteristicsRow],
+) -> CharacteristicsJson<'a> {
+    CharacteristicsJson {
+        tyre: tyre.name(),
+        reading: reading.name(),
+        validity_slip_angle_deg: VALIDITY_SLIP_ANGLE_DEG,
+        rows: rows
+            .iter()
+            .map(|r| {
+                let c = &r.characteristics;
+                RowJson {
+                    load_n: c.load,
+                    cornering_stiffness_n_per_rad: c.cornering_stiffness,
+                    cornering_stiffness_n_per_deg: c.cornering_stiffness.to_radians(),
+                    aligning_stiffness_n_m_per_rad: c.aligning_stiffness,
+                    pneumatic_trail_m: c.pneumatic_trail,
+                    relaxation_length_m: c.relaxation_length,
+                    contact_length_m: c.contact_length,
+                    vertical_stiffness_n_per_m: c.vertical_stiffness,
+                    deflection_m: c.deflection,
+                    within_validity: r.warnings.is_empty(),
+                    warnings: &r.warnings,
+                }
+            })
+            .collect(),
+    }
+}

@@ -1,0 +1,16 @@
+//! # tyre-output — what the front ends of `tyre` show
+//!
+//! Every output of the `tyre` command line, built from plain library data so that another
+//! front end (the Python bindings) produces the same bytes: number formatting and text tables
+//! ([`text`], [`table`]), the JSON documents of the `--json` options ([`json`]), CSV files
+//! ([`csv`]), pictures ([`plot`], SVG or PNG), 3D files of the deformed tyre ([`export`]: VTK
+//! XML, ParaView collections, binary glTF) and the self-contained report page ([`report`]).
+//! Nothing here solves the model: the numbers come from the `tyre` library.
+
+pub mod csv;
+pub mod export;
+pub mod json;
+pub mod plot;
+pub mod report;
+pub mod table;
+pub mod text;

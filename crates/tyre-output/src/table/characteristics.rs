@@ -1,0 +1,90 @@
+//! The table of `tyre characteristics` (also the last section of `tyre coeffs`): the
+//! characteristics against load with a legend and the validity warnings (D3.15).
+
+use tyre::steady::{CharacteristicsRow, SteadyError, ValidityWarning, VALIDITY_SLIP_ANGLE_DEG};
+
+use crate::text::{num, warning_short, Table, SIG_COLUMNS};
+
+/// The table of `rows`, under `heading`, with a legend and the validity warnings.
+pub fn characteristics(rows: &[CharacteristicsRow], heading: &str) -> String {
+    let mut t = Table::new(format!(
+        "{heading} (straight rolling, F1 = 0, forward; derivative at ε = 0)"
+    ));
+    t.row([
+        "P", "C_Fα", "C_Fα", "C_Mα", "trail", "σ_relax", "contact", "k_z", "r·d2", "linear",
+    ]);
+    t.row([
+        "N", "N/rad", "N/deg", "N·m/rad", "mm", "mm", "mm", "N/mm", "mm", "validity",
+    ]);
+    for r in rows {
+        let c = &r.characteristics;
+        t.row([
+            num(c.load, SIG_COLUMNS),
+            num(c.cornering_stiffness, SIG_COLUMNS),
+            num(c.cornering_stiffness.to_radians(), SIG_COLUMNS),
+            num(c.aligning_stiffness, SIG_COLUMNS),
+            num(c.pneumatic_trail * 1e3, SIG_COLUMNS),
+            num(c.relaxation_length * 1e3, SIG_COLUMNS),
+            num(c.contact_length * 1e3, SIG_COLUMNS),
+            num(c.vertical_stiffness * 1e-3, SIG_COLUMNS),
+            num(c.deflection * 1e3, SIG_COLUMNS),
+            if r.warnings.is_empty() {
+                "ok".to_string()
+            } else {
+                format!("OUTSIDE ({})", r.warnings.len())
+            },
+        ]);
+    }
+    let mut out = t.render();
+    out.push_str(
+        "  C_Fα = ∂F2/∂ε, C_Mα = −∂M3/∂ε (aligning > 0), trail = C_Mα/C_Fα, σ_relax = relaxation length,\n  contact = r(α2 − α1), k_z = ∂P/∂(r·d2) vertical stiffness, r·d2 = deflection.\n",
+    );
+    let outside: Vec<_> = rows.iter().filter(|r| !r.warnings.is_empty()).collect();
+    if !outside.is_empty() {
+        out.push_str(&format!(
+            "WARNING: {} of {} loads are outside the linear theory's validity (warnings of the exact state at ε = {VALIDITY_SLIP_ANGLE_DEG}°):\n",
+            outside.len(),
+            rows.len()
+        ));
+        let mut explained: Vec<(f64, &ValidityWarning)> = Vec::new();
+        for r in outside {
+            let short: Vec<_> = r.warnings.iter().map(warning_short).collect();
+            out.push_str(&format!(
+                "  ! P = {} N: {}\n",
+                num(r.characteristics.load, SIG_COLUMNS),
+                short.join("; ")
+            ));
+            for w in &r.warnings {
+                if !explained.iter().any(|(_, e)| e.quantity == w.quantity) {
+                    explained.push((r.characteristics.load, w));
+                }
+            }
+        }
+        for (load, w) in explained {
+            out.push_str(&format!(
+                "  {}: first flagged at P = {} N: {}\n",
+                w.quantity,
+                num(load, SIG_COLUMNS),
+                w.message
+            ));
+        }
+    }
+    out
+}
+
+/// The section `tyre coeffs` prints after the coefficients: the characteristics `row` at the
+/// default load `load` (N), or why they are not available.
+pub fn default_load_section(row: &Result<CharacteristicsRow, SteadyError>, load: f64) -> String {
+    let heading = format!(
+        "Steady-rolling characteristics at the default load P = {} N",
+        num(load, SIG_COLUMNS)
+    );
+    match row {
+        Ok(r) => {
+            let mut s = characteristics(std::slice::from_ref(r), &heading);
+            s.push_str("  The linear theory's validity for this tyre is limited to small loads (docs/derivation-steady.md\n  D3.15). Other loads: `tyre characteristics [--loads P1,P2,...]`.\n");
+            s
+        }
+        Err(e) => format!("{heading}\n  not available: {e}\n"),
+    }
+}

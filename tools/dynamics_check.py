@@ -33,7 +33,7 @@ from scipy.linalg import null_space, eig
 QUICK = "--quick" in sys.argv
 
 # ----------------------------------------------------------------------------------------
-# default tyre (docs/derivation.md D1.8) and masses (presets/passenger.toml)
+# default tyre (docs/derivation.md D1.8) and masses (crates/tyre/presets/passenger.toml)
 N0, N1, N2, N3, N12 = -249.05, 19016.0, 3686.7, 10078.0, 671.12   # N m
 R_T = 0.3135            # m
 RHO = 2.0               # kg/m

@@ -58,7 +58,7 @@ pub enum Command {
 /// Which tyre, and which reading of (1.12): shared by every command that needs a tyre.
 #[derive(Debug, Args, Clone)]
 pub struct TyreArgs {
-    /// Read the tyre from this TOML tyre file (format: `tyre::params` docs, or `presets/*.toml`).
+    /// Read the tyre from this TOML tyre file (format: `tyre::params` docs, or `crates/tyre/presets/*.toml`).
     #[arg(long, value_name = "FILE", conflicts_with = "preset")]
     pub tyre: Option<PathBuf>,
 

@@ -5,7 +5,7 @@ mod common;
 use common::{json_of, stderr_of_failure, stdout_of, tyre, TempDir};
 use serde_json::Value;
 
-const PASSENGER: &str = include_str!("../../../presets/passenger.toml");
+const PASSENGER: &str = include_str!("../../tyre/presets/passenger.toml");
 
 #[test]
 fn default_command_prints_the_passenger_coefficients() {

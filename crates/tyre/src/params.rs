@@ -135,22 +135,22 @@ pub struct Preset {
     pub toml: &'static str,
 }
 
-/// The built-in presets (the files in `presets/` of the repository).
+/// The built-in presets (the files in `crates/tyre/presets/`).
 pub static PRESETS: &[Preset] = &[
     Preset {
         name: "passenger",
         description: "passenger-car tyre, torus fitted to ETRTO 205/55 R16 at 2.2 bar",
-        toml: include_str!("../../../presets/passenger.toml"),
+        toml: include_str!("../presets/passenger.toml"),
     },
     Preset {
         name: "truck",
         description: "truck tyre, torus fitted to ETRTO 315/80 R22.5 at 8.5 bar",
-        toml: include_str!("../../../presets/truck.toml"),
+        toml: include_str!("../presets/truck.toml"),
     },
     Preset {
         name: "bicycle",
         description: "road-bicycle tyre, torus fitted to ETRTO 25-622 (700x25C) at 6.5 bar",
-        toml: include_str!("../../../presets/bicycle.toml"),
+        toml: include_str!("../presets/bicycle.toml"),
     },
 ];
 

@@ -17,7 +17,7 @@ pub struct Erratum {
     pub id: String,
     /// Where in the paper.
     pub place: String,
-    /// Our reading, on one line (at most [`MAX_DESCRIPTION`] characters).
+    /// Our reading, on one line (at most `MAX_DESCRIPTION` characters).
     pub summary: String,
 }
 

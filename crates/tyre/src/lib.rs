@@ -26,10 +26,13 @@
 //! ## Modules
 //! [`geometry`] (the torus), [`sidewall`] (kinematics (1.9)–(1.12), surface (1.1)),
 //! [`stiffness`] (the coefficients of (1.13)), [`derived`] (tension, stiffnesses, roots,
-//! stability), [`params`] (tyre files, presets), [`steady`] (sections 3–4: straight rolling at a
-//! slip angle, rolling on a circle), [`mesh`] (the deformed sidewall for 3D output),
-//! [`dynamics`] (the time-domain model: the tread ring with exact constraints, RATTLE, and a
-//! first rig mode with contact).
+//! stability), [`params`] (tyre files, presets), [`coefficient_report`] (what `tyre coeffs`
+//! reports), [`steady`] (sections 3–4: straight rolling at a slip angle, rolling on a circle; one
+//! folder per theory), [`mesh`] (the deformed sidewall for 3D output), [`stretched_string`] (the
+//! classic string model, reference of the transient checks), [`dynamics`] (the time-domain
+//! model: the tread ring with exact constraints, RATTLE, contact by stick and release, rig and
+//! free drives, scenarios), [`text`] (numbers for messages and tables). `ARCHITECTURE.md` in the
+//! repository draws the whole house.
 //!
 //! Equation numbers `(1.9)` refer to the paper; labels `D1.5`, `D3.11`, `D5.14` to the
 //! derivation documents `docs/derivation.md`, `docs/derivation-steady.md` and

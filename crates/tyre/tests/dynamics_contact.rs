@@ -10,7 +10,7 @@
 //! stuck nodes frozen, links exact, the discrete rolling rate, a periodic damped state), the
 //! D5.24 mapping of the steady fields onto the nodes, the start at large N, the energy balance,
 //! and a coarse check 1 at 30 N. Check 1 itself (10 N, N up to 8192, within 0.5 %) and the
-//! studies behind docs/derivation-dynamics.md D5.25–D5.26 are `#[ignore]`d (minutes in release):
+//! studies behind docs/derivation-dynamics.md D5.25–D5.27 are `#[ignore]`d (minutes in release):
 //! `cargo test -p tyre --release --test dynamics_contact -- --ignored --nocapture`.
 
 #![allow(clippy::needless_range_loop)]
@@ -280,6 +280,9 @@ struct Outcome {
     /// Relative differences: P (against the steady P at the same X3), and F2, M3, α1, α2
     /// (sub-node edges, D5.16) against the steady state at the simulated mean P.
     rel: [f64; 5],
+    /// Relative differences of the means of the node-based edges (`RigSample::node_edges`)
+    /// from the steady α1, α2 at the simulated mean P.
+    node_rel: [f64; 2],
     /// Mean power put in by the rig, `F1 c cos ε + F2 c sin ε` (W; M2 = 0).
     input_power: f64,
     /// Mean power dissipated by the damping (W).
@@ -326,6 +329,10 @@ fn check1(case: Case) -> Outcome {
     let out = Outcome {
         case,
         rel,
+        node_rel: [
+            mean.node_edges[0] / at_load.alpha1 - 1.0,
+            mean.node_edges[1] / at_load.alpha2 - 1.0,
+        ],
         input_power: case.speed * (mean.loads.f1 * ce + mean.loads.f2 * se),
         damping_power,
         touchdown_power: (after.touchdown_loss - before.touchdown_loss) / elapsed,
@@ -424,13 +431,16 @@ fn check1_coarse_at_30_n() {
 
 /// Check 1 (issue 4): straight rolling at 10 N (where the linearised model holds: the
 /// geometric nonlinearity is −0.27 % in P, D5.25), ε = 0.25° (the peel-off loss of D5.26 grows
-/// as ε²), 5 m/s, c_E = 240, N = 2048, 4096, 8192 (3, 4 and 8 nodes per half contact).
-/// P, F2 and M3 within 0.5 % at N = 4096 and 8192 (measured −0.38/−0.37/−0.20 % and
-/// −0.37/−0.38/−0.36 %); the edges converge at first order in h (α2 +13.2 → +6.70 → +3.38 %,
-/// ratios 1.97–2.01) and their Richardson extrapolation is within 0.5 % (α1 +0.00 %,
-/// α2 +0.06 % from N = 4096 and 8192). The time step is not what limits: 32.38 steps per
-/// passage instead of 16.38 change the differences by < 0.2 % (of the quantity). About one
-/// minute in release.
+/// as ε²), 5 m/s, c_E = 240, N = 2048, 4096, 8192 (2, 4 and 8 nodes per half contact).
+/// P, F2 and M3 within 0.5 % at N = 4096 and 8192; the edges converge at first order in h
+/// and their Richardson extrapolation (N = 4096, 8192) is within 0.5 %; 32.38 steps per
+/// passage instead of 16.38 change the differences by < 0.15 % (of the quantity). Asserts
+/// D5.25's table (the rows at 16.38 steps, the row at 32.38, the extrapolated edges) to its
+/// published digits (±0.005 points of per cent), the ratios of successive edge differences
+/// (2.01, 2.01 for α1, 1.97, 1.98 for α2, ±0.005), the node-based edges (α1/α2 +9.5/+9.8 % at
+/// N = 4096, +4.8 % at 8192, ±0.05 points) and the stuck run's excess over the continuum
+/// contact at each end, about 0.37 h (±0.015 h).
+/// About one minute in release.
 #[test]
 #[ignore]
 fn check1_straight_rolling_converges_to_the_steady_state() {
@@ -464,11 +474,94 @@ fn check1_straight_rolling_converges_to_the_steady_state() {
     for k in 0..5 {
         let change = (fine_dt.rel[k] - runs[1].rel[k]).abs();
         assert!(change < 2e-3, "quantity {k}: Δt changes it by {change}");
+        assert!(change < 1.5e-3, "quantity {k}: Δt changes it by {change}");
     }
+    // D5.25's table: (row, outcome, [P, F2, M3, α1, α2] in per cent).
+    let table = [
+        ("N = 2048", &runs[0], [-0.43, -0.37, -0.33, 5.43, 13.20]),
+        ("N = 4096", &runs[1], [-0.38, -0.37, -0.20, 2.70, 6.70]),
+        ("N = 8192", &runs[2], [-0.37, -0.38, -0.36, 1.35, 3.38]),
+        (
+            "N = 4096, 32.38 steps",
+            &fine_dt,
+            [-0.38, -0.38, -0.34, 2.71, 6.68],
+        ),
+    ];
+    let mut mismatches = Vec::new();
+    let mut compare = |name: String, got: f64, want: f64, half_digit: f64| {
+        if (got - want).abs() > half_digit + 1e-9 {
+            mismatches.push(format!("{name}: {got:+.4}, published {want:+}"));
+        }
+    };
+    for (row, o, want) in table {
+        for k in 0..5 {
+            compare(
+                format!("{row}, quantity {k} (%)"),
+                100.0 * o.rel[k],
+                want[k],
+                0.005,
+            );
+        }
+    }
+    for (k, extrapolated, ratios) in [(3, -0.01, [2.01, 2.01]), (4, 0.07, [1.97, 1.98])] {
+        let (e, _) = richardson(runs[1].rel[k], runs[2].rel[k]);
+        compare(
+            format!("edge {k}, Richardson (%)"),
+            100.0 * e,
+            extrapolated,
+            0.005,
+        );
+        for (i, w) in runs.windows(2).enumerate() {
+            let (_, ratio) = richardson(w[0].rel[k], w[1].rel[k]);
+            compare(format!("edge {k}, ratio {i}"), ratio, ratios[i], 0.005);
+        }
+    }
+    // The node-based edges, and their excess over the steady edges in node spacings h.
+    let st = steady(10.0, 0.25, 5.0);
+    for (o, want) in [(&runs[1], [9.5, 9.8]), (&runs[2], [4.8, 4.8])] {
+        let h = TAU / o.case.n as f64;
+        let excess = [
+            o.node_rel[0] * st.alpha1.abs() / h,
+            o.node_rel[1] * st.alpha2.abs() / h,
+        ];
+        eprintln!(
+            "N = {}: node-based edges {:+.3} %, {:+.3} %, {:.3} h and {:.3} h beyond the steady edges",
+            o.case.n,
+            100.0 * o.node_rel[0],
+            100.0 * o.node_rel[1],
+            excess[0],
+            excess[1]
+        );
+        for i in 0..2 {
+            compare(
+                format!("N = {}, node-based edge {i} (%)", o.case.n),
+                100.0 * o.node_rel[i],
+                want[i],
+                0.05,
+            );
+            compare(
+                format!("N = {}, edge {i}: excess (h)", o.case.n),
+                excess[i],
+                0.37,
+                0.015,
+            );
+        }
+    }
+    for (n, nodes) in [(2048, 2.0), (4096, 4.0), (8192, 8.0)] {
+        let per_half_contact = (st.alpha2.abs() / (TAU / n as f64)).round();
+        compare(
+            format!("N = {n}: nodes per half contact"),
+            per_half_contact,
+            nodes,
+            0.0,
+        );
+    }
+    assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
 }
 
 /// The tables of D5.25–D5.26: the difference from the steady state against load (geometric
-/// nonlinearity), slip angle (the peel-off loss ∝ ε²), speed and damping. Asserts D5.25's
+/// nonlinearity), slip angle (the peel-off loss ∝ ε²) and damping (the speed: `study_speed_at_30_n`;
+/// the power: `study_peel_off_power`). Asserts D5.25's
 /// table (P, F2, M3 at ε = 0.25° and 1°, per load) and the damping dependence of the peel-off
 /// loss (30 N, ε = 1°: P −1.77/−1.34/−1.22 % at c_E = 60/240/960) to their published digits:
 /// ±0.005 points of per cent (±0.05 where one decimal is published).
@@ -501,12 +594,6 @@ fn study_check1_tables() {
                 }
             }
         }
-    }
-    for speed in [2.0, 20.0] {
-        check1(Case {
-            speed,
-            ..Case::small(30.0, 2048)
-        });
     }
     for (c_e, p) in [(60.0, -1.77), (960.0, -1.22)] {
         let o = check1(Case {
@@ -632,16 +719,272 @@ fn sub_node_edges_hardly_depend_on_the_time_step() {
 }
 
 /// The time-step error at 20 m/s, 30 N, ε = 0.25°, N = 2048: 2, 4, 8 and 16 steps per node
-/// passage plus `PHASE` (D5.20: at 20 m/s the stability limit is 1.6 steps per passage).
+/// passage plus `PHASE` (D5.20: at 20 m/s the stability limit is 1.6 steps per passage), in
+/// per cent of the quantity against 16.38 steps. Asserts D5.25's figures: 4.38 steps within
+/// 0.35 % in all five quantities (P 0.00, F2 +0.03, M3 +0.31, α1 −0.02, α2 −0.09 %, ±0.005
+/// points), and 2.38 steps, 0.65 of the stability limit (±0.005), missing M3 by 1.11 % (±0.005
+/// points).
 #[test]
 #[ignore]
 fn study_time_step() {
     eprintln!("{HEADER}");
-    for m in [2.0, 4.0, 8.0, 16.0] {
-        check1(Case {
-            speed: 20.0,
-            steps: m + PHASE,
-            ..Case::small(30.0, 2048)
-        });
+    let case = |m: f64| Case {
+        speed: 20.0,
+        steps: m + PHASE,
+        ..Case::small(30.0, 2048)
+    };
+    let reference = check1(case(16.0));
+    let against_reference = |o: &Outcome| -> [f64; 5] {
+        std::array::from_fn(|k| 100.0 * ((1.0 + o.rel[k]) / (1.0 + reference.rel[k]) - 1.0))
+    };
+    let outcomes: Vec<(f64, [f64; 5])> = [2.0, 4.0, 8.0]
+        .iter()
+        .map(|&m| (m + PHASE, against_reference(&check1(case(m)))))
+        .collect();
+    for (steps, d) in &outcomes {
+        eprintln!("{steps:.2} steps per passage: P, F2, M3, α1, α2 against 16.38: {d:+.3?} %");
     }
+    let m = model(2048);
+    let coarse_fraction = m.link_length() / 20.0 / (2.0 + PHASE) / m.dt_max(20.0);
+    eprintln!("2.38 steps per passage: {coarse_fraction:.4} of the stability limit");
+    let mut mismatches = Vec::new();
+    let d438 = outcomes[1].1;
+    for (k, want) in [0.00, 0.03, 0.31, -0.02, -0.09].iter().enumerate() {
+        if (d438[k] - want).abs() > 0.005 + 1e-9 {
+            mismatches.push(format!(
+                "4.38 steps, quantity {k}: {:+.4} %, published {want:+.2} %",
+                d438[k]
+            ));
+        }
+    }
+    if (outcomes[0].1[2] - 1.11).abs() > 0.005 + 1e-9 {
+        mismatches.push(format!(
+            "2.38 steps, M3: {:+.4} %, published +1.11 %",
+            outcomes[0].1[2]
+        ));
+    }
+    if (coarse_fraction - 0.65).abs() > 0.005 + 1e-9 {
+        mismatches.push(format!(
+            "2.38 steps: {coarse_fraction:.4} of the stability limit, published 0.65"
+        ));
+    }
+    assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
+    assert!(d438.iter().all(|x| x.abs() < 0.35), "4.38 steps: {d438:?}");
+    assert!(
+        outcomes[0].1[2].abs() > 0.5,
+        "2.38 steps: {:?}",
+        outcomes[0].1
+    );
+}
+
+/// `study_time_step`, coarse version for CI: 30 N, ε = 0.25°, 20 m/s, N = 1024, 0.01 s of
+/// averaging, 4.38 steps per node passage against 16.38: P, F2 and the edges within 0.2 %, M3
+/// within 1.5 % (measured: P −0.00, F2 +0.07, α1 +0.08, α2 −0.07 %, M3 +0.96 %; at N = 2048
+/// all five are within 0.35 %, `study_time_step`).
+#[test]
+fn time_step_error_at_20_m_s_coarse() {
+    eprintln!("{HEADER}");
+    let case = |m: f64| Case {
+        speed: 20.0,
+        steps: m + PHASE,
+        avg: 0.01,
+        ..Case::small(30.0, 1024)
+    };
+    let (coarse, fine) = (check1(case(4.0)), check1(case(16.0)));
+    let d: [f64; 5] =
+        std::array::from_fn(|k| 100.0 * ((1.0 + coarse.rel[k]) / (1.0 + fine.rel[k]) - 1.0));
+    eprintln!("4.38 steps per passage against 16.38: {d:+.3?} %");
+    for k in [0, 1, 3, 4] {
+        assert!(d[k].abs() < 0.2, "quantity {k}: {d:?}");
+    }
+    assert!(d[2].abs() < 1.5, "M3: {d:?}");
+}
+
+/// Check 5 at 30 N (D5.27): ε = 0.25°, N = 2048, 16.38 steps per passage, at 2, 5 and 20 m/s.
+/// Asserts the published statement: P and F2 (against the steady state) agree within 0.05 %
+/// between the three speeds (measured spreads 0.042 and 0.011 points) and M3 within 0.5 % of
+/// itself (0.39 points), and the first-order edge error depends on the speed (α2 +3.8, +4.7,
+/// +8.1 %, ±0.05 points).
+#[test]
+#[ignore]
+fn study_speed_at_30_n() {
+    eprintln!("{HEADER}");
+    let runs: Vec<Outcome> = [2.0, 5.0, 20.0]
+        .iter()
+        .map(|&speed| {
+            check1(Case {
+                speed,
+                ..Case::small(30.0, 2048)
+            })
+        })
+        .collect();
+    let spread = |k: usize| {
+        let (lo, hi) = runs
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), o| {
+                (lo.min(o.rel[k]), hi.max(o.rel[k]))
+            });
+        100.0 * (hi - lo)
+    };
+    eprintln!(
+        "spread over 2, 5, 20 m/s (points of per cent): P {:.4}, F2 {:.4}, M3 {:.4}",
+        spread(0),
+        spread(1),
+        spread(2)
+    );
+    let mut mismatches = Vec::new();
+    for (o, want) in runs.iter().zip([3.8, 4.7, 8.1]) {
+        if (100.0 * o.rel[4] - want).abs() > 0.05 + 1e-9 {
+            mismatches.push(format!(
+                "{} m/s: α2 {:+.4} %, published {want:+} %",
+                o.case.speed,
+                100.0 * o.rel[4]
+            ));
+        }
+    }
+    for (k, limit) in [(0, 0.05), (1, 0.05), (2, 0.5)] {
+        if spread(k) >= limit {
+            mismatches.push(format!(
+                "quantity {k}: spread {:.4} points, published within {limit} %",
+                spread(k)
+            ));
+        }
+    }
+    assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
+}
+
+/// The power balance of the peel-off loss (D5.26): 30 N, ε = 1°, c_E = 240 unless stated.
+/// Asserts the published figures: the damping power 3.45, 3.43, 3.45 W at N = 1024, 2048,
+/// 4096 (5 m/s; the rig's 3.40 W at N = 2048), 8.7, 10.1, 9.8 W at c_E = 60, 240, 960
+/// (20 m/s, N = 2048; the rig's 29.0, 14.4, 10.7 W), 1.3 W at 2 m/s, 0.218 W at ε = 0.25°
+/// (ratio 15.8 to ε = 1°), and the rolling resistance `P_d/c` at 5 m/s and ε = 1°: 0.61, 0.91,
+/// 1.38 N at 10, 100, 300 N (the N of D5.25's table), each to its published digits; that the
+/// rig's power equals the dissipated power within 5 % in every run at 2 and 5 m/s; and the
+/// 20 m/s, c_E = 60 run after 3 m of warm-up instead of 0.3 m (rig 7.1 W, damping 10.2 W: at
+/// 20 m/s the balance does not hold, D5.26).
+#[test]
+#[ignore]
+fn study_peel_off_power() {
+    eprintln!("{HEADER}");
+    let one_degree = |load: f64, n: usize| Case {
+        eps_deg: 1.0,
+        ..Case::small(load, n)
+    };
+    let mut mismatches = Vec::new();
+    let mut compare = |name: String, got: f64, want: f64, half_digit: f64| {
+        if (got - want).abs() > half_digit + 1e-9 {
+            mismatches.push(format!("{name}: {got:.4}, published {want}"));
+        }
+    };
+    let mut all = Vec::new();
+    let mut at_2048 = None;
+    for (n, want) in [(1024, 3.45), (2048, 3.43), (4096, 3.45)] {
+        let o = check1(one_degree(30.0, n));
+        compare(
+            format!("N = {n}: damping power (W)"),
+            o.damping_power,
+            want,
+            0.005,
+        );
+        if n == 2048 {
+            compare("N = 2048: rig power (W)".into(), o.input_power, 3.40, 0.005);
+            at_2048 = Some(o.clone());
+        }
+        all.push(o);
+    }
+    let at_2048 = at_2048.unwrap();
+    for (c_e, want, rig) in [(60.0, 8.7, 29.0), (240.0, 10.1, 14.4), (960.0, 9.8, 10.7)] {
+        let o = check1(Case {
+            speed: 20.0,
+            c_e,
+            ..one_degree(30.0, 2048)
+        });
+        compare(
+            format!("20 m/s, c_E = {c_e}: damping power (W)"),
+            o.damping_power,
+            want,
+            0.05,
+        );
+        compare(
+            format!("20 m/s, c_E = {c_e}: rig power (W)"),
+            o.input_power,
+            rig,
+            0.05,
+        );
+    }
+    let settled = check1(Case {
+        speed: 20.0,
+        c_e: 60.0,
+        warm: 3.0,
+        ..one_degree(30.0, 2048)
+    });
+    eprintln!(
+        "20 m/s, c_E = 60, 3 m of warm-up: rig {:.4} W, damping {:.4} W, touchdowns {:.4} W",
+        settled.input_power, settled.damping_power, settled.touchdown_power
+    );
+    compare(
+        "20 m/s, c_E = 60, 3 m: rig power (W)".into(),
+        settled.input_power,
+        7.1,
+        0.05,
+    );
+    compare(
+        "20 m/s, c_E = 60, 3 m: damping power (W)".into(),
+        settled.damping_power,
+        10.2,
+        0.05,
+    );
+    let slow = check1(Case {
+        speed: 2.0,
+        ..one_degree(30.0, 2048)
+    });
+    compare(
+        "2 m/s: damping power (W)".into(),
+        slow.damping_power,
+        1.3,
+        0.05,
+    );
+    all.push(slow);
+    let quarter = check1(Case::small(30.0, 2048));
+    compare(
+        "ε = 0.25°: damping power (W)".into(),
+        quarter.damping_power,
+        0.218,
+        0.0005,
+    );
+    compare(
+        "ε = 1° / ε = 0.25°: damping power ratio".into(),
+        at_2048.damping_power / quarter.damping_power,
+        15.8,
+        0.05,
+    );
+    all.push(quarter);
+    for (load, n, want) in [(10.0, 4096, 0.61), (100.0, 1024, 0.91), (300.0, 512, 1.38)] {
+        let o = check1(one_degree(load, n));
+        let resistance = o.damping_power / o.case.speed;
+        eprintln!("{load} N: rolling resistance P_d/c = {resistance:.4} N");
+        compare(format!("{load} N: P_d/c (N)"), resistance, want, 0.005);
+        all.push(o);
+    }
+    for o in &all {
+        let dissipated = o.damping_power + o.touchdown_power;
+        eprintln!(
+            "{} N, {}°, {} m/s, N = {}, c_E = {}: rig {:.4} W, damping {:.4} W, touchdowns {:.4} W",
+            o.case.load,
+            o.case.eps_deg,
+            o.case.speed,
+            o.case.n,
+            o.case.c_e,
+            o.input_power,
+            o.damping_power,
+            o.touchdown_power
+        );
+        if (o.input_power / dissipated - 1.0).abs() >= 0.05 {
+            mismatches.push(format!(
+                "{:?}: rig {} W, dissipated {dissipated} W",
+                o.case, o.input_power
+            ));
+        }
+    }
+    assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
 }

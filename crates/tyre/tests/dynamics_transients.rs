@@ -159,7 +159,7 @@ fn step_response(n: usize, speed: f64, c_e: f64, travel: f64) -> StepResult {
 /// time σ/c = 25 ms), N = 512, c_E = 240 N·s/(m·rad). Measured: s50/s63/s86.5 =
 /// 70.5/84.0/134.2 mm against the string's 70.6/85.7/135.1 mm at the simulated contact
 /// half-length a = 29.87 mm (−0.1/−2.0/−0.7 %); the first-order relaxation length σ + a is
-/// 79.15 mm and the steady solution's σ = 49.28 mm.
+/// 79.16 mm and the steady solution's σ = 49.28 mm.
 #[test]
 fn slip_step_builds_up_over_the_string_relaxation_length() {
     let s = step_response(512, 2.0, 240.0, 0.6);
@@ -197,6 +197,19 @@ fn slip_step_builds_up_over_the_string_relaxation_length() {
         "a = {} mm",
         1e3 * s.half_length
     );
+    // σ + a and σ of D5.27 (0.01 mm).
+    let (tyre, _) = rolling();
+    let string = StretchedString::of_tyre(&tyre, s.half_length).unwrap();
+    let sigma = Tyre::preset("passenger")
+        .unwrap()
+        .derived(Reading::Consistent)
+        .relaxation_length;
+    let first_order = string.first_order_relaxation_length();
+    assert!(
+        (1e3 * first_order - 79.16).abs() <= 0.005,
+        "σ + a = {first_order} m"
+    );
+    assert!((1e3 * sigma - 49.28).abs() <= 0.005, "σ = {sigma} m");
 }
 
 /// Gain `|F2|/(C_Fα ε0)` and phase (deg) of F2 relative to ε under `ε0 sin(2π c t/λ)`, fitted
@@ -302,11 +315,23 @@ fn sinusoidal_steer_follows_the_string_frequency_response() {
     }
 }
 
-/// Prints the slip-step distances against N and c_E.
+/// Check 4a against N and c_E (D5.27): 300 N, 2 m/s, N = 256, 512, 768 at c_E = 120 and N = 512
+/// at 240. Asserts the published table (s50/s63/s86.5, simulated and the string's, to 0.1 mm;
+/// a to 0.01 mm) and what it shows: with c_E = 120 the early rise carries the ringing of the
+/// lateral modes excited by the step, so that 50 % is reached 4–6 % of the distance before the
+/// string's (0.2 % at c_E = 240), while 63.2 and 86.5 % stay within 3.5 % of it.
 #[test]
 #[ignore]
 fn study_slip_step() {
-    for (n, c_e) in [(256, 120.0), (512, 120.0), (512, 240.0), (768, 120.0)] {
+    // (N, c_E, simulated mm, string mm, a mm) of D5.27.
+    let published = [
+        (256, 120.0, [67.7, 83.6, 131.7], [71.3, 86.4, 135.8], 30.41),
+        (512, 120.0, [67.4, 83.7, 131.3], [70.6, 85.7, 135.1], 29.89),
+        (512, 240.0, [70.5, 84.0, 134.2], [70.6, 85.7, 135.1], 29.87),
+        (768, 120.0, [66.6, 83.3, 130.7], [70.3, 85.4, 134.8], 29.68),
+    ];
+    let mut mismatches = Vec::new();
+    for (n, c_e, simulated, string, a) in published {
         let s = step_response(n, 2.0, c_e, 0.6);
         eprintln!(
             "N = {n}, c_E = {c_e}: s50/s63/s86 simulated {:?} mm, string {:?} mm, a = {:.2} mm, final F2 {:.2} N",
@@ -315,7 +340,46 @@ fn study_slip_step() {
             s.half_length * 1e3,
             s.final_f2
         );
+        for k in 0..3 {
+            for (what, got, want) in [
+                ("simulated", s.simulated[k], simulated[k]),
+                ("string", s.string[k], string[k]),
+            ] {
+                if (1e3 * got - want).abs() > 0.05 + 1e-9 {
+                    mismatches.push(format!(
+                        "N = {n}, c_E = {c_e}, fraction {k}, {what}: {:.3} mm, published {want} mm",
+                        1e3 * got
+                    ));
+                }
+            }
+        }
+        if (1e3 * s.half_length - a).abs() > 0.005 + 1e-9 {
+            mismatches.push(format!(
+                "N = {n}, c_E = {c_e}: a = {:.4} mm, published {a} mm",
+                1e3 * s.half_length
+            ));
+        }
+        let rel: [f64; 3] = std::array::from_fn(|k| s.simulated[k] / s.string[k] - 1.0);
+        let early = if c_e < 200.0 {
+            (0.04, 0.06)
+        } else {
+            (0.0, 0.002)
+        };
+        if !(early.0..early.1).contains(&-rel[0]) {
+            mismatches.push(format!(
+                "N = {n}, c_E = {c_e}: s50 {:+.4} against the string",
+                rel[0]
+            ));
+        }
+        for (k, r) in rel.iter().enumerate().skip(1) {
+            if r.abs() >= 0.035 {
+                mismatches.push(format!(
+                    "N = {n}, c_E = {c_e}: fraction {k} {r:+.4} against the string"
+                ));
+            }
+        }
     }
+    assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
 }
 
 /// Mean loads and edges at constant ε = 1° over the last half of `travel` metres.

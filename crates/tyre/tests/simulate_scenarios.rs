@@ -16,8 +16,8 @@
 //! agreement with the *steady solver* is stated with the measured error; the transient
 //! statements are checked against the model's own constant state at the same N.
 //!
-//! Ignored (the built-ins at full length, N = 128): the README's sine-steer table, asserted,
-//! and a printed study of every built-in at N = 64 and 128:
+//! Ignored (the built-ins at full length): the README's sine-steer table, and every built-in at
+//! N = 64 and 128 against the README's table of built-ins, both asserted:
 //! `cargo test -p tyre --release --test simulate_scenarios -- --ignored --nocapture`.
 
 use std::f64::consts::PI;
@@ -458,10 +458,17 @@ fn snapshots_and_progress() {
     };
 }
 
-/// Every built-in at full length, at N = 64 and 128: the numbers quoted in the docs.
+/// Every built-in at full length, at N = 64 and 128, against what the README's table of
+/// built-ins says of them: each runs without a warning; the load-controlled ones hold P at its
+/// command (300 N; `load-step` 400 N after the step); `constant` stays within 10 % of the steady
+/// F2 (the discretisation error: measured over the last half −4.2 % at N = 64 and −6.8 % at
+/// N = 128); `curve-entry` ends on the circle with no yaw moment (ε = 0: |M3| < 0.01 N·m
+/// against the 1.2–1.3 N·m of `constant`); and `sine-steer` at N = 128 gives the README's table
+/// (as `sine_steer_scenario_gives_the_readme_table`, here with a sample after every step).
 #[test]
 #[ignore]
 fn study_builtins() {
+    let steady_f2 = steady_at(300.0, 1.0, 20.0, None).loads.f2;
     for n in [64usize, 128] {
         for name in Scenario::builtin_names() {
             let start = std::time::Instant::now();
@@ -492,6 +499,40 @@ fn study_builtins() {
                         "    f = {} Hz: gain {:.1} N/rad, /C_Fα {:.4}, phase {:.2}°",
                         p.frequency, p.gain, p.gain_ratio, p.phase_deg
                     );
+                }
+                assert!(r.warnings.is_empty(), "{name}, N = {n}: {:?}", r.warnings);
+                let load = if name == "load-step" { 400.0 } else { 300.0 };
+                assert!(
+                    (m(|x| x.loads.p) - load).abs() < 1e-6,
+                    "{name}, N = {n}: P {}",
+                    m(|x| x.loads.p)
+                );
+                if name == "constant" {
+                    let error = m(|x| x.loads.f2) / steady_f2 - 1.0;
+                    let published = if n == 64 { -4.2 } else { -6.8 };
+                    assert!(error.abs() < 0.1, "N = {n}: F2 {error:+.4}");
+                    assert!(
+                        (100.0 * error - published).abs() <= 0.05,
+                        "N = {n}: F2 {:+.3} %, published {published} %",
+                        100.0 * error
+                    );
+                }
+                if name == "curve-entry" {
+                    assert!(m(|x| x.loads.m3).abs() < 0.01, "N = {n}");
+                }
+            }
+            if name == "sine-steer" && n == 128 {
+                let table = [
+                    (0.935, -7.10),
+                    (0.924, -14.13),
+                    (0.884, -27.69),
+                    (0.765, -52.29),
+                ];
+                let response = sim.frequency_response().unwrap();
+                assert_eq!(response.len(), table.len());
+                for (p, (gain, phase)) in response.iter().zip(table) {
+                    assert!((p.gain_ratio - gain).abs() <= 5e-4, "{p:?}");
+                    assert!((p.phase_deg - phase).abs() <= 5e-3, "{p:?}");
                 }
             }
         }
@@ -552,7 +593,8 @@ fn contact_chatter_at_large_n_near_the_stability_limit_is_reported() {
 /// The README's `sine-steer` table: the built-in scenario as `tyre simulate --scenario
 /// sine-steer` runs it (its own numerics: N = 128, the default step and output interval),
 /// gain `|F2|/|ε|/C_Fα` and phase at λ = 4, 2, 1, 0.5 m, to the digits the README gives
-/// (±0.0005 in gain, ±0.005° in phase). The fast version is
+/// (±0.0005 in gain, ±0.005° in phase), and the gains over the model's own static gain (its
+/// constant state at ε = 1°: 0.998, 0.986, 0.944, 0.817, ±0.0005). The fast version is
 /// `sine_steer_lags_like_the_stretched_string` above (N = 64, λ = 1 m, 2 s).
 #[test]
 #[ignore]
@@ -561,17 +603,29 @@ fn sine_steer_scenario_gives_the_readme_table() {
     let scenario = Scenario::builtin("sine-steer").unwrap();
     let sim = simulate(&t, &m, &scenario, &SimOptions::default(), &mut |_| {}).unwrap();
     let response = sim.frequency_response().unwrap();
+    // The model's own static gain: its constant state at ε = 1°, N = 128.
+    let constant = constant_state(128);
+    let static_gain = mean(&constant.runs[0].samples, 0.1, 0.3, |x| x.loads.f2) / 1f64.to_radians();
+    // (λ m, gain/C_Fα, phase deg, gain/static gain) of the README.
     let published = [
-        (4.0, 0.935, -7.10),
-        (2.0, 0.924, -14.13),
-        (1.0, 0.884, -27.69),
-        (0.5, 0.765, -52.29),
+        (4.0, 0.935, -7.10, 0.998),
+        (2.0, 0.924, -14.13, 0.986),
+        (1.0, 0.884, -27.69, 0.944),
+        (0.5, 0.765, -52.29, 0.817),
     ];
     assert_eq!(response.len(), published.len());
-    for (p, (wavelength, gain, phase)) in response.iter().zip(published) {
+    for (p, (wavelength, gain, phase, own_gain)) in response.iter().zip(published) {
         eprintln!(
-            "λ = {:?} m: gain/C_Fα {:.4}, phase {:.3}°",
-            p.wavelength, p.gain_ratio, p.phase_deg
+            "λ = {:?} m: gain/C_Fα {:.4}, gain/static {:.4}, phase {:.3}°",
+            p.wavelength,
+            p.gain_ratio,
+            p.gain / static_gain,
+            p.phase_deg
+        );
+        assert!(
+            (p.gain / static_gain - own_gain).abs() <= 5e-4,
+            "λ = {wavelength} m: gain/static {}",
+            p.gain / static_gain
         );
         assert_eq!(p.wavelength, Some(wavelength));
         assert!(

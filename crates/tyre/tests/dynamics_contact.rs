@@ -989,13 +989,29 @@ fn study_peel_off_power() {
     assert!(mismatches.is_empty(), "{}", mismatches.join("\n"));
 }
 
+/// The kink `κ2 = [W']` (rad) of a steady state at its trailing edge, from the sampled shape:
+/// the free arc's slope just behind α2 by a four-point one-sided difference minus the
+/// contact's; and the same with three points.
+fn trailing_kink(st: &SteadyState) -> (f64, f64) {
+    let (a, w) = (&st.shape.alpha, &st.shape.lateral);
+    let last = st.shape.in_contact.iter().rposition(|c| *c).unwrap();
+    let contact_slope = (w[last] - w[last - 1]) / (a[last] - a[last - 1]);
+    let eps = st.operating_point.slip_angle;
+    assert!((contact_slope + eps.sin()).abs() < 1e-9, "{contact_slope}");
+    let h = a[last + 1] - a[last];
+    let four =
+        (-11.0 * w[last] + 18.0 * w[last + 1] - 9.0 * w[last + 2] + 2.0 * w[last + 3]) / (6.0 * h);
+    let three = (-3.0 * w[last] + 4.0 * w[last + 1] - w[last + 2]) / (2.0 * h);
+    (four - contact_slope, three - contact_slope)
+}
+
 /// The lateral kink `κ2 = [W']` of the steady state at the trailing edge (D5.26), ε = 1°, 5 m/s,
-/// from the sampled steady shape: the free arc's slope just behind α2 (one-sided, four points;
-/// the three-point formula agrees within 0.3 %) minus the contact's (−sin ε). Asserts D5.26's
-/// κ2 = 0.036, 0.039, 0.045, 0.056 rad at 10, 30, 100, 300 N (±0.0005), and that the rolling
-/// resistance `P_d/c` of `study_peel_off_power` (0.61, 0.69, 0.91, 1.38 N) is 1.1–1.2 times
-/// ½T0κ2², the energy per unit length that peeling a strip under the tension T0 at the angle κ2
-/// releases (measured 1.17, 1.17, 1.14, 1.09).
+/// from the sampled steady shape (`trailing_kink`: the contact's slope is −sin ε; the free
+/// arc's three- and four-point differences agree within 0.3 %). Asserts D5.26's κ2 = 0.036,
+/// 0.039, 0.045, 0.056 rad at 10, 30, 100, 300 N (±0.0005), D5.5's 0.114 rad at 3000 N and
+/// 20 m/s (D3.15's case), and that the rolling resistance `P_d/c` of `study_peel_off_power`
+/// (0.61, 0.69, 0.91, 1.38 N) is 1.1–1.2 times ½T0κ2², the energy per unit length that peeling
+/// a strip under the tension T0 at the angle κ2 releases (measured 1.17, 1.17, 1.14, 1.09).
 #[test]
 fn trailing_kink_of_the_steady_state() {
     let t = Tyre::preset("passenger").unwrap();
@@ -1006,27 +1022,17 @@ fn trailing_kink_of_the_steady_state() {
         (100.0, 0.045, 0.91),
         (300.0, 0.056, 1.38),
     ] {
-        let st = steady(load, 1.0, 5.0);
-        let (a, w) = (&st.shape.alpha, &st.shape.lateral);
-        let last = st.shape.in_contact.iter().rposition(|c| *c).unwrap();
-        let contact_slope = (w[last] - w[last - 1]) / (a[last] - a[last - 1]);
-        assert!(
-            (contact_slope + 1f64.to_radians().sin()).abs() < 1e-9,
-            "{contact_slope}"
-        );
-        let h = a[last + 1] - a[last];
-        let three = (-3.0 * w[last] + 4.0 * w[last + 1] - w[last + 2]) / (2.0 * h);
-        let four = (-11.0 * w[last] + 18.0 * w[last + 1] - 9.0 * w[last + 2] + 2.0 * w[last + 3])
-            / (6.0 * h);
-        let kink = four - contact_slope;
+        let (kink, three) = trailing_kink(&steady(load, 1.0, 5.0));
         let peel = 0.5 * tension * kink * kink;
         eprintln!(
-            "{load} N: κ2 = {kink:.5} rad (three points {:.5}), ½T0κ2² = {peel:.4} N, P_d/c over it {:.3}",
-            three - contact_slope,
+            "{load} N: κ2 = {kink:.5} rad (three points {three:.5}), ½T0κ2² = {peel:.4} N, P_d/c over it {:.3}",
             resistance / peel
         );
-        assert!(((three - contact_slope) / kink - 1.0).abs() < 3e-3);
+        assert!((three / kink - 1.0).abs() < 3e-3);
         assert!((kink - published).abs() <= 5e-4, "{load} N: κ2 {kink}");
         assert!((1.05..1.2).contains(&(resistance / peel)), "{load} N");
     }
+    let (kink, _) = trailing_kink(&steady(3000.0, 1.0, 20.0));
+    eprintln!("3000 N, 20 m/s: κ2 = {kink:.5} rad");
+    assert!((kink - 0.114).abs() <= 5e-4, "3000 N: κ2 {kink}");
 }

@@ -105,6 +105,82 @@ pub fn load_sweep(
         .collect()
 }
 
+/// Lowest load at which [`validity_limit`] starts its search, N.
+pub const VALIDITY_SEARCH_START: f64 = 1.0;
+
+/// Relative width of the load bracket [`validity_limit`] stops at.
+pub const VALIDITY_SEARCH_TOLERANCE: f64 = 1e-3;
+
+/// Where a tyre leaves the linear theory's validity as the load grows.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ValidityLimit {
+    /// The lowest load found with validity warnings, N (the upper end of the final bracket).
+    pub load: f64,
+    /// The highest load found without warnings, N (the lower end of the final bracket);
+    /// `None` when the state at [`VALIDITY_SEARCH_START`] already has warnings.
+    pub last_within: Option<f64>,
+    /// The warnings of the exact steady state at [`ValidityLimit::load`].
+    pub warnings: Vec<ValidityWarning>,
+}
+
+/// The load at which the exact steady state at ε = [`VALIDITY_SLIP_ANGLE_DEG`] (straight,
+/// `F1 = 0`) first has validity warnings (D3.15), searched up to `max_load` (N): loads doubled
+/// from [`VALIDITY_SEARCH_START`] until a state has warnings, then the bracket halved in
+/// `ln P` to a relative width of [`VALIDITY_SEARCH_TOLERANCE`]. `None` when no load up to
+/// `max_load` has warnings. It assumes the warnings, once raised, stay raised at higher loads
+/// (they grow with the deflection `d2`); a non-monotone case would be found at its first
+/// crossing on the doubling sequence.
+pub fn validity_limit(
+    rolling: &RollingTyre,
+    max_load: f64,
+) -> Result<Option<ValidityLimit>, SteadyError> {
+    if !(max_load.is_finite() && max_load >= VALIDITY_SEARCH_START) {
+        return Err(SteadyError::InvalidInput {
+            field: "max_load",
+            value: max_load,
+            unit: "N",
+            range: "finite and at least 1 N",
+        });
+    }
+    let warnings_at = |load: f64| {
+        let point = OperatingPoint::straight(load, VALIDITY_SLIP_ANGLE_DEG.to_radians());
+        solve(rolling, &point, SteadyMethod::Exact).map(|s| s.warnings)
+    };
+    let mut within: Option<f64> = None;
+    let mut load = VALIDITY_SEARCH_START;
+    let mut warnings = loop {
+        let w = warnings_at(load)?;
+        if !w.is_empty() {
+            break w;
+        }
+        if load >= max_load {
+            return Ok(None);
+        }
+        within = Some(load);
+        load = (2.0 * load).min(max_load);
+    };
+    if let Some(mut lo) = within {
+        let mut hi = load;
+        while hi / lo - 1.0 > VALIDITY_SEARCH_TOLERANCE {
+            let mid = (lo * hi).sqrt();
+            let w = warnings_at(mid)?;
+            if w.is_empty() {
+                lo = mid;
+            } else {
+                hi = mid;
+                warnings = w;
+            }
+        }
+        within = Some(lo);
+        load = hi;
+    }
+    Ok(Some(ValidityLimit {
+        load,
+        last_within: within,
+        warnings,
+    }))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -151,5 +227,26 @@ mod tests {
         let r = characteristics_row(&t, 3000.0).unwrap();
         assert!(!r.within_validity());
         assert_eq!(r.characteristics.load, 3000.0);
+    }
+
+    #[test]
+    fn the_validity_limit_brackets_the_first_warning() {
+        // The passenger tyre (D3.15): the states just below and at the limit differ in having
+        // warnings, and the limit splits the default table's loads as its flags do.
+        let t = tyre();
+        let lim = validity_limit(&t, 3000.0)
+            .unwrap()
+            .expect("exceeded below 3000 N");
+        let below = lim.last_within.unwrap();
+        assert!(lim.load / below - 1.0 <= VALIDITY_SEARCH_TOLERANCE);
+        assert!(!lim.warnings.is_empty());
+        let at = |p: f64| characteristics_row(&t, p).unwrap().within_validity();
+        assert!(at(below) && !at(lim.load), "{lim:?}");
+        for p in DEFAULT_CHARACTERISTICS_LOADS {
+            assert_eq!(at(p), p < lim.load, "P = {p} N, limit {lim:?}");
+        }
+        // Never exceeded below a load under the limit; invalid bound rejected.
+        assert_eq!(validity_limit(&t, below).unwrap(), None);
+        assert!(validity_limit(&t, f64::NAN).is_err());
     }
 }

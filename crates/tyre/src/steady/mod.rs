@@ -35,8 +35,9 @@ mod defaults;
 mod linear;
 
 pub use against_load::{
-    characteristics_row, load_sweep, vertical_stiffness, CharacteristicsRow, LoadSweepPoint,
-    DEFAULT_CHARACTERISTICS_LOADS, VALIDITY_SLIP_ANGLE_DEG, VERTICAL_STIFFNESS_STEP,
+    characteristics_row, load_sweep, validity_limit, vertical_stiffness, CharacteristicsRow,
+    LoadSweepPoint, ValidityLimit, DEFAULT_CHARACTERISTICS_LOADS, VALIDITY_SEARCH_START,
+    VALIDITY_SEARCH_TOLERANCE, VALIDITY_SLIP_ANGLE_DEG, VERTICAL_STIFFNESS_STEP,
 };
 pub use defaults::{DEFAULT_LOAD, DEFAULT_SPEED};
 

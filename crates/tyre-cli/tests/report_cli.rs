@@ -259,9 +259,24 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
         "{section}"
     );
 
-    // Errata: the link and one list entry per erratum of docs/errata.md.
+    // Errata: the link (into the repository of Cargo.toml, not relative: the page is read
+    // outside the repository) and one list entry per erratum of docs/errata.md.
     let link = doc.select(&sel("a#errata-link")).next().unwrap();
-    assert_eq!(link.value().attr("href"), Some("docs/errata.md"));
+    assert_eq!(
+        link.value().attr("href"),
+        Some(concat!(
+            env!("CARGO_PKG_REPOSITORY"),
+            "/blob/main/docs/errata.md"
+        ))
+    );
+    for a in doc.select(&sel("[href]")) {
+        let href = a.value().attr("href").unwrap();
+        assert!(
+            href.starts_with('#') || href.starts_with(env!("CARGO_PKG_REPOSITORY")),
+            "a link that only works inside the repository: {href}"
+        );
+    }
+    assert!(!text.contains("href=\"docs/") && !text.contains("](docs/"));
     let md = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/errata.md"))
         .unwrap();
     let ids: Vec<&str> = md
@@ -324,6 +339,41 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
     assert!(specifiers.contains(&"three/addons/loaders/GLTFLoader.js".to_string()));
     assert!(doc.select(&sel("script#viewer-main")).next().is_some());
     assert!(text.contains("three.js 0.184.0 (MIT licence)"));
+}
+
+#[test]
+fn the_validity_box_is_about_the_tyre_of_the_page() {
+    // Each preset's page names that tyre and the load at which the library's validity warnings
+    // start for it (`tyre::steady::validity_limit`), not the passenger tyre's.
+    let mut limits = Vec::new();
+    for preset in ["passenger", "truck"] {
+        let dir = TempDir::new();
+        let doc = Html::parse_document(&report(&dir, &["--preset", preset]));
+        let section = doc.select(&sel("section#validity")).next().unwrap();
+        assert_eq!(section.value().attr("data-tyre"), Some(preset));
+        let text = text_of(section);
+        assert!(text.contains(&format!("for the tyre {preset}")), "{text}");
+        let other = if preset == "truck" {
+            "passenger"
+        } else {
+            "truck"
+        };
+        assert!(!text.contains(other), "{preset}: {text}");
+        let tyre = tyre::Tyre::preset(preset).unwrap();
+        let rolling = tyre::steady::RollingTyre::new(&tyre, tyre::Reading::Consistent);
+        let want = tyre::steady::validity_limit(&rolling, 3000.0)
+            .unwrap()
+            .expect("both presets leave the validity below 3000 N");
+        let el = doc.select(&sel("#validity-limit")).next().unwrap();
+        let shown: f64 = el.value().attr("data-load").unwrap().parse().unwrap();
+        assert!(same(shown, want.load), "{preset}: {shown} vs {}", want.load);
+        let words = text_of(el);
+        assert!(words.contains(&format!("For {preset} ")), "{words}");
+        assert!(words.contains(&want.warnings[0].quantity), "{words}");
+        limits.push(shown);
+    }
+    // The truck's limit is its own: a stiffer, larger tyre deflects less per newton.
+    assert!(limits[1] > 5.0 * limits[0], "{limits:?}");
 }
 
 #[test]

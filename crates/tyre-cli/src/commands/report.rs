@@ -11,8 +11,8 @@ use tyre::coefficient_report::CoefficientReport;
 use tyre::dynamics::DEFAULT_NODES;
 use tyre::mesh;
 use tyre::steady::{
-    self, characteristics_row, RollingTyre, SteadyMethod, DEFAULT_CHARACTERISTICS_LOADS,
-    DEFAULT_LOAD, DEFAULT_SPEED,
+    self, characteristics_row, validity_limit, RollingTyre, SteadyMethod,
+    DEFAULT_CHARACTERISTICS_LOADS, DEFAULT_LOAD, DEFAULT_SPEED,
 };
 use tyre::{Reading, Sidewall};
 use tyre_output::export::glb;
@@ -180,9 +180,9 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
         description: format!(
             "Default operating point: straight rolling at P = {} N, ε = {}°, c = {} m/s, F1 = 0 \
              (exact solution, as `tyre shape --load {} --slip-angle-deg {}`). Displacements drawn \
-             {}× enlarged (true scale in the colours: dark blue = 0 to yellow = the largest, {} mm); \
+             {}× enlarged (true scale in the colours: the colour bar below, from 0 to the largest, {} mm); \
              the contact arc (α1 = {}° to α2 = {}°, deflection r·d2 = {} mm) is tinted red, the \
-             undeformed tyre is grey and transparent. Mesh {n_phi} × {n_psi} points, {} triangles.",
+             undeformed tyre is grey and transparent, drawn behind the deformed one. Mesh {n_phi} × {n_psi} points, {} triangles.",
             num(VIEW_LOAD, 4),
             num(VIEW_SLIP_DEG, 4),
             num(DEFAULT_SPEED, 4),
@@ -204,6 +204,12 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
             .iter()
             .map(warning_line)
             .collect(),
+        max_displacement: surface.max_displacement(),
+        min_displacement: surface
+            .displacement_magnitude
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min),
     })
 }
 
@@ -217,6 +223,10 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
         .map(|&p| characteristics_row(&rolling, p))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| e.to_string());
+    // The validity limit is searched over the table's range of loads.
+    let validity_search_max =
+        DEFAULT_CHARACTERISTICS_LOADS[DEFAULT_CHARACTERISTICS_LOADS.len() - 1];
+    let validity_limit = validity_limit(&rolling, validity_search_max).map_err(|e| e.to_string());
     let plots = plots(args, &tyre, &rolling);
     let simulation = simulation(args, &tyre, &rolling);
     let model = model(&tyre, reading, &rolling);
@@ -226,6 +236,8 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
         coeffs: &coeffs,
         coeffs_json,
         characteristics,
+        validity_limit,
+        validity_search_max,
         plots,
         simulation,
         model,

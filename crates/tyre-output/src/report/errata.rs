@@ -1,38 +1,26 @@
-//! The errata summary of the page: ids and one-line descriptions read from `docs/errata.md`
-//! (embedded at build time, so the page is the same wherever the binary runs).
+//! The errata of the page: every row of the table of `docs/errata.md` (embedded at build time,
+//! so the page is the same wherever the binary runs), whole, with its Markdown and formula
+//! markup turned into HTML by [`super::markup`].
 
 /// The errata table of the repository (docs/errata.md).
 pub const ERRATA_MD: &str = include_str!("../../../../docs/errata.md");
 
-/// Repository-relative path of the errata table (the page links to it).
+/// Repository-relative path of the errata table.
 pub const ERRATA_PATH: &str = "docs/errata.md";
 
-/// Longest one-line description, characters.
-const MAX_DESCRIPTION: usize = 150;
-
-/// One erratum: id, place in the paper, and our reading (shortened, Markdown removed).
+/// One erratum: the cells of its row of the table, as Markdown.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Erratum {
     /// `E1.3` etc.
     pub id: String,
     /// Where in the paper.
     pub place: String,
-    /// Our reading, on one line (at most [`MAX_DESCRIPTION`] characters).
-    pub summary: String,
-}
-
-/// Removes Markdown emphasis and code marks.
-fn plain(s: &str) -> String {
-    s.replace(['`', '*'], "")
-}
-
-/// `s` cut to at most `n` characters (with `…` when cut).
-fn shorten(s: &str, n: usize) -> String {
-    if s.chars().count() <= n {
-        return s.to_string();
-    }
-    let cut: String = s.chars().take(n - 1).collect();
-    format!("{}…", cut.trim_end())
+    /// What is printed.
+    pub printed: String,
+    /// Our reading.
+    pub reading: String,
+    /// How it was verified.
+    pub verified: String,
 }
 
 /// The errata of `markdown` (rows of its table whose id starts with `E`), in file order.
@@ -42,14 +30,16 @@ pub fn parse(markdown: &str) -> Vec<Erratum> {
         .lines()
         .filter_map(|line| {
             let row = line.trim().strip_prefix("| ")?.strip_suffix(" |")?;
-            let cells: Vec<&str> = row.split(" | ").collect();
-            if cells.len() < 4 || !cells[0].starts_with('E') {
+            let cells: Vec<&str> = row.split(" | ").map(str::trim).collect();
+            if cells.len() != 5 || !cells[0].starts_with('E') {
                 return None;
             }
             Some(Erratum {
-                id: cells[0].trim().to_string(),
-                place: plain(cells[1].trim()),
-                summary: shorten(&plain(cells[3].trim()), MAX_DESCRIPTION),
+                id: cells[0].to_string(),
+                place: cells[1].to_string(),
+                printed: cells[2].to_string(),
+                reading: cells[3].to_string(),
+                verified: cells[4].to_string(),
             })
         })
         .collect()
@@ -65,11 +55,19 @@ mod tests {
         assert!(e.len() >= 30, "{}", e.len());
         let e13 = e.iter().find(|x| x.id == "E1.3").unwrap();
         assert_eq!(e13.place, "(1.12)");
-        assert!(e13.summary.starts_with("z₁'' + z₁ = −K"), "{}", e13.summary);
-        assert!(e13.summary.chars().count() <= MAX_DESCRIPTION);
+        assert!(
+            e13.reading.starts_with("`z₁'' + z₁ = −K"),
+            "{}",
+            e13.reading
+        );
+        assert!(e13.verified.ends_with("to ≤ 1e-8"), "{}", e13.verified);
         // E3.12's reading has `|n0|` inside a cell.
         let e312 = e.iter().find(|x| x.id == "E3.12").unwrap();
         assert_eq!(e312.place, "(3.11), α2 − α1");
-        assert!(e.iter().all(|x| !x.summary.contains('`')));
+        assert!(
+            e312.reading.contains("`(n1+n12)d2/|n0|`"),
+            "{}",
+            e312.reading
+        );
     }
 }

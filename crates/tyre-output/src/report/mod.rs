@@ -6,8 +6,13 @@
 //! `data-value` attribute and a `data-key` naming the quantity, so that a reader of the page
 //! (and the tests) can check them against `tyre coeffs --json` and
 //! `tyre characteristics --json`.
+//!
+//! The page is read outside the repository, so it links to no file of it by relative path:
+//! what it needs (the errata) is embedded, and a reference to a document is a link into the
+//! repository given by `repository` of the workspace manifest ([`repository_file`]).
 
 pub mod errata;
+pub mod markup;
 pub mod viewer;
 
 use std::fmt::Write as _;
@@ -16,9 +21,18 @@ use base64::Engine as _;
 use tyre::Reading;
 
 use tyre::coefficient_report::{weakest_mode, CoefficientReport, WeakestMode};
-use tyre::steady::{CharacteristicsRow, VALIDITY_SLIP_ANGLE_DEG};
+use tyre::steady::{CharacteristicsRow, ValidityLimit, VALIDITY_SLIP_ANGLE_DEG};
 
+use crate::export::glb;
 use crate::text::{complex, esc, num, warning_short, SIG};
+
+/// The repository of the project (`repository` of the workspace's Cargo.toml).
+pub const REPOSITORY: &str = env!("CARGO_PKG_REPOSITORY");
+
+/// The URL of `path` (relative to the repository's root) on the repository's main branch.
+pub fn repository_file(path: &str) -> String {
+    format!("{}/blob/main/{path}", REPOSITORY.trim_end_matches('/'))
+}
 
 /// Styles of the page.
 const CSS: &str = include_str!("page.css");
@@ -43,6 +57,11 @@ pub struct Model {
     pub description: String,
     /// Validity warnings of the steady state shown.
     pub warnings: Vec<String>,
+    /// Largest true displacement magnitude of the mesh, m: the top of the colour map (whose
+    /// bottom is 0).
+    pub max_displacement: f64,
+    /// Smallest true displacement magnitude of the mesh, m.
+    pub min_displacement: f64,
 }
 
 /// Everything on the page.
@@ -53,6 +72,11 @@ pub struct Page<'a> {
     pub coeffs_json: String,
     /// Characteristics against load, or why they are missing.
     pub characteristics: Result<Vec<CharacteristicsRow>, String>,
+    /// Where this tyre leaves the linear validity ([`tyre::steady::validity_limit`] up to
+    /// [`Page::validity_search_max`]; `None`: not up to there), or why it is not known.
+    pub validity_limit: Result<Option<ValidityLimit>, String>,
+    /// The highest load searched for [`Page::validity_limit`], N.
+    pub validity_search_max: f64,
     /// The pictures of the steady states.
     pub plots: Vec<Plot>,
     /// The time history of a simulation.
@@ -179,16 +203,58 @@ fn header(o: &mut String, page: &Page<'_>) {
 }
 
 fn validity(o: &mut String, page: &Page<'_>) {
+    let name = esc(page.coeffs.tyre.name());
     let _ = writeln!(
         o,
-        "<section id=\"validity\" class=\"note\">\n<h2>Validity of the linear theory</h2>\n\
+        "<section id=\"validity\" class=\"note\" data-tyre=\"{name}\">\n\
+         <h2>Validity of the linear theory for the tyre {name}</h2>\n\
          <p>The model is linearised: displacements small compared with the tyre, no slip in the \
          contact, no hysteresis, no bending stiffness of the sidewall. Its expansion parameter is \
-         <code>(n1 + n12) d2 / |n0|</code>, which must stay well below 1 \
-         (<a href=\"docs/derivation-steady.md\">docs/derivation-steady.md</a>, D3.15); it grows \
-         with the deflection d2 and so limits the theory to <b>small loads</b>. For the built-in \
-         passenger tyre it is already about 1 at 300 N.</p>"
+         <code>(n1 + n12) d2 / |n0|</code>, which must stay well below 1 (D3.15 of \
+         <a href=\"{}\">docs/derivation-steady.md</a> in the repository); it grows with the \
+         deflection d2 and so limits the theory to <b>small loads</b>.</p>",
+        esc(&repository_file("docs/derivation-steady.md"))
     );
+    match &page.validity_limit {
+        Ok(Some(lim)) => {
+            let short: Vec<String> = lim.warnings.iter().map(warning_short).collect();
+            let bracket = match lim.last_within {
+                Some(lo) => format!(
+                    "it has none at {} N and some at {} N",
+                    num(lo, SIG),
+                    num(lim.load, SIG)
+                ),
+                None => format!("it has some already at {} N", num(lim.load, SIG)),
+            };
+            let _ = writeln!(
+                o,
+                "<p id=\"validity-limit\" data-load=\"{}\">For <b>{name}</b> the exact steady \
+                 state at ε = {VALIDITY_SLIP_ANGLE_DEG}° leaves the linear validity at \
+                 <b>P ≈ {} N</b>: the library's validity warnings start there ({bracket}; \
+                 <code>tyre::steady::validity_limit</code>): {}.</p>",
+                lim.load,
+                num(lim.load, 3),
+                esc(&short.join("; "))
+            );
+        }
+        Ok(None) => {
+            let _ = writeln!(
+                o,
+                "<p id=\"validity-limit\" data-load=\"null\">For <b>{name}</b> the exact steady \
+                 state at ε = {VALIDITY_SLIP_ANGLE_DEG}° has no validity warnings at any load up \
+                 to {} N.</p>",
+                num(page.validity_search_max, SIG)
+            );
+        }
+        Err(e) => {
+            let _ = writeln!(
+                o,
+                "<p id=\"validity-limit\">The load at which {name} leaves the linear validity is \
+                 not known: {}</p>",
+                esc(e)
+            );
+        }
+    }
     match &page.characteristics {
         Ok(rows) => {
             let outside: Vec<String> = rows
@@ -231,6 +297,11 @@ fn view3d(o: &mut String, page: &Page<'_>) {
                 let _ = writeln!(o, "<p class=\"warn\">warning: {}</p>", esc(w));
             }
             o.push_str("<div id=\"viewer\"><canvas id=\"viewer-canvas\"></canvas></div>\n");
+            o.push_str(&colour_bar(m));
+            o.push_str(
+                "<p class=\"controls\"><label><input type=\"checkbox\" id=\"show-undeformed\" \
+                 checked> undeformed tyre (grey, transparent, drawn behind the deformed one)</label></p>\n",
+            );
             o.push_str("<div id=\"status\" class=\"status\">loading the 3D view…</div>\n");
             let b64 = base64::engine::general_purpose::STANDARD.encode(&m.glb);
             let _ = writeln!(
@@ -589,21 +660,178 @@ fn errata_section(o: &mut String, page: &Page<'_>) {
     let _ = writeln!(
         o,
         "<section id=\"errata\">\n<h2>Errata to the paper</h2>\n<p>The model corrects the paper \
-         where it is wrong; the full table, with what is printed, our reading and how each was \
-         verified, is <a id=\"errata-link\" href=\"{0}\">{0}</a> in the repository. Summary ({1} \
-         entries):</p>\n<ul class=\"errata\">",
-        errata::ERRATA_PATH,
-        page.errata.len()
+         where it is wrong. All {} entries of the errata table follow, whole: the place in the \
+         paper, our reading, what is printed and how it was verified (the table is \
+         <a id=\"errata-link\" href=\"{}\">{}</a> in the repository; \"script\" refers to the \
+         checks of <code>tools/steady_check.py</code> there).</p>\n<ul class=\"errata\">",
+        page.errata.len(),
+        esc(&repository_file(errata::ERRATA_PATH)),
+        errata::ERRATA_PATH
     );
-    for e in &page.errata {
+    o.push_str(&errata_items(&page.errata));
+    o.push_str("</ul>\n</section>\n");
+}
+
+/// The `<li>` of each erratum; links of the table (relative to `docs/`) go to the repository.
+fn errata_items(errata: &[errata::Erratum]) -> String {
+    let link = |target: &str| repository_file(&format!("docs/{target}"));
+    let mut o = String::new();
+    for e in errata {
         let _ = writeln!(
             o,
-            "<li data-id=\"{}\"><b>{}</b> {}: {}</li>",
-            esc(&e.id),
-            esc(&e.id),
-            esc(&e.place),
-            esc(&e.summary)
+            "<li data-id=\"{id}\"><b>{id}</b> {}: <span class=\"reading\">{}</span>\n\
+             <div class=\"detail\"><span class=\"label\">printed:</span> {}</div>\n\
+             <div class=\"detail\"><span class=\"label\">how verified:</span> {}</div></li>",
+            markup::inline(&e.place, &link),
+            markup::inline(&e.reading, &link),
+            markup::inline(&e.printed, &link),
+            markup::inline(&e.verified, &link),
+            id = esc(&e.id),
         );
     }
-    o.push_str("</ul>\n</section>\n");
+    o
+}
+
+/// `rgb(…)` of the colour map at `t` as the screen shows it (the map is in linear RGB, as
+/// glTF vertex colours are; the canvas is sRGB).
+fn colour_css(t: f64) -> String {
+    let srgb = |c: f32| {
+        let c = f64::from(c).clamp(0.0, 1.0);
+        let e = if c <= 0.003_130_8 {
+            12.92 * c
+        } else {
+            1.055 * c.powf(1.0 / 2.4) - 0.055
+        };
+        (255.0 * e).round() as u8
+    };
+    let [r, g, b] = glb::colour(t).map(srgb);
+    format!("rgb({r}, {g}, {b})")
+}
+
+/// The colour bar of the 3D view: the colour map from 0 to `max` (m, shown in mm).
+fn colour_bar(m: &Model) -> String {
+    let stops: Vec<String> = (0..=8)
+        .map(|k| {
+            let t = f64::from(k) / 8.0;
+            format!("{} {}%", colour_css(t), 100.0 * t)
+        })
+        .collect();
+    let mm = |x: f64| esc(&num(x * 1e3, 3));
+    format!(
+        "<div id=\"colour-bar\" data-min-mm=\"0\" data-max-mm=\"{}\">\
+         <span class=\"bar-label\">|u| (true scale, mm)</span>\
+         <span class=\"bar-tick\">0</span>\
+         <span id=\"colour-bar-gradient\" style=\"background: linear-gradient(to right, {})\"></span>\
+         <span class=\"bar-tick\">{}</span>\
+         <span class=\"bar-note\">data: {} to {} mm; the contact arc is tinted red</span></div>\n",
+        m.max_displacement * 1e3,
+        stops.join(", "),
+        mm(m.max_displacement),
+        mm(m.min_displacement),
+        mm(m.max_displacement)
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The HTML `s` without tags, entities decoded.
+    fn text_of_html(s: &str) -> String {
+        let mut out = String::new();
+        let mut in_tag = false;
+        for c in s.chars() {
+            match c {
+                '<' => in_tag = true,
+                '>' => in_tag = false,
+                _ if !in_tag => out.push(c),
+                _ => {}
+            }
+        }
+        out.replace("&lt;", "<")
+            .replace("&gt;", ">")
+            .replace("&quot;", "\"")
+            .replace("&#39;", "'")
+            .replace("&amp;", "&")
+    }
+
+    /// The ASCII letters and digits of `s`: what no markup conversion changes.
+    fn ascii_alnum(s: &str) -> String {
+        s.chars().filter(char::is_ascii_alphanumeric).collect()
+    }
+
+    /// A Markdown cell's ASCII letters and digits, without backslash commands and the targets
+    /// of links (outside code spans).
+    fn source_alnum(cell: &str) -> String {
+        let mut s = String::new();
+        for (k, part) in cell.split('`').enumerate() {
+            let mut rest = part;
+            while let Some(i) = rest.find("](").filter(|_| k % 2 == 0) {
+                s.push_str(&rest[..i]);
+                rest = &rest[i + 2..];
+                rest = &rest[rest.find(')').map_or(rest.len(), |j| j + 1)..];
+            }
+            s.push_str(rest);
+        }
+        let mut out = String::new();
+        let mut chars = s.chars().peekable();
+        while let Some(c) = chars.next() {
+            if c == '\\' {
+                while chars.peek().is_some_and(char::is_ascii_alphabetic) {
+                    chars.next();
+                }
+            } else if c.is_ascii_alphanumeric() {
+                out.push(c);
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn every_erratum_is_shown_whole_without_raw_markup() {
+        let all = errata::parse(errata::ERRATA_MD);
+        let html = errata_items(&all);
+        // The document does use the markup the page must not show.
+        for raw in ["^{", "_{", "\\dot"] {
+            assert!(errata::ERRATA_MD.contains(raw), "{raw}");
+        }
+        for raw in ["^{", "_{", "\\dot", "\\frac", "\\", "`", "**", "^"] {
+            assert!(!html.contains(raw), "raw {raw:?} left in the errata");
+        }
+        let items: Vec<&str> = html
+            .split("</li>")
+            .filter(|x| !x.trim().is_empty())
+            .collect();
+        assert_eq!(items.len(), all.len());
+        for (e, li) in all.iter().zip(&items) {
+            let shown = ascii_alnum(&text_of_html(li));
+            for cell in [&e.id, &e.place, &e.printed, &e.reading, &e.verified] {
+                assert!(
+                    shown.contains(&source_alnum(cell)),
+                    "{}: {cell:?} not whole in {li}",
+                    e.id
+                );
+            }
+        }
+        // Two formulas as they read: E3.1's square roots and E2.2's dotted v.
+        assert!(
+            html.contains("(n̄² − 1 + n₂/n₀)<sup>1/2</sup>]<sup>1/2</sup>"),
+            "{html}"
+        );
+        assert!(html.contains("∇<sub>v\u{307}</sub> T"));
+    }
+
+    #[test]
+    fn the_errata_link_nowhere_relative() {
+        let html = errata_items(&errata::parse(errata::ERRATA_MD));
+        let hrefs: Vec<&str> = html
+            .split("href=\"")
+            .skip(1)
+            .map(|h| &h[..h.find('"').unwrap()])
+            .collect();
+        assert!(!hrefs.is_empty());
+        for h in hrefs {
+            assert!(h.starts_with(REPOSITORY) && h.contains("/docs/"), "{h}");
+        }
+    }
 }

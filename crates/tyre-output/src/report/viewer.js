@@ -2,6 +2,15 @@
 // with three.js; orbit with the mouse (drag: rotate, wheel: zoom, right drag: pan). When the
 // model is drawn, #status says `ok: N triangles, M drawn pixels` and carries the page layout
 // (data attributes) for the browser test.
+//
+// The undeformed tyre is drawn after the deformed one, transparent, without writing depth and
+// pushed back by a polygon offset, so that where the two surfaces coincide the deformed one
+// wins (no z-fighting); #show-undeformed toggles it.
+//
+// For the browser test the page's query string may ask for a known camera and a hidden tyre:
+// `?camera=side` looks along the axle from the +x2 side at the wheel centre (the centre of the
+// undeformed torus), from the distance at which the undeformed tread circle spans SIDE_FILL of
+// the canvas height; `&hide=tyre` draws the same view without the tyre (the grid alone).
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
@@ -9,6 +18,12 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 const status = document.getElementById('status');
 const canvas = document.getElementById('viewer-canvas');
 const BACKGROUND = 0xf2f4f7;
+// Vertical field of view, degrees, and the tread circle's share of the height in `?camera=side`.
+const FOV_DEG = 35;
+const SIDE_FILL = 0.7;
+const query = new URLSearchParams(window.location.search);
+const sideCamera = query.get('camera') === 'side';
+const hideTyre = query.get('hide') === 'tyre';
 
 function rect(el) {
   const r = el.getBoundingClientRect();
@@ -21,6 +36,8 @@ function layout() {
   status.dataset.canvasRect = rect(canvas);
   const plots = document.querySelectorAll('figure.plot svg');
   status.dataset.plotRects = Array.from(plots, rect).join(';');
+  const bar = document.getElementById('colour-bar-gradient');
+  if (bar) status.dataset.colourBarRect = rect(bar);
   status.dataset.pageHeight = String(Math.ceil(document.documentElement.scrollHeight));
 }
 
@@ -51,7 +68,7 @@ if (!source) {
   sun.position.set(1.5, 2.5, 2.0);
   scene.add(sun);
   const camera = new THREE.PerspectiveCamera(
-    35, canvas.clientWidth / canvas.clientHeight, 0.005, 50);
+    FOV_DEG, canvas.clientWidth / canvas.clientHeight, 0.005, 50);
   const controls = new OrbitControls(camera, canvas);
   const render = () => renderer.render(scene, camera);
   controls.addEventListener('change', render);
@@ -61,17 +78,48 @@ if (!source) {
     const box = new THREE.Box3().setFromObject(gltf.scene);
     const centre = box.getCenter(new THREE.Vector3());
     const size = box.getSize(new THREE.Vector3()).length();
+    const undeformed = [];
+    gltf.scene.traverse((o) => {
+      if (o.isMesh && o.material.name === 'undeformed') undeformed.push(o);
+    });
+    for (const m of undeformed) {
+      m.material.depthWrite = false;
+      m.material.polygonOffset = true;
+      m.material.polygonOffsetFactor = 2;
+      m.material.polygonOffsetUnits = 4;
+      m.renderOrder = 1;
+    }
+    const toggle = document.getElementById('show-undeformed');
+    if (toggle) {
+      toggle.addEventListener('change', () => {
+        for (const m of undeformed) m.visible = toggle.checked;
+        render();
+      });
+    }
     // The ground: a grid on Y = 0 under the wheel.
     const grid = new THREE.GridHelper(size * 1.6, 16, 0x8a8f98, 0xc8ccd2);
     grid.position.set(centre.x, 0, centre.z);
     scene.add(grid);
-    // A three-quarter view from ahead, on the +x2 (axle) side, slightly from above.
-    camera.position.set(centre.x + 0.9 * size, centre.y + 0.45 * size, centre.z - 1.3 * size);
+    // The wheel centre and tread radius: from the undeformed torus (symmetric about them).
+    const rest = new THREE.Box3();
+    for (const m of undeformed) rest.expandByObject(m);
+    const wheel = rest.isEmpty() ? centre : rest.getCenter(new THREE.Vector3());
+    const tread = rest.isEmpty() ? 0 : 0.5 * (rest.max.y - rest.min.y);
+    if (sideCamera) {
+      // Along the axle from the +x2 side (glTF −Z).
+      const fit = tread / Math.tan(THREE.MathUtils.degToRad(FOV_DEG / 2)) / SIDE_FILL;
+      camera.position.set(wheel.x, wheel.y, wheel.z - fit);
+      controls.target.copy(wheel);
+    } else {
+      // A three-quarter view from ahead, on the +x2 (axle) side, slightly from above.
+      camera.position.set(centre.x + 0.9 * size, centre.y + 0.45 * size, centre.z - 1.3 * size);
+      controls.target.copy(centre);
+    }
     camera.near = size / 100;
     camera.far = size * 20;
     camera.updateProjectionMatrix();
-    controls.target.copy(centre);
     controls.update();
+    if (hideTyre) gltf.scene.visible = false;
     render();
 
     let triangles = 0;

@@ -2,7 +2,7 @@
 //! parameters, coefficients and derived quantities (as `tyre coeffs`), the characteristics
 //! against load (as `tyre characteristics`), the four steady-rolling plots of `tyre plot`
 //! (inline SVG), the time history of the `slip-step` simulation (as `tyre plot history`), the
-//! errata summary and a 3D view of the deformed tyre at the default operating point (the GLB
+//! errata (whole) and a 3D view of the deformed tyre at the default operating point (the GLB
 //! of `tyre shape`, drawn by the vendored three.js). See [`tyre_output::report`].
 
 use std::io::Write;

@@ -83,7 +83,7 @@ pub struct Page<'a> {
     pub simulation: Plot,
     /// The deformed tyre, or why it is missing.
     pub model: Result<Model, String>,
-    /// The errata summary.
+    /// The errata, shown whole.
     pub errata: Vec<errata::Erratum>,
 }
 

@@ -8,6 +8,18 @@ use tyre::steady::ValidityWarning;
 
 pub use tyre::text::significant as num;
 
+/// A value as a message quotes it: [`num`] with [`SIG`] digits, and `NaN`, `inf`, `-inf`
+/// spelled out (a message about a bad value must say what was given).
+pub fn value(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".into()
+    } else if x.is_infinite() {
+        if x > 0.0 { "inf" } else { "-inf" }.into()
+    } else {
+        num(x, SIG)
+    }
+}
+
 /// Significant digits of the tables of single values (`tyre coeffs`, `tyre steady`, the
 /// report page).
 pub const SIG: usize = 6;
@@ -163,6 +175,10 @@ mod tests {
         assert_eq!(num(-1234.56789, 6), "-1234.57");
         assert_eq!(complex(Complex64::new(1.0, -2.0), 3), "1 − 2i");
         assert_eq!(complex(Complex64::new(-1.0, -0.0), 3), "-1 + 0i");
+        assert_eq!(value(-1e-300), "-1.00000e-300");
+        assert_eq!(value(f64::NAN), "NaN");
+        assert_eq!(value(f64::NEG_INFINITY), "-inf");
+        assert_eq!(value(0.25), "0.25");
     }
 
     #[test]

@@ -157,13 +157,13 @@ impl Figure for TopView {
             .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style::INK));
 
         let free = style::colour(0);
-        chart
-            .draw_series(LineSeries::new(
-                self.x_mm.iter().copied().zip(self.y_mm.iter().copied()),
-                free.stroke_width(style::LINE_WIDTH),
-            ))?
-            .label(TREAD_LABEL)
-            .legend(style::solid_key(free));
+        style::line(
+            &mut chart,
+            self.x_mm.iter().copied().zip(self.y_mm.iter().copied()),
+            free.stroke_width(style::LINE_WIDTH),
+        )?
+        .label(TREAD_LABEL)
+        .legend(style::solid_key(free));
 
         let contact: Vec<(f64, f64)> = self
             .x_mm
@@ -192,18 +192,18 @@ impl Figure for TopView {
                 .legend(style::dashed_key(style::colour(2)));
         }
         let hot = style::colour(1);
-        chart
-            .draw_series(LineSeries::new(
-                contact.iter().copied(),
-                hot.stroke_width(3 * style::LINE_WIDTH),
-            ))?
-            .label(CONTACT_LABEL)
-            .legend(|(x, y)| {
-                PathElement::new(
-                    vec![(x, y), (x + 24, y)],
-                    style::colour(1).stroke_width(3 * style::LINE_WIDTH),
-                )
-            });
+        style::line(
+            &mut chart,
+            contact.iter().copied(),
+            hot.stroke_width(3 * style::LINE_WIDTH),
+        )?
+        .label(CONTACT_LABEL)
+        .legend(|(x, y)| {
+            PathElement::new(
+                vec![(x, y), (x + 24, y)],
+                style::colour(1).stroke_width(3 * style::LINE_WIDTH),
+            )
+        });
 
         style::legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
 

@@ -92,23 +92,19 @@ impl Figure for LateralForce {
         for (i, c) in self.curves.iter().enumerate() {
             let col = colour(i);
             let pts = || c.slip_angle_deg.iter().copied();
-            chart
-                .draw_series(LineSeries::new(
-                    pts().zip(c.f2.iter().copied()),
+            style::line(
+                &mut chart,
+                pts().zip(c.f2.iter().copied()),
+                col.mix(MODEL_ALPHA).stroke_width(MODEL_WIDTH),
+            )?
+            .label(model_label(c))
+            .legend(move |(x, y)| {
+                PathElement::new(
+                    vec![(x, y), (x + 24, y)],
                     col.mix(MODEL_ALPHA).stroke_width(MODEL_WIDTH),
-                ))?
-                .label(model_label(c))
-                .legend(move |(x, y)| {
-                    PathElement::new(
-                        vec![(x, y), (x + 24, y)],
-                        col.mix(MODEL_ALPHA).stroke_width(MODEL_WIDTH),
-                    )
-                });
-            chart
-                .draw_series(style::dashed(
-                    pts().zip(c.string_f2.iter().copied()).collect::<Vec<_>>(),
-                    col,
-                ))?
+                )
+            });
+            style::dashed_line(&mut chart, pts().zip(c.string_f2.iter().copied()), col)?
                 .label(format!(
                     "P = {} N, stretched string",
                     crate::text::num(c.load, 4)
@@ -134,14 +130,12 @@ impl Figure for LateralForce {
         for (i, c) in self.curves.iter().enumerate() {
             let col = colour(i);
             let pts = || c.slip_angle_deg.iter().copied();
-            chart.draw_series(LineSeries::new(
+            style::line(
+                &mut chart,
                 pts().zip(c.m3.iter().copied()),
                 col.mix(MODEL_ALPHA).stroke_width(MODEL_WIDTH),
-            ))?;
-            chart.draw_series(style::dashed(
-                pts().zip(c.string_m3.iter().copied()).collect::<Vec<_>>(),
-                col,
-            ))?;
+            )?;
+            style::dashed_line(&mut chart, pts().zip(c.string_m3.iter().copied()), col)?;
         }
         Ok(())
     }

@@ -147,13 +147,13 @@ impl Figure for LoadSweep {
                 }
             }
             let col = style::colour(ci);
-            chart
-                .draw_series(LineSeries::new(
-                    loads.iter().copied().zip(ys.iter().copied()),
-                    col.stroke_width(style::LINE_WIDTH),
-                ))?
-                .label(y_desc.to_string())
-                .legend(style::solid_key(col));
+            style::line(
+                &mut chart,
+                loads.iter().copied().zip(ys.iter().copied()),
+                col.stroke_width(style::LINE_WIDTH),
+            )?
+            .label(y_desc.to_string())
+            .legend(style::solid_key(col));
             chart.draw_series(
                 loads
                     .iter()

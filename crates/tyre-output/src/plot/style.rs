@@ -4,6 +4,7 @@
 use std::ops::Range;
 use std::sync::OnceLock;
 
+use plotters::chart::SeriesAnno;
 use plotters::coord::ranged1d::{AsRangedCoord, Ranged, ValueFormatter};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -141,6 +142,8 @@ where
     let mut chart = builder.build_cartesian_2d(x, y)?;
     let xr = chart.x_range();
     let yr = chart.y_range();
+    check_axis(x_desc, &xr)?;
+    check_axis(y_desc, &yr)?;
     let (xs, ys) = (xr.end - xr.start, yr.end - yr.start);
     let fx = move |v: &f64| tick(*v, xs);
     let fy = move |v: &f64| tick(*v, ys);
@@ -157,6 +160,79 @@ where
         .y_desc(y_desc)
         .draw()?;
     Ok(chart)
+}
+
+/// Largest magnitude of an axis end: beyond it the numbers are not the model's (e.g. a
+/// relaxation length of 1e16 mm from a tyre outside the model) and the tick arithmetic of
+/// `plotters` overflows.
+pub const MAX_AXIS_MAGNITUDE: f64 = 1e12;
+
+/// Refuses an axis whose ends are not finite or exceed [`MAX_AXIS_MAGNITUDE`], naming it.
+pub fn check_axis(desc: &str, range: &Range<f64>) -> Result<(), PlotError> {
+    let ok = |v: f64| v.is_finite() && v.abs() <= MAX_AXIS_MAGNITUDE;
+    if ok(range.start) && ok(range.end) && (range.end - range.start).is_finite() {
+        return Ok(());
+    }
+    Err(PlotError(format!(
+        "cannot plot: the axis {desc} spans {} to {}, not finite or beyond ±{}",
+        crate::text::value(range.start),
+        crate::text::value(range.end),
+        crate::text::num(MAX_AXIS_MAGNITUDE, 2)
+    )))
+}
+
+/// The maximal runs of finite points of `points` (a line is split where a sample is not
+/// finite: a gap, never a segment to or from NaN). Runs of one point are kept.
+pub fn finite_runs(points: impl IntoIterator<Item = (f64, f64)>) -> Vec<Vec<(f64, f64)>> {
+    let mut runs = vec![Vec::new()];
+    for (x, y) in points {
+        if x.is_finite() && y.is_finite() {
+            runs.last_mut().expect("never empty").push((x, y));
+        } else if !runs.last().expect("never empty").is_empty() {
+            runs.push(Vec::new());
+        }
+    }
+    if runs.len() > 1 && runs.last().is_some_and(Vec::is_empty) {
+        runs.pop();
+    }
+    runs
+}
+
+/// Draws the line through `points` on `chart` in `style`, split at non-finite samples
+/// ([`finite_runs`]); the annotation of the last piece (to label the line) is returned.
+pub fn line<'c, 'a: 'c, DB, CT>(
+    chart: &'c mut ChartContext<'a, DB, CT>,
+    points: impl IntoIterator<Item = (f64, f64)>,
+    style: ShapeStyle,
+) -> Result<&'c mut SeriesAnno<'a, DB>, PlotError>
+where
+    DB: DrawingBackend + 'a,
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    let mut runs = finite_runs(points);
+    let last = runs.pop().unwrap_or_default();
+    for run in runs {
+        chart.draw_series(LineSeries::new(run, style))?;
+    }
+    Ok(chart.draw_series(LineSeries::new(last, style))?)
+}
+
+/// As [`line`], dashed in `c` ([`dashed`]).
+pub fn dashed_line<'c, 'a: 'c, DB, CT>(
+    chart: &'c mut ChartContext<'a, DB, CT>,
+    points: impl IntoIterator<Item = (f64, f64)>,
+    c: RGBColor,
+) -> Result<&'c mut SeriesAnno<'a, DB>, PlotError>
+where
+    DB: DrawingBackend + 'a,
+    CT: CoordTranslate<From = (f64, f64)>,
+{
+    let mut runs = finite_runs(points);
+    let last = runs.pop().unwrap_or_default();
+    for run in runs {
+        chart.draw_series(dashed(run, c))?;
+    }
+    Ok(chart.draw_series(dashed(last, c))?)
 }
 
 /// Draws the legend of `chart` (the labelled series) at `position`.
@@ -243,4 +319,33 @@ pub fn span<'a>(series: impl IntoIterator<Item = &'a [f64]>, pad: f64) -> Range<
         return lo - d..hi + d;
     }
     lo - pad * w..hi + pad * w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lines_split_at_non_finite_samples() {
+        let nan = f64::NAN;
+        let runs = finite_runs([
+            (0.0, 1.0),
+            (1.0, nan),
+            (2.0, 3.0),
+            (3.0, 4.0),
+            (f64::INFINITY, 0.0),
+        ]);
+        assert_eq!(runs, vec![vec![(0.0, 1.0)], vec![(2.0, 3.0), (3.0, 4.0)]]);
+        assert_eq!(finite_runs([(0.0, nan)]), vec![Vec::<(f64, f64)>::new()]);
+        assert_eq!(finite_runs([(0.0, 1.0), (1.0, 2.0)]).len(), 1);
+    }
+
+    #[test]
+    fn absurd_axes_are_refused_naming_the_axis() {
+        assert!(check_axis("F₂ (N)", &(-400.0..400.0)).is_ok());
+        let e = check_axis("σ (mm)", &(0.0..1.4e16)).unwrap_err();
+        assert!(e.0.contains("σ (mm)") && e.0.contains("e16"), "{}", e.0);
+        assert!(check_axis("x", &(f64::NAN..1.0)).is_err());
+        assert!(check_axis("x", &(-1e300..1e300)).is_err());
+    }
 }

@@ -89,13 +89,13 @@ impl Figure for TreadShapePlot {
                 .label(CONTACT_LABEL)
                 .legend(style::box_key(style::CONTACT_SHADE, 0.6));
             let col = style::colour(i);
-            chart
-                .draw_series(LineSeries::new(
-                    self.alpha_deg.iter().copied().zip(ys.iter().copied()),
-                    col.stroke_width(style::LINE_WIDTH),
-                ))?
-                .label(y_desc.trim_end_matches(" (mm)").to_string())
-                .legend(style::solid_key(col));
+            style::line(
+                &mut chart,
+                self.alpha_deg.iter().copied().zip(ys.iter().copied()),
+                col.stroke_width(style::LINE_WIDTH),
+            )?
+            .label(y_desc.trim_end_matches(" (mm)").to_string())
+            .legend(style::solid_key(col));
             style::legend(&mut chart, SeriesLabelPosition::LowerRight)?;
         }
         Ok(())

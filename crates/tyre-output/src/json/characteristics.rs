@@ -25,7 +25,15 @@ pub struct CharacteristicsJson<'a> {
     tyre: &'a str,
     reading: &'static str,
     validity_slip_angle_deg: f64,
-    rows: Vec<RowJson<'a>>,
+    rows: Vec<Entry<'a>>,
+}
+
+/// A row, or a load whose steady state failed.
+#[derive(Serialize)]
+#[serde(untagged)]
+enum Entry<'a> {
+    Row(RowJson<'a>),
+    Failed { load_n: f64, error: &'a str },
 }
 
 /// The JSON object of `tyre characteristics --json` for `rows` of `tyre` under `reading`.
@@ -34,28 +42,55 @@ pub fn characteristics<'a>(
     reading: Reading,
     rows: &'a [CharacteristicsRow],
 ) -> CharacteristicsJson<'a> {
+    document(
+        tyre,
+        reading,
+        rows.iter().map(|r| Entry::Row(row_json(r))).collect(),
+    )
+}
+
+/// As [`characteristics`], a failed load (N, with the reason) keeping its place as
+/// `{"load_n": P, "error": "…"}`.
+pub fn characteristics_with_failures<'a>(
+    tyre: &'a Tyre,
+    reading: Reading,
+    results: &'a [Result<&'a CharacteristicsRow, (f64, String)>],
+) -> CharacteristicsJson<'a> {
+    let rows = results
+        .iter()
+        .map(|r| match r {
+            Ok(r) => Entry::Row(row_json(r)),
+            Err((load, error)) => Entry::Failed {
+                load_n: *load,
+                error,
+            },
+        })
+        .collect();
+    document(tyre, reading, rows)
+}
+
+fn document<'a>(tyre: &'a Tyre, reading: Reading, rows: Vec<Entry<'a>>) -> CharacteristicsJson<'a> {
     CharacteristicsJson {
         tyre: tyre.name(),
         reading: reading.name(),
         validity_slip_angle_deg: VALIDITY_SLIP_ANGLE_DEG,
-        rows: rows
-            .iter()
-            .map(|r| {
-                let c = &r.characteristics;
-                RowJson {
-                    load_n: c.load,
-                    cornering_stiffness_n_per_rad: c.cornering_stiffness,
-                    cornering_stiffness_n_per_deg: c.cornering_stiffness.to_radians(),
-                    aligning_stiffness_n_m_per_rad: c.aligning_stiffness,
-                    pneumatic_trail_m: c.pneumatic_trail,
-                    relaxation_length_m: c.relaxation_length,
-                    contact_length_m: c.contact_length,
-                    vertical_stiffness_n_per_m: c.vertical_stiffness,
-                    deflection_m: c.deflection,
-                    within_validity: r.warnings.is_empty(),
-                    warnings: &r.warnings,
-                }
-            })
-            .collect(),
+        rows,
+    }
+}
+
+fn row_json(r: &CharacteristicsRow) -> RowJson<'_> {
+    let c = &r.characteristics;
+    RowJson {
+        load_n: c.load,
+        cornering_stiffness_n_per_rad: c.cornering_stiffness,
+        cornering_stiffness_n_per_deg: c.cornering_stiffness.to_radians(),
+        aligning_stiffness_n_m_per_rad: c.aligning_stiffness,
+        pneumatic_trail_m: c.pneumatic_trail,
+        relaxation_length_m: c.relaxation_length,
+        contact_length_m: c.contact_length,
+        vertical_stiffness_n_per_m: c.vertical_stiffness,
+        deflection_m: c.deflection,
+        within_validity: r.warnings.is_empty(),
+        warnings: &r.warnings,
     }
 }

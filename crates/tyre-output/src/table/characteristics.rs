@@ -7,6 +7,20 @@ use crate::text::{num, warning_short, Table, SIG_COLUMNS};
 
 /// The table of `rows`, under `heading`, with a legend and the validity warnings.
 pub fn characteristics(rows: &[CharacteristicsRow], heading: &str) -> String {
+    let rows: Vec<LoadResult> = rows.iter().map(Ok).collect();
+    characteristics_with_failures(&rows, heading)
+}
+
+/// The characteristics at one load, or the load (N) and why its steady state failed.
+pub type LoadResult<'a> = Result<&'a CharacteristicsRow, (f64, String)>;
+
+/// The table of `results` in their order, under `heading`: as [`characteristics`], a failed
+/// load keeping its row (`FAILED` in the validity column) with the reason listed below.
+pub fn characteristics_with_failures(results: &[LoadResult], heading: &str) -> String {
+    let rows: Vec<&CharacteristicsRow> = results
+        .iter()
+        .filter_map(|r| r.as_ref().ok().copied())
+        .collect();
     let mut t = Table::new(format!(
         "{heading} (straight rolling, F1 = 0, forward; derivative at ε = 0)"
     ));
@@ -16,7 +30,17 @@ pub fn characteristics(rows: &[CharacteristicsRow], heading: &str) -> String {
     t.row([
         "N", "N/rad", "N/deg", "N·m/rad", "mm", "mm", "mm", "N/mm", "mm", "validity",
     ]);
-    for r in rows {
+    for result in results {
+        let r = match result {
+            Ok(r) => r,
+            Err((load, _)) => {
+                let mut cells = vec![num(*load, SIG_COLUMNS)];
+                cells.extend(std::iter::repeat("—".to_string()).take(8));
+                cells.push("FAILED".into());
+                t.row(cells);
+                continue;
+            }
+        };
         let c = &r.characteristics;
         t.row([
             num(c.load, SIG_COLUMNS),
@@ -39,6 +63,20 @@ pub fn characteristics(rows: &[CharacteristicsRow], heading: &str) -> String {
     out.push_str(
         "  C_Fα = ∂F2/∂ε, C_Mα = −∂M3/∂ε (aligning > 0), trail = C_Mα/C_Fα, σ_relax = relaxation length,\n  contact = r(α2 − α1), k_z = ∂P/∂(r·d2) vertical stiffness, r·d2 = deflection.\n",
     );
+    let failed: Vec<_> = results.iter().filter_map(|r| r.as_ref().err()).collect();
+    if !failed.is_empty() {
+        out.push_str(&format!(
+            "ERROR: the steady state failed at {} of {} loads:\n",
+            failed.len(),
+            results.len()
+        ));
+        for (load, reason) in &failed {
+            out.push_str(&format!(
+                "  ! P = {} N: {reason}\n",
+                num(*load, SIG_COLUMNS)
+            ));
+        }
+    }
     let outside: Vec<_> = rows.iter().filter(|r| !r.warnings.is_empty()).collect();
     if !outside.is_empty() {
         out.push_str(&format!(

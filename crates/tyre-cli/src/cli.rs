@@ -4,6 +4,7 @@ use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use tyre::steady::DEFAULT_SPEED;
+use tyre_output::text::{num, value as quote};
 
 use crate::defaults;
 
@@ -93,13 +94,13 @@ pub struct PointArgs {
         long,
         value_name = "F1",
         default_value_t = 0.0,
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub longitudinal_force: f64,
 
     /// Radius R of a circular path, m (positive: centre of the turn on the +x2, axle, side).
     /// Without it: straight rolling.
-    #[arg(long, value_name = "R", allow_negative_numbers = true)]
+    #[arg(long, value_name = "R", allow_hyphen_values = true)]
     pub path_radius: Option<f64>,
 
     /// Rolling direction (backward swaps which contact edge is leading).
@@ -116,7 +117,7 @@ pub struct PointArgs {
     #[arg(
         long,
         value_name = "F2",
-        allow_negative_numbers = true,
+        allow_hyphen_values = true,
         required_if_eq("closure", "paper")
     )]
     pub lateral_force: Option<f64>,
@@ -143,7 +144,7 @@ impl Default for PointArgs {
 #[derive(Debug, Args, Clone)]
 pub struct SteadyPointArgs {
     /// Vertical load P on the disc, N (> 0).
-    #[arg(long, value_name = "P", allow_negative_numbers = true)]
+    #[arg(long, value_name = "P", allow_hyphen_values = true)]
     pub load: f64,
 
     /// Slip angle ε between the wheel plane and the velocity of the centre, degrees (straight
@@ -152,7 +153,7 @@ pub struct SteadyPointArgs {
         long = "slip-angle-deg",
         value_name = "DEG",
         default_value_t = defaults::SLIP_ANGLE_DEG,
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub slip_angle_deg: f64,
 
@@ -161,7 +162,7 @@ pub struct SteadyPointArgs {
         long,
         value_name = "V",
         default_value_t = DEFAULT_SPEED,
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub speed: f64,
 
@@ -205,12 +206,22 @@ pub enum Sweepable {
 impl Sweepable {
     /// The values, in order.
     pub fn values(&self) -> Vec<f64> {
+        (0..self.count()).map(|i| self.value(i)).collect()
+    }
+
+    /// The number of values.
+    pub fn count(&self) -> usize {
         match *self {
-            Sweepable::Fixed(x) => vec![x],
-            Sweepable::Range { start, stop, step } => {
-                let n = range_len(start, stop, step);
-                (0..n).map(|i| start + i as f64 * step).collect()
-            }
+            Sweepable::Fixed(_) => 1,
+            Sweepable::Range { start, stop, step } => range_len(start, stop, step),
+        }
+    }
+
+    /// The `i`-th value (`i < count()`).
+    pub fn value(&self, i: usize) -> f64 {
+        match *self {
+            Sweepable::Fixed(x) => x,
+            Sweepable::Range { start, step, .. } => start + i as f64 * step,
         }
     }
 
@@ -247,15 +258,25 @@ pub fn parse_sweepable(s: &str) -> Result<Sweepable, String> {
             }
             if (stop - start) * step < 0.0 {
                 return Err(format!(
-                    "STEP {step} goes away from STOP {stop} (START {start}); use a STEP of the other sign"
+                    "STEP {} goes away from STOP {} (START {}); use a STEP of the other sign",
+                    quote(step),
+                    quote(stop),
+                    quote(start)
                 ));
             }
-            let n = ((stop - start) / step).abs();
-            if n + 1.0 > defaults::MAX_SWEEP_POINTS as f64 {
+            let n = ((stop - start) / step).abs().floor() + 1.0;
+            if n > defaults::MAX_SWEEP_POINTS as f64 {
                 return Err(format!(
-                    "the range has {} points, more than the maximum {}",
-                    n.floor() + 1.0,
-                    defaults::MAX_SWEEP_POINTS
+                    "the range has {} points (about {} s of computing at {} ms a point); the \
+                     limit is {} points (about {} s): use a larger STEP",
+                    num(n, 3),
+                    num(n * defaults::SWEEP_SECONDS_PER_POINT, 2),
+                    num(defaults::SWEEP_SECONDS_PER_POINT * 1e3, 2),
+                    defaults::MAX_SWEEP_POINTS,
+                    num(
+                        defaults::MAX_SWEEP_POINTS as f64 * defaults::SWEEP_SECONDS_PER_POINT,
+                        2
+                    )
                 ));
             }
             Ok(Sweepable::Range { start, stop, step })
@@ -321,7 +342,7 @@ pub struct CharacteristicsArgs {
         long,
         value_name = "P1,P2,...",
         value_delimiter = ',',
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub loads: Option<Vec<f64>>,
 
@@ -390,7 +411,7 @@ pub struct PlotArgs {
 
     /// Vertical load P, N, of tread-shape and contact-top-view (default 300); for
     /// lateral-force, a single load instead of `--loads`.
-    #[arg(long, value_name = "P", allow_negative_numbers = true)]
+    #[arg(long, value_name = "P", allow_hyphen_values = true)]
     pub load: Option<f64>,
 
     /// Slip angle ε, degrees, of the steady states of tread-shape and contact-top-view
@@ -398,12 +419,12 @@ pub struct PlotArgs {
     #[arg(
         long = "slip-angle-deg",
         value_name = "DEG",
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub slip_angle_deg: Option<f64>,
 
     /// Speed c of the wheel centre in the steady plots, m/s (≥ 0; default 10).
-    #[arg(long, value_name = "V", allow_negative_numbers = true)]
+    #[arg(long, value_name = "V", allow_hyphen_values = true)]
     pub speed: Option<f64>,
 
     /// The rest of the operating point (as in `tyre steady`).
@@ -420,7 +441,7 @@ pub struct PlotArgs {
         long,
         value_name = "P1,P2,...",
         value_delimiter = ',',
-        allow_negative_numbers = true
+        allow_hyphen_values = true
     )]
     pub loads: Option<Vec<f64>>,
 
@@ -439,7 +460,12 @@ pub struct PlotArgs {
 
     /// Size in pixels, WIDTHxHEIGHT (default: 900x900 lateral-force and response, 900x1050
     /// load, tread-shape and history, 1000x620 contact-top-view).
-    #[arg(long, value_name = "WxH", value_parser = parse_plot_size)]
+    #[arg(
+        long,
+        value_name = "WxH",
+        value_parser = parse_plot_size,
+        allow_hyphen_values = true
+    )]
     pub size: Option<PlotSize>,
 }
 
@@ -460,7 +486,7 @@ pub struct ShapeArgs {
 
     /// Displacement scale factor K (> 0): points are drawn at undeformed + K × displacement
     /// (default 5; 1 is true scale). Point data keep the true displacement.
-    #[arg(long, value_name = "K", allow_negative_numbers = true)]
+    #[arg(long, value_name = "K", allow_hyphen_values = true)]
     pub scale: Option<f64>,
 
     /// Mesh resolution: NPHI columns around the circumference (≥ 3), NPSI rows across the
@@ -469,6 +495,7 @@ pub struct ShapeArgs {
         long,
         value_name = "NPHI,NPSI",
         value_parser = parse_resolution,
+        allow_hyphen_values = true,
         default_value_t = defaults::SHAPE_RESOLUTION
     )]
     pub resolution: Resolution,
@@ -533,24 +560,24 @@ pub struct ScenarioArgs {
     pub scenario: Option<String>,
 
     /// Number of tread nodes N (even, ≥ 8; default: the scenario's, else 128).
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true)]
     pub nodes: Option<usize>,
 
     /// Time step, s (default: min(0.8 dt_max, ℓ0/(8 c_max)), a whole number of steps per run).
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub dt: Option<f64>,
 
     /// Damping constant c_E of the steady-state-preserving damping (D5.24), N·s/(m·rad) (≥ 0;
     /// default: the scenario's, else 60).
-    #[arg(long, value_name = "C_E", allow_negative_numbers = true)]
+    #[arg(long, value_name = "C_E", allow_hyphen_values = true)]
     pub damping: Option<f64>,
 
     /// Duration of each run, s (default: the scenario's).
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub duration: Option<f64>,
 
     /// Interval between output rows, s, rounded to whole steps (default: duration/1000).
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub output_interval: Option<f64>,
 }
 
@@ -603,7 +630,7 @@ pub struct SimulateArgs {
 
     /// Take tread snapshots every EVERY_S seconds: written to FILE-tread.csv (with --out) and
     /// the frames of --pvd.
-    #[arg(long, value_name = "EVERY_S", allow_negative_numbers = true)]
+    #[arg(long, value_name = "EVERY_S", allow_hyphen_values = true)]
     pub snapshots: Option<f64>,
 
     /// Also write the deformed sidewall at every snapshot as a ParaView time series: FILE.pvd
@@ -614,17 +641,18 @@ pub struct SimulateArgs {
 
     /// Displacement scale factor K (> 0) of the --pvd frames: points are drawn at undeformed +
     /// K × displacement (default 5; 1 is true scale). Point data keep the true displacement.
-    #[arg(
-        long,
-        value_name = "K",
-        allow_negative_numbers = true,
-        requires = "pvd"
-    )]
+    #[arg(long, value_name = "K", allow_hyphen_values = true, requires = "pvd")]
     pub scale: Option<f64>,
 
     /// Mesh of the --pvd frames: NPHI columns around the circumference (≥ 3), NPSI rows
     /// across the sidewall (odd, ≥ 3) (default 180,21).
-    #[arg(long, value_name = "NPHI,NPSI", value_parser = parse_resolution, requires = "pvd")]
+    #[arg(
+        long,
+        value_name = "NPHI,NPSI",
+        value_parser = parse_resolution,
+        allow_hyphen_values = true,
+        requires = "pvd"
+    )]
     pub resolution: Option<Resolution>,
 
     /// Print a JSON summary on standard output instead of the summary table (the CSV is then

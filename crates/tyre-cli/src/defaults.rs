@@ -45,5 +45,12 @@ pub const COARSE_RESOLUTION: Resolution = Resolution {
 /// `snapshot_interval` sets them.
 pub const PVD_FRAMES: usize = 50;
 
-/// Largest number of points of one sweep range.
-pub const MAX_SWEEP_POINTS: usize = 10_000_000;
+/// Largest number of points of one sweep range: about a minute and a half of computing at
+/// [`SWEEP_SECONDS_PER_POINT`] (a CSV of about 300 MB).
+pub const MAX_SWEEP_POINTS: usize = 1_000_000;
+
+/// Computing time of one sweep point for the estimate in the message of a range above
+/// [`MAX_SWEEP_POINTS`], s: measured 0.04 ms of CPU a point (passenger tyre, exact method,
+/// debug build of 2026-12-18 on the 2-core development machine), rounded up for a loaded
+/// machine.
+pub const SWEEP_SECONDS_PER_POINT: f64 = 1e-4;

@@ -10,6 +10,8 @@ use tyre::dynamics::{simulate, Scenario, SimOptions, SimulateError, Simulation};
 use tyre::mesh::MeshError;
 use tyre::steady::{Direction, LateralClosure, OperatingPoint, RollingTyre};
 use tyre::{MassProperties, Tyre};
+use tyre_output::file::{check_output_path, OutputFile};
+use tyre_output::text::value as quote;
 
 use crate::cli::{ClosureArg, PointArgs, ScenarioArgs, SteadyPointArgs, TyreArgs};
 use crate::defaults;
@@ -34,7 +36,8 @@ pub fn operating_point(
     // Checked here, in the unit the user typed; the library checks the radians again.
     if !(slip_angle_deg.is_finite() && slip_angle_deg.abs() < 90.0) {
         return Err(Failure::Usage(format!(
-            "--slip-angle-deg = {slip_angle_deg} deg is not valid: finite, |ε| < 90 deg"
+            "--slip-angle-deg = {} deg is not valid: finite, |ε| < 90 deg",
+            quote(slip_angle_deg)
         )));
     }
     let closure = match (point.closure, point.lateral_force) {
@@ -42,8 +45,9 @@ pub fn operating_point(
         (ClosureArg::Paper, Some(f2)) => LateralClosure::Paper { lateral_force: f2 },
         (ClosureArg::LeadingEdge, Some(f2)) => {
             return Err(Failure::Usage(format!(
-                "--lateral-force {f2} is only an input with --closure paper; under the default \
-                 --closure leading-edge the lateral force F2 is an output"
+                "--lateral-force {} is only an input with --closure paper; under the default \
+                 --closure leading-edge the lateral force F2 is an output",
+                quote(f2)
             )))
         }
         (ClosureArg::Paper, None) => {
@@ -61,6 +65,45 @@ pub fn operating_point(
         direction: Direction::from(point.direction),
         closure,
     })
+}
+
+/// Checks the values of `point` that do not depend on the tyre, naming the flag (exit status
+/// 2): finite `--load` > 0, finite `--longitudinal-force`, finite `--speed` ≥ 0, finite
+/// `--path-radius` ≠ 0 and finite `--lateral-force`, the rules of the steady solver's own
+/// check (which also bounds |R| by the tyre and the slip angle on a circle). A sweep calls it
+/// for every point before solving one.
+pub fn check_point(point: &OperatingPoint) -> Result<(), Failure> {
+    let bad = |flag: &str, value: f64, unit: &str, range: &str| {
+        Err(Failure::Usage(format!(
+            "{flag} = {} {unit} is not valid: {range}",
+            quote(value)
+        )))
+    };
+    if !(point.load.is_finite() && point.load > 0.0) {
+        return bad("--load", point.load, "N", "must be finite and > 0");
+    }
+    if !point.longitudinal_force.is_finite() {
+        return bad(
+            "--longitudinal-force",
+            point.longitudinal_force,
+            "N",
+            "must be finite",
+        );
+    }
+    if !(point.speed.is_finite() && point.speed >= 0.0) {
+        return bad("--speed", point.speed, "m/s", "must be finite and ≥ 0");
+    }
+    if let Some(radius) = point.path_radius {
+        if !(radius.is_finite() && radius != 0.0) {
+            return bad("--path-radius", radius, "m", "must be finite and not 0");
+        }
+    }
+    if let LateralClosure::Paper { lateral_force } = point.closure {
+        if !lateral_force.is_finite() {
+            return bad("--lateral-force", lateral_force, "N", "must be finite");
+        }
+    }
+    Ok(())
 }
 
 /// The operating point of `tyre steady` / `tyre shape` options.
@@ -155,7 +198,8 @@ pub fn run_simulation(
                     format!(" {unit}")
                 };
                 return Failure::Usage(format!(
-                    "{flag} {value}{unit} is not valid: valid range is {range}"
+                    "{flag} {}{unit} is not valid: valid range is {range}",
+                    quote(*value)
                 ));
             }
         }
@@ -188,9 +232,23 @@ pub fn mesh_failure(e: MeshError) -> Failure {
             field,
             value,
             range,
-        } if matches!(field, "scale" | "n_phi" | "n_psi" | "n_phi × n_psi") => {
-            Failure::Usage(format!("{} = {value} is not valid: {range}", flag(field)))
-        }
+        } if matches!(field, "scale" | "n_phi" | "n_psi" | "n_phi × n_psi") => Failure::Usage(
+            format!("{} = {} is not valid: {range}", flag(field), quote(value)),
+        ),
         other => Failure::Other(anyhow::Error::new(other)),
     }
+}
+
+/// The output file of `flag`: the path checked ([`check_output_path`]: one of `extensions`,
+/// case-insensitive, in a folder that exists) and its atomic writer created, before any work.
+/// Either failure is a usage error naming the flag (exit status 2).
+pub fn output_file(flag: &str, path: &Path, extensions: &[&str]) -> Result<OutputFile, Failure> {
+    check_output_path(flag, path, extensions).map_err(Failure::Usage)?;
+    OutputFile::create(path).map_err(|e| Failure::Usage(format!("{flag}: {e}")))
+}
+
+/// Commits `file` (renames it to its final path); a failure is not the user's (exit status 1).
+pub fn commit(file: OutputFile) -> Result<(), Failure> {
+    file.commit()
+        .map_err(|e| Failure::Other(anyhow::anyhow!(e)))
 }

@@ -170,10 +170,27 @@ fn csv(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
         .split(',')
         .map(String::from)
         .collect();
-    let rows = lines
-        .map(|l| l.split(',').map(String::from).collect())
-        .collect();
+    let rows = lines.map(csv_fields).collect();
     (header, rows)
+}
+
+/// The fields of one CSV line, a quoted field (RFC 4180, `""` for a quote) as one.
+fn csv_fields(line: &str) -> Vec<String> {
+    let mut fields = vec![String::new()];
+    let mut quoted = false;
+    let mut chars = line.chars().peekable();
+    while let Some(c) = chars.next() {
+        match c {
+            '"' if quoted && chars.peek() == Some(&'"') => {
+                chars.next();
+                fields.last_mut().unwrap().push('"');
+            }
+            '"' => quoted = !quoted,
+            ',' if !quoted => fields.push(String::new()),
+            c => fields.last_mut().unwrap().push(c),
+        }
+    }
+    fields
 }
 
 #[test]
@@ -221,7 +238,17 @@ fn sweep_writes_the_out_file_and_keeps_failed_points() {
     let dir = TempDir::new();
     let path = dir.0.join("sweep.csv");
     let out = tyre()
-        .args(["sweep", "--load", "-100:300:100", "--slip-angle-deg", "1"])
+        // Speeds of 1e300 m/s are valid inputs the solver fails at (a negative load is
+        // refused before the sweep, issue 15).
+        .args([
+            "sweep",
+            "--load",
+            "300",
+            "--speed",
+            "1e300:0:-2.5e299",
+            "--slip-angle-deg",
+            "1",
+        ])
         .arg("--out")
         .arg(&path)
         .assert()
@@ -230,7 +257,7 @@ fn sweep_writes_the_out_file_and_keeps_failed_points() {
         .clone();
     assert!(out.stdout.is_empty());
     let stderr = String::from_utf8(out.stderr).unwrap();
-    assert!(stderr.contains("2 of 5 points failed"), "{stderr}");
+    assert!(stderr.contains("4 of 5 points failed"), "{stderr}");
     let text = std::fs::read_to_string(&path).unwrap();
     let (header, rows) = csv(&text);
     assert_eq!(rows.len(), 5, "{text}");

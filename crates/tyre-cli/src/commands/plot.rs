@@ -8,20 +8,24 @@ use tyre_output::plot::Format;
 use crate::cli::PlotArgs;
 use crate::error::Failure;
 use crate::figures::picture;
-use crate::inputs::load_tyre;
+use crate::inputs::{commit, load_tyre, output_file};
 
 /// Runs `tyre plot`.
 pub fn run(args: &PlotArgs) -> Result<(), Failure> {
     let format = Format::from_path(&args.out).map_err(Failure::Usage)?;
+    let file = output_file("--out", &args.out, &["svg", "png"])?;
     let tyre = load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
     let size = args.size.map(|s| (s.width, s.height));
     let picture = picture(args, &tyre, &rolling)?;
-    picture.render(&args.out, format, size).map_err(|e| {
-        Failure::Other(anyhow::anyhow!(
-            "cannot draw the picture {}: {e}",
-            args.out.display()
-        ))
-    })
+    picture
+        .render(file.temp_path(), format, size)
+        .map_err(|e| {
+            Failure::Other(anyhow::anyhow!(
+                "cannot draw the picture {}: {e}",
+                args.out.display()
+            ))
+        })?;
+    commit(file)
 }

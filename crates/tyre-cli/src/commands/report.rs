@@ -23,7 +23,7 @@ use crate::cli::{PlotArgs, PlotKind, PointArgs, ReportArgs, ScenarioArgs, TyreAr
 use crate::defaults;
 use crate::error::Failure;
 use crate::figures::picture;
-use crate::inputs::{load_tyre, operating_point};
+use crate::inputs::{commit, load_tyre, operating_point, output_file};
 
 /// Load of the 3D view, N (the default operating point of `tyre plot tread-shape`).
 const VIEW_LOAD: f64 = DEFAULT_LOAD;
@@ -209,6 +209,7 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
 
 /// Runs `tyre report`.
 pub fn run(args: &ReportArgs) -> Result<(), Failure> {
+    let mut file = output_file("--html", &args.html, &["html", "htm"])?;
     let tyre = load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
@@ -232,7 +233,9 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
         errata: errata::parse(errata::ERRATA_MD),
     };
     let html = report::html(&page);
-    std::fs::write(&args.html, &html).map_err(|e| Failure::write(e, &args.html))?;
+    file.write_all(html.as_bytes())
+        .map_err(|e| Failure::write(e, &args.html))?;
+    commit(file)?;
 
     let mut out = std::io::stdout().lock();
     writeln!(

@@ -13,12 +13,13 @@ use tyre_output::text::{num, warning_line, SIG, SIG_COLUMNS};
 use crate::cli::ShapeArgs;
 use crate::defaults;
 use crate::error::Failure;
-use crate::inputs::{load_tyre, mesh_failure, point_of};
+use crate::inputs::{load_tyre, mesh_failure, output_file, point_of};
 
 /// Runs `tyre shape`.
 pub fn run(args: &ShapeArgs) -> Result<(), Failure> {
     // Check what is cheap before solving.
     let format = Format::from_path(&args.out).map_err(Failure::Usage)?;
+    let file = output_file("--out", &args.out, &["vtu", "glb"])?;
     let (scale, defaulted) = match args.scale {
         Some(k) => (k, false),
         None => (defaults::SHAPE_SCALE, true),
@@ -33,7 +34,7 @@ pub fn run(args: &ShapeArgs) -> Result<(), Failure> {
     let sidewall = Sidewall::new(tyre.geometry(), reading);
     let surface = mesh::deformed_sidewall(tyre.geometry(), &sidewall, &state, n_phi, n_psi, scale)
         .map_err(mesh_failure)?;
-    export::write(&surface, format, &args.out).map_err(Failure::Other)?;
+    export::write(&surface, format, file).map_err(Failure::Other)?;
 
     let r = tyre.geometry().tread_radius();
     let max = surface.max_displacement();

@@ -10,7 +10,6 @@
 //! terminal.
 
 use std::fmt::Write as _;
-use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};
 
@@ -19,13 +18,14 @@ use tyre::mesh::{self, SurfaceMesh};
 use tyre::steady::RollingTyre;
 use tyre::{Reading, Sidewall, Tyre};
 use tyre_output::export::pvd::{self, Frame};
+use tyre_output::file::OutputFile;
 use tyre_output::text::{lowercase_extension, num, SIG};
 use tyre_output::{csv, json, table};
 
 use crate::cli::{Resolution, SimulateArgs};
 use crate::defaults;
 use crate::error::Failure;
-use crate::inputs::{load_tyre, mesh_failure, run_simulation, scenario_of};
+use crate::inputs::{commit, load_tyre, mesh_failure, output_file, run_simulation, scenario_of};
 
 /// `FILE.csv` → `FILE-suffix.csv`.
 fn sibling(out: &Path, suffix: &str) -> PathBuf {
@@ -58,6 +58,17 @@ impl PvdOutput {
                 "--pvd {}: the time series is written as FILE.pvd (a ParaView collection of \
                  .vtu frames); use a name ending in .pvd",
                 path.display()
+            )));
+        }
+        // The collection's folder must be writable (the probe is removed on drop) and the
+        // frame folder FILE/ must not be a file.
+        drop(output_file("--pvd", path, &["pvd"])?);
+        let frames = path.with_extension("");
+        if frames.exists() && !frames.is_dir() {
+            return Err(Failure::Usage(format!(
+                "--pvd {}: the frames go to the folder {}, which is a file",
+                path.display(),
+                frames.display()
             )));
         }
         let out = PvdOutput {
@@ -209,10 +220,14 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
                 .into(),
         ));
     }
+    let out_file = match &args.out {
+        Some(path) => Some(output_file("--out", path, &["csv"])?),
+        None => None,
+    };
+    let pvd_out = PvdOutput::of(args)?;
     let tyre = load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
-    let pvd_out = PvdOutput::of(args)?;
     // Snapshots: --snapshots, else the scenario's; --pvd needs some, by default
     // defaults::PVD_FRAMES over the run.
     let snapshot_interval = args.snapshots.or(scenario.snapshot_interval()).or_else(|| {
@@ -228,34 +243,35 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
         snapshot_interval,
     )?;
 
-    let write_file = |path: &Path, f: &dyn Fn(&mut dyn Write) -> std::io::Result<()>| {
-        let wrap = |e: std::io::Error| Failure::write(e, path);
-        let mut w = BufWriter::new(File::create(path).map_err(wrap)?);
-        f(&mut w).map_err(wrap)?;
-        w.flush().map_err(wrap)
+    let write_file = |mut file: OutputFile, f: &dyn Fn(&mut dyn Write) -> std::io::Result<()>| {
+        let path = file.path().to_path_buf();
+        f(&mut file).map_err(|e| Failure::write(e, &path))?;
+        commit(file)
     };
+    let sibling_file =
+        |path: &Path| OutputFile::create(path).map_err(|e| Failure::Other(anyhow::anyhow!(e)));
     let mut files = Vec::new();
-    match &args.out {
-        Some(path) => {
-            write_file(path, &|w| csv::simulation::histories(w, &sim))?;
+    match (&args.out, out_file) {
+        (Some(path), Some(file)) => {
+            write_file(file, &|w| csv::simulation::histories(w, &sim))?;
             files.push(path.clone());
             if args.snapshots.is_some() {
                 let p = sibling(path, "tread");
-                write_file(&p, &|w| csv::simulation::tread(w, &sim))?;
+                write_file(sibling_file(&p)?, &|w| csv::simulation::tread(w, &sim))?;
                 files.push(p);
             }
             if sim.frequency_response().is_some() {
                 let p = sibling(path, "response");
-                write_file(&p, &|w| csv::simulation::response(w, &sim))?;
+                write_file(sibling_file(&p)?, &|w| csv::simulation::response(w, &sim))?;
                 files.push(p);
             }
         }
-        None if !args.json => {
+        _ if !args.json => {
             let mut out = BufWriter::new(std::io::stdout().lock());
             csv::simulation::histories(&mut out, &sim)?;
             out.flush()?;
         }
-        None => {}
+        _ => {}
     }
     let mut notes = Vec::new();
     if let Some(p) = &pvd_out {

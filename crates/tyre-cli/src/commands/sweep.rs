@@ -1,25 +1,34 @@
 //! `tyre sweep`: steady states over a range of slip angles, loads or speeds, as CSV.
 //!
-//! Exactly one of `--slip-angle-deg`, `--load`, `--speed` is a range `START:STOP:STEP`; the
-//! points are solved in parallel (rayon) and written in order. A point that fails gets a row
-//! with empty values and the error in the `warnings` column; the sweep goes on, the exit status
-//! stays 0 and the number of failed points is printed on standard error.
+//! Exactly one of `--slip-angle-deg`, `--load`, `--speed` is a range `START:STOP:STEP` (at
+//! most [`defaults::MAX_SWEEP_POINTS`] points). Every value, fixed or swept, is checked before
+//! any point is solved, and `--out` is created (atomically, [`tyre_output::file`]) before the
+//! work. The points are solved in parallel (rayon) in chunks of [`CHUNK_POINTS`], each chunk
+//! written in order as it completes, so memory does not grow with the point count. A point that
+//! fails gets a row with empty values and the error in the `warnings` column; the sweep goes
+//! on and the number of failed points is printed on standard error. When every point failed
+//! the exit status is 2 if the failures are the inputs' (e.g. a path radius the tyre cannot
+//! roll on), else 1.
 
 use std::io::{IsTerminal, Write};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
-use tyre::steady::{self, RollingTyre, SteadyMethod, DEFAULT_SPEED};
+use tyre::steady::{self, OperatingPoint, RollingTyre, SteadyError, SteadyMethod, DEFAULT_SPEED};
 use tyre::Reading;
 use tyre_output::csv::sweep::{row as csv_row, CIRCLE_HEADER, HEADER};
 
 use crate::cli::{SweepArgs, Sweepable};
 use crate::defaults;
 use crate::error::Failure;
-use crate::inputs::{load_tyre, operating_point};
+use crate::inputs::{check_point, commit, load_tyre, operating_point, output_file};
 
 /// Progress bar only for sweeps longer than this (and only on a terminal).
 const PROGRESS_MIN_POINTS: usize = 200;
+
+/// Points solved in parallel and then written together: enough to keep both cores busy, few
+/// enough that the rows held at once stay small (about 300 kB).
+pub const CHUNK_POINTS: usize = 1000;
 
 /// Runs `tyre sweep`.
 pub fn run(args: &SweepArgs) -> Result<(), Failure> {
@@ -45,25 +54,42 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         }));
     }
 
+    // The point of index i (the swept input takes its i-th value, the others are fixed).
+    let count = slip.count() * load.count() * speed.count();
+    let inputs_at = |i: usize| {
+        (
+            slip.value(i % slip.count()),
+            load.value(i % load.count()),
+            speed.value(i % speed.count()),
+        )
+    };
+    let point_at = |i: usize| -> Result<((f64, f64, f64), OperatingPoint), Failure> {
+        let (e, p, c) = inputs_at(i);
+        let point = operating_point(p, e, c, &args.point)?;
+        check_point(&point)?;
+        Ok(((e, p, c), point))
+    };
+    // Every point, checked before any work: the fixed values and every value of the range.
+    for i in 0..count {
+        point_at(i)?;
+    }
+    let mut file = match &args.out {
+        Some(path) => Some(output_file("--out", path, &["csv"])?),
+        None => None,
+    };
+    let mut stdout = std::io::stdout().lock();
+    let out: &mut dyn Write = match &mut file {
+        Some(f) => f,
+        None => &mut stdout,
+    };
+
     let tyre = load_tyre(&args.tyre)?;
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
     let method = SteadyMethod::from(args.point.method);
-    // Checks --closure / --lateral-force once, before any work.
-    operating_point(1.0, 0.0, 0.0, &args.point)?;
 
-    let mut points = Vec::new();
-    for &e in &slip.values() {
-        for &p in &load.values() {
-            for &c in &speed.values() {
-                points.push((e, p, c));
-            }
-        }
-    }
-
-    let progress = if std::io::stderr().is_terminal() && points.len() > PROGRESS_MIN_POINTS {
-        let bar =
-            ProgressBar::with_draw_target(Some(points.len() as u64), ProgressDrawTarget::stderr());
+    let progress = if std::io::stderr().is_terminal() && count > PROGRESS_MIN_POINTS {
+        let bar = ProgressBar::with_draw_target(Some(count as u64), ProgressDrawTarget::stderr());
         if let Ok(style) =
             ProgressStyle::with_template("{bar:40} {pos}/{len} points  {elapsed} (ETA {eta})")
         {
@@ -74,54 +100,72 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         None
     };
 
-    // Each point becomes its CSV row inside the parallel map, so that the (large) steady
-    // states, with their sampled tread shapes, are dropped at once.
     let circle = args.point.path_radius.is_some();
-    let rows: Vec<(String, Option<String>)> = points
-        .par_iter()
-        .map(|&(e, p, c)| {
-            let point = operating_point(p, e, c, &args.point).expect("checked before the sweep");
-            let r = steady::solve(&rolling, &point, method);
-            if let Some(bar) = &progress {
-                bar.inc(1);
+    let write_err = |e: std::io::Error| match &args.out {
+        Some(path) => Failure::write(e, path),
+        None => Failure::from(e),
+    };
+    let mut header = String::from(HEADER);
+    if circle {
+        header.push(',');
+        header.push_str(CIRCLE_HEADER);
+    }
+    header.push_str(",warnings\n");
+    out.write_all(header.as_bytes()).map_err(write_err)?;
+
+    let mut failed = 0usize;
+    let mut input_failures = 0usize;
+    let mut first_error: Option<String> = None;
+    for start in (0..count).step_by(CHUNK_POINTS) {
+        let chunk = (start..count.min(start + CHUNK_POINTS))
+            .map(point_at)
+            .collect::<Result<Vec<_>, _>>()?;
+        // Each point becomes its CSV row inside the parallel map, so that the (large) steady
+        // states, with their sampled tread shapes, are dropped at once.
+        let rows: Vec<(String, Option<String>, bool)> = chunk
+            .par_iter()
+            .map(|(inputs, point)| {
+                let r = steady::solve(&rolling, point, method);
+                if let Some(bar) = &progress {
+                    bar.inc(1);
+                }
+                let input_error = matches!(
+                    r,
+                    Err(SteadyError::InvalidInput { .. } | SteadyError::UnsuitableTyre { .. })
+                );
+                let (row, error) = csv_row(*inputs, &r, circle);
+                (row, error, input_error)
+            })
+            .collect();
+        for (row, error, input_error) in rows {
+            out.write_all(row.as_bytes()).map_err(write_err)?;
+            if let Some(e) = error {
+                failed += 1;
+                input_failures += usize::from(input_error);
+                first_error.get_or_insert(e);
             }
-            csv_row((e, p, c), &r, circle)
-        })
-        .collect();
+        }
+    }
     if let Some(bar) = progress {
         bar.finish_and_clear();
     }
-
-    let mut text = String::with_capacity(rows.iter().map(|r| r.0.len()).sum::<usize>() + 200);
-    text.push_str(HEADER);
-    if circle {
-        text.push(',');
-        text.push_str(CIRCLE_HEADER);
+    out.flush().map_err(write_err)?;
+    if let Some(f) = file {
+        commit(f)?;
     }
-    text.push_str(",warnings\n");
-    let mut failed = 0usize;
-    let mut first_error = None;
-    for (row, error) in &rows {
-        text.push_str(row);
-        if let Some(e) = error {
-            failed += 1;
-            first_error.get_or_insert(e.as_str());
-        }
-    }
-
-    match &args.out {
-        Some(path) => std::fs::write(path, &text).map_err(|e| Failure::write(e, path))?,
-        None => {
-            let mut out = std::io::stdout().lock();
-            out.write_all(text.as_bytes())?;
-            out.flush()?;
-        }
+    let first = first_error.unwrap_or_default();
+    if failed == count {
+        let message = format!("all {failed} points of the sweep failed; first: {first}");
+        return Err(if input_failures == failed {
+            Failure::Usage(message)
+        } else {
+            Failure::Other(anyhow::anyhow!(message))
+        });
     }
     if failed > 0 {
         eprintln!(
-            "warning: {failed} of {} points failed (rows with empty values; the error is in the warnings column); first: {}",
-            points.len(),
-            first_error.unwrap_or_default()
+            "warning: {failed} of {} points failed (rows with empty values; the error is in the warnings column); first: {first}",
+            count,
         );
     }
     Ok(())

@@ -6,9 +6,12 @@ pub mod glb;
 pub mod pvd;
 pub mod vtu;
 
+use std::io::Write as _;
 use std::path::Path;
 
 use tyre::mesh::SurfaceMesh;
+
+use crate::file::{io_message, OutputFile};
 
 /// A 3D output format, chosen by the file extension.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,15 +43,16 @@ impl Format {
     }
 }
 
-/// Writes `mesh` to `path` in `format`.
-pub fn write(mesh: &SurfaceMesh, format: Format, path: &Path) -> anyhow::Result<()> {
+/// Writes `mesh` in `format` into `file` and commits it (see [`crate::file`]).
+pub fn write(mesh: &SurfaceMesh, format: Format, mut file: OutputFile) -> anyhow::Result<()> {
+    let path = file.path().to_path_buf();
     match format {
-        Format::Vtu => vtu::write(mesh, path),
+        Format::Vtu => vtu::write(mesh, &mut file)?,
         Format::Glb => {
             let bytes = glb::encode(mesh)?;
-            std::fs::write(path, bytes).map_err(|e| {
-                anyhow::Error::new(e).context(format!("cannot write {}", path.display()))
-            })
+            file.write_all(&bytes)
+                .map_err(|e| anyhow::anyhow!(io_message("write", &path, &e)))?;
         }
     }
+    file.commit().map_err(anyhow::Error::msg)
 }

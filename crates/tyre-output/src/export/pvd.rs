@@ -5,7 +5,9 @@
 //! Layout: `DIR/STEM.pvd` and the frames `DIR/STEM/STEM_0000.vtu`, `STEM_0001.vtu`, … (four
 //! digits, more when there are more frames), referenced from the `.pvd` by relative paths
 //! (`STEM/STEM_0000.vtu`), so the collection can be moved together with its folder. An
-//! existing folder is reused: the frames are overwritten, other files in it are left alone.
+//! existing folder is reused: the frames are overwritten, other files in it are left alone; the
+//! folder's parent must exist. Every file is written atomically ([`crate::file`]), the collection
+//! last, so a failed or killed run leaves no partial frame and no collection.
 //!
 //! Frame: each [`SurfaceMesh`] is in the frame of the [`tyre::mesh`] docs at its instant (origin
 //! on the ground under the wheel centre, x along the wheel's heading, z up); the files hold
@@ -29,12 +31,14 @@
 //! with `timestep` in seconds (shortest decimal that reads back as the same `f64`).
 
 use std::fmt::Write as _;
+use std::io::Write as _;
 use std::path::{Path, PathBuf};
 
-use anyhow::{bail, Context as _};
+use anyhow::bail;
 use tyre::mesh::SurfaceMesh;
 
 use super::vtu;
+use crate::file::{io_message, OutputFile};
 use crate::text::esc;
 
 /// One instant of a simulation.
@@ -147,20 +151,26 @@ pub fn write_series(frames: &[Frame], pvd_path: &Path) -> anyhow::Result<Vec<Pat
         bail!("{}: the file name must be UTF-8", pvd_path.display());
     };
     let folder = pvd_path.with_file_name(stem);
-    std::fs::create_dir_all(&folder)
-        .with_context(|| format!("cannot create the folder {}", folder.display()))?;
+    if !folder.is_dir() {
+        std::fs::create_dir(&folder)
+            .map_err(|e| anyhow::anyhow!(io_message("create the folder", &folder, &e)))?;
+    }
     let mut written = Vec::with_capacity(frames.len());
     let mut relative = Vec::with_capacity(frames.len());
     for (k, frame) in frames.iter().enumerate() {
         let name = frame_name(stem, k, frames.len());
         let path = folder.join(&name);
-        vtu::write(&frame.world_mesh(), &path)?;
+        let mut file = OutputFile::create(&path).map_err(anyhow::Error::msg)?;
+        vtu::write(&frame.world_mesh(), &mut file)?;
+        file.commit().map_err(anyhow::Error::msg)?;
         relative.push(format!("{stem}/{name}"));
         written.push(path);
     }
     let times: Vec<f64> = frames.iter().map(|f| f.time).collect();
-    std::fs::write(pvd_path, collection_xml(&times, &relative))
-        .with_context(|| format!("cannot write {}", pvd_path.display()))?;
+    let mut file = OutputFile::create(pvd_path).map_err(anyhow::Error::msg)?;
+    file.write_all(collection_xml(&times, &relative).as_bytes())
+        .map_err(|e| anyhow::anyhow!(io_message("write", pvd_path, &e)))?;
+    file.commit().map_err(anyhow::Error::msg)?;
     Ok(written)
 }
 

@@ -11,9 +11,8 @@
 //! In ParaView, "Warp By Vector" with `displacement` on a copy whose points are set from
 //! `undeformed` gives any other scale; the undeformed tyre is `undeformed` itself.
 
-use std::path::Path;
+use std::io::Write;
 
-use anyhow::Context as _;
 use tyre::mesh::SurfaceMesh;
 use vtkio::model::{
     Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, IOBuffer, UnstructuredGridPiece,
@@ -73,9 +72,9 @@ pub fn model(mesh: &SurfaceMesh) -> Vtk {
     }
 }
 
-/// Writes `mesh` as a `.vtu` file.
-pub fn write(mesh: &SurfaceMesh, path: &Path) -> anyhow::Result<()> {
+/// Writes `mesh` as VTK XML into `writer` (the format is not re-derived from a path).
+pub fn write(mesh: &SurfaceMesh, writer: impl Write) -> anyhow::Result<()> {
     model(mesh)
-        .export(path)
-        .with_context(|| format!("cannot write {}", path.display()))
+        .write_xml(writer)
+        .map_err(|e| anyhow::anyhow!("cannot encode the VTK XML: {e}"))
 }

@@ -398,3 +398,45 @@ fn characteristics_names_each_bad_load_and_keeps_the_failed_rows() {
     assert_eq!(rows.len(), 3);
     assert!(rows[1]["error"].is_string() && rows[2]["cornering_stiffness_n_per_rad"].is_number());
 }
+
+#[test]
+fn plots_of_a_tyre_outside_the_model_do_not_panic() {
+    // n3 → 0⁺ is accepted as stable; its relaxation length is 1e16 mm and the drawn points
+    // overflowed plotters' pixel arithmetic (a panic in the report).
+    let dir = TempDir::new();
+    let tyre_file = dir.write(
+        "n3tiny.toml",
+        "name = \"n3tiny\"\n[geometry]\na = 0.2285\nb = 0.085\npsi0_deg = 116.6\n[inflation]\n\
+         pressure = 2.2e5\n[mass]\ntread_density = 2.0\nwheel_mass = 20.0\ninertia_axle = 0.9\n\
+         inertia_vertical = 0.5\n[coefficients]\nn0 = -134.9\nn1 = 6466\nn2 = 1024\nn3 = 1e-12\n\
+         n12 = -89.5\n",
+    );
+    let html = dir.0.join("r.html");
+    let (rc, _, err) = run(&[
+        "report",
+        "--tyre",
+        tyre_file.to_str().unwrap(),
+        "--html",
+        html.to_str().unwrap(),
+    ]);
+    assert_ne!(rc, 101, "{err}");
+    for kind in ["contact-top-view", "tread-shape"] {
+        let out = dir.0.join(format!("{kind}.svg"));
+        let (rc, _, err) = run(&[
+            "plot",
+            kind,
+            "--tyre",
+            tyre_file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_ne!(rc, 101, "{kind}: {err}");
+        if rc != 0 {
+            assert!(
+                err.contains("cannot plot") || err.contains("cannot draw"),
+                "{kind}: {err}"
+            );
+            assert!(!out.exists(), "{kind}: no picture under the final name");
+        }
+    }
+}

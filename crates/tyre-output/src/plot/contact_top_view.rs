@@ -183,13 +183,13 @@ impl Figure for TopView {
                 x0 = x0.max(xa.min(xb));
                 x1 = x1.min(xa.max(xb));
             }
-            chart
-                .draw_series(style::dashed(
-                    vec![(x0, cy + slope * (x0 - cx)), (x1, cy + slope * (x1 - cx))],
-                    style::colour(2),
-                ))?
-                .label(TRAVEL_LABEL)
-                .legend(style::dashed_key(style::colour(2)));
+            style::dashed_line(
+                &mut chart,
+                [(x0, cy + slope * (x0 - cx)), (x1, cy + slope * (x1 - cx))],
+                style::colour(2),
+            )?
+            .label(TRAVEL_LABEL)
+            .legend(style::dashed_key(style::colour(2)));
         }
         let hot = style::colour(1);
         style::line(

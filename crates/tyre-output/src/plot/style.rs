@@ -198,17 +198,45 @@ pub fn finite_runs(points: impl IntoIterator<Item = (f64, f64)>) -> Vec<Vec<(f64
     runs
 }
 
-/// Draws the line through `points` on `chart` in `style`, split at non-finite samples
-/// ([`finite_runs`]); the annotation of the last piece (to label the line) is returned.
-pub fn line<'c, 'a: 'c, DB, CT>(
-    chart: &'c mut ChartContext<'a, DB, CT>,
+/// Farthest a drawn point may lie outside the chart, in spans of its axis: farther points are
+/// off the picture anyway, and their pixel coordinates would overflow `plotters`' integers.
+const MAX_SPANS_OUTSIDE: f64 = 1e3;
+
+/// `points` with those not finite or farther than [`MAX_SPANS_OUTSIDE`] outside the chart's
+/// ranges replaced by NaN (so that [`finite_runs`] splits the line there).
+fn drawable(
+    x: Range<f64>,
+    y: Range<f64>,
+    points: impl IntoIterator<Item = (f64, f64)>,
+) -> impl Iterator<Item = (f64, f64)> {
+    let near = |v: f64, r: &Range<f64>| {
+        let (lo, hi) = (r.start.min(r.end), r.start.max(r.end));
+        let w = (hi - lo) * MAX_SPANS_OUTSIDE;
+        v >= lo - w && v <= hi + w
+    };
+    points.into_iter().map(move |(a, b)| {
+        if near(a, &x) && near(b, &y) {
+            (a, b)
+        } else {
+            (f64::NAN, f64::NAN)
+        }
+    })
+}
+
+/// Draws the line through `points` on `chart` in `style`, split at non-finite samples and at
+/// points far off the chart ([`finite_runs`]); the annotation of the last piece (to label the
+/// line) is returned.
+pub fn line<'c, 'a: 'c, DB, X, Y>(
+    chart: &'c mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     points: impl IntoIterator<Item = (f64, f64)>,
     style: ShapeStyle,
 ) -> Result<&'c mut SeriesAnno<'a, DB>, PlotError>
 where
     DB: DrawingBackend + 'a,
-    CT: CoordTranslate<From = (f64, f64)>,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
 {
+    let points = drawable(chart.x_range(), chart.y_range(), points);
     let mut runs = finite_runs(points);
     let last = runs.pop().unwrap_or_default();
     for run in runs {
@@ -218,15 +246,17 @@ where
 }
 
 /// As [`line`], dashed in `c` ([`dashed`]).
-pub fn dashed_line<'c, 'a: 'c, DB, CT>(
-    chart: &'c mut ChartContext<'a, DB, CT>,
+pub fn dashed_line<'c, 'a: 'c, DB, X, Y>(
+    chart: &'c mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     points: impl IntoIterator<Item = (f64, f64)>,
     c: RGBColor,
 ) -> Result<&'c mut SeriesAnno<'a, DB>, PlotError>
 where
     DB: DrawingBackend + 'a,
-    CT: CoordTranslate<From = (f64, f64)>,
+    X: Ranged<ValueType = f64>,
+    Y: Ranged<ValueType = f64>,
 {
+    let points = drawable(chart.x_range(), chart.y_range(), points);
     let mut runs = finite_runs(points);
     let last = runs.pop().unwrap_or_default();
     for run in runs {
@@ -338,6 +368,11 @@ mod tests {
         assert_eq!(runs, vec![vec![(0.0, 1.0)], vec![(2.0, 3.0), (3.0, 4.0)]]);
         assert_eq!(finite_runs([(0.0, nan)]), vec![Vec::<(f64, f64)>::new()]);
         assert_eq!(finite_runs([(0.0, 1.0), (1.0, 2.0)]).len(), 1);
+        // A point 1e16 off a chart of span 2 is dropped (its pixel would overflow).
+        let kept: Vec<_> = drawable(-1.0..1.0, 0.0..2.0, [(0.0, 1.0), (0.5, 1.4e16), (1.0, 1.0)])
+            .map(|(x, _)| x.is_finite())
+            .collect();
+        assert_eq!(kept, [true, false, true]);
     }
 
     #[test]

@@ -13,6 +13,12 @@ use std::path::{Path, PathBuf};
 /// the dot; compared case-insensitively) and lies in a folder that exists. The message names
 /// the flag and the path.
 pub fn check_output_path(flag: &str, path: &Path, extensions: &[&str]) -> Result<(), String> {
+    if path.is_dir() {
+        return Err(format!(
+            "{flag} {}: is a folder, not a file",
+            path.display()
+        ));
+    }
     let ext = crate::text::lowercase_extension(path);
     if !extensions.iter().any(|e| ext.as_deref() == Some(*e)) {
         let wanted: Vec<String> = extensions.iter().map(|e| format!(".{e}")).collect();
@@ -41,9 +47,6 @@ pub fn check_output_path(flag: &str, path: &Path, extensions: &[&str]) -> Result
                 "does not exist"
             }
         ));
-    }
-    if path.is_dir() {
-        return Err(format!("{flag} {}: is a folder", path.display()));
     }
     Ok(())
 }
@@ -165,6 +168,8 @@ mod tests {
         let e = check_output_path("--html", Path::new("/nonexistent/dir/r.html"), &["html"])
             .unwrap_err();
         assert!(e.contains("does not exist"), "{e}");
+        let e = check_output_path("--out", &std::env::temp_dir(), &["csv"]).unwrap_err();
+        assert!(e.contains("is a folder"), "{e}");
     }
 
     #[test]

@@ -48,6 +48,7 @@ pub mod dynamics;
 pub mod geometry;
 mod linalg;
 pub mod mesh;
+mod number_format;
 pub mod params;
 pub mod sidewall;
 pub mod steady;
@@ -59,6 +60,7 @@ mod vec3;
 
 pub use derived::{Derived, Stability};
 pub use geometry::{GeometryError, TorusGeometry};
+pub use number_format::{fmt_num, FmtNum};
 pub use params::{MassProperties, Preset, Tyre, TyreFileError, PRESETS};
 pub use sidewall::{Reading, Sidewall, SidewallDisplacement, TreadDisplacement};
 pub use stiffness::{Coefficients, Method};

@@ -46,6 +46,7 @@ use serde::Deserialize;
 
 use crate::derived::{self, Derived};
 use crate::geometry::{GeometryError, TorusGeometry};
+use crate::number_format::fmt_num;
 use crate::sidewall::Reading;
 use crate::stiffness::{self, Coefficients, Method};
 pub use crate::toml_file::Location;
@@ -75,10 +76,13 @@ pub enum TyreFileError {
     /// `a + b cos ψ0 ≤ 0`: the beads would sit on or across the wheel axis.
     #[error(
         "{location}: `geometry.a` = {a} m is too small for `geometry.b` = {b} m and `geometry.psi0_deg` = {psi0_deg}: \
-         the bead radius a + b cos ψ0 = {bead_radius:.6} m must be > 0 (valid range a/b > −cos ψ0 = {min_ratio:.4}; a/b = {ratio:.4}), or the sidewall crosses the axle",
-        bead_radius = a + b * psi0_deg.to_radians().cos(),
+         the bead radius a + b cos ψ0 = {bead_radius} m must be > 0 (valid range a/b > −cos ψ0 = {min_ratio:.4}; a/b = {ratio}), or the sidewall crosses the axle",
+        a = fmt_num(.a),
+        b = fmt_num(.b),
+        psi0_deg = fmt_num(.psi0_deg),
+        bead_radius = fmt_num(a + b * psi0_deg.to_radians().cos()),
         min_ratio = -psi0_deg.to_radians().cos(),
-        ratio = a / b
+        ratio = fmt_num(a / b)
     )]
     SidewallCrossesAxle {
         /// File and line of `geometry.a`.
@@ -92,7 +96,8 @@ pub enum TyreFileError {
     },
     /// A `[coefficients]` override whose complete second-order potential is not positive definite.
     #[error(
-        "{location}: `coefficients` override is unstable: the {kind} mode m = {mode} has energy {energy} N·m (valid range > 0 N·m for every mode; in-plane κ_v(m) = (n1 + 2 n12) m² + n2 − n0 (1 − m²)², lateral κ_w(m) = n3 − n0 m²)"
+        "{location}: `coefficients` override is unstable: the {kind} mode m = {mode} has energy {energy} N·m (valid range > 0 N·m for every mode; in-plane κ_v(m) = (n1 + 2 n12) m² + n2 − n0 (1 − m²)², lateral κ_w(m) = n3 − n0 m²)",
+        energy = fmt_num(.energy)
     )]
     UnstableOverride {
         /// File and line of the `[coefficients]` table.
@@ -103,6 +108,53 @@ pub enum TyreFileError {
         mode: u32,
         /// Its energy per π/2, N·m (≤ 0).
         energy: f64,
+    },
+    /// The closed-form coefficients of a valid geometry and pressure are not finite (the scale
+    /// `p b³` overflows or underflows, or the shape functions lose every digit), or their
+    /// derived quantities are not.
+    #[error(
+        "{location}: `inflation.pressure` = {pressure} Pa with `geometry.b` = {b} m, `geometry.a` = {a} m and \
+         `geometry.psi0_deg` = {psi0_deg} gives {quantity} = {value}, which is not finite \
+         (p b³ = {scale} N·m; valid range: {MIN_SCALE:e} ≤ p b³ ≤ {MAX_SCALE:e} N·m and finite coefficients)",
+        pressure = fmt_num(.pressure),
+        a = fmt_num(.a),
+        b = fmt_num(.b),
+        psi0_deg = fmt_num(.psi0_deg),
+        value = fmt_num(.value),
+        scale = fmt_num(pressure * b.powi(3))
+    )]
+    CoefficientsNotFinite {
+        /// File and line of `inflation.pressure`.
+        location: Location,
+        /// `p`, Pa.
+        pressure: f64,
+        /// `a`, m.
+        a: f64,
+        /// `b`, m.
+        b: f64,
+        /// `ψ0`, degrees.
+        psi0_deg: f64,
+        /// The first quantity that is not finite, with its unit (`n0 (N·m)`, `σ (m)`, …).
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A `[coefficients]` override whose relaxation length `σ = r √(−n0/n3)` exceeds the
+    /// model's range, [`MAX_RELAXATION_RATIO`] tread radii: the lateral stiffness is negligible.
+    #[error(
+        "{location}: `coefficients` override is outside the model: the relaxation length σ = r √(−n0/n3) = {sigma} m \
+         is {ratio} tread radii (valid range: σ ≤ {MAX_RELAXATION_RATIO} r = {limit} m; raise `coefficients.n3`)",
+        sigma = fmt_num(.sigma),
+        ratio = fmt_num(sigma / tread_radius),
+        limit = fmt_num(MAX_RELAXATION_RATIO * tread_radius)
+    )]
+    RelaxationLengthTooLong {
+        /// File and line of the `[coefficients]` table.
+        location: Location,
+        /// `σ`, m.
+        sigma: f64,
+        /// `r`, m.
+        tread_radius: f64,
     },
     /// The geometry was rejected by [`TorusGeometry::new`] (not reached from files, which are
     /// checked key by key first).
@@ -123,6 +175,19 @@ pub enum TyreFileError {
         available: String,
     },
 }
+
+/// The smallest coefficient scale `p b³` (N·m) a tyre may have: below it the coefficients
+/// underflow and their ratios are NaN.
+pub const MIN_SCALE: f64 = 1e-100;
+
+/// The largest coefficient scale `p b³` (N·m) a tyre may have: above it products of
+/// coefficients overflow.
+pub const MAX_SCALE: f64 = 1e100;
+
+/// The longest relaxation length `σ = r √(−n0/n3)` of a `[coefficients]` override, in tread
+/// radii: beyond it the free arc has no lateral stiffness to speak of and the lateral theory
+/// (3.5) degenerates (the closed-form coefficients of real tyres give σ/r ≈ 0.1–1).
+pub const MAX_RELAXATION_RATIO: f64 = 1000.0;
 
 /// A built-in tyre file.
 #[derive(Debug, Clone, Copy)]
@@ -303,6 +368,75 @@ impl Checker<'_> {
         }
         Ok(())
     }
+
+    /// The override `c` on a tyre of tread radius `r` (m): a relaxation length within the
+    /// model's range.
+    fn relaxation_length(&self, c: &Coefficients, r: f64) -> Result<(), TyreFileError> {
+        let sigma = Derived::new(c, r).relaxation_length;
+        if sigma.is_finite() && sigma <= MAX_RELAXATION_RATIO * r {
+            return Ok(());
+        }
+        Err(TyreFileError::RelaxationLengthTooLong {
+            location: self.location("coefficients"),
+            sigma,
+            tread_radius: r,
+        })
+    }
+
+    /// The closed-form coefficients of `geometry` at `pressure` (Pa), in both readings of
+    /// (1.12), and their derived quantities: finite, with the scale `p b³` in
+    /// [[`MIN_SCALE`], [`MAX_SCALE`]].
+    fn closed_form(&self, geometry: &TorusGeometry, pressure: f64) -> Result<(), TyreFileError> {
+        let b = geometry.tube_radius();
+        let not_finite = |quantity, value| TyreFileError::CoefficientsNotFinite {
+            location: self.location("inflation.pressure"),
+            pressure,
+            a: geometry.torus_radius(),
+            b,
+            psi0_deg: geometry.bead_half_angle().to_degrees(),
+            quantity,
+            value,
+        };
+        let scale = pressure * b.powi(3);
+        if !(MIN_SCALE..=MAX_SCALE).contains(&scale) {
+            return Err(not_finite("the coefficients' scale p b³ (N·m)", scale));
+        }
+        for reading in [Reading::Consistent, Reading::Printed] {
+            let n = stiffness::coefficients(geometry, pressure, reading, Method::ClosedForm);
+            let names = ["n0 (N·m)", "n1 (N·m)", "n2 (N·m)", "n3 (N·m)", "n12 (N·m)"];
+            if let Some((name, value)) = names
+                .into_iter()
+                .zip(n.to_array())
+                .find(|(_, v)| !v.is_finite())
+            {
+                return Err(not_finite(name, value));
+            }
+            if let Some((name, value)) =
+                derived_not_finite(&Derived::new(&n, geometry.tread_radius()))
+            {
+                return Err(not_finite(name, value));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The first derived quantity of `d` that is not finite, named with its unit: the ratios of
+/// the coefficients (the roots and `σ`, `γ` are NaN for a negative `n3` in a reading that is
+/// unstable, which the steady solvers reject with their reason).
+fn derived_not_finite(d: &Derived) -> Option<(&'static str, f64)> {
+    [
+        ("the tread tension T0 (N)", d.tread_tension),
+        ("the lateral stiffness c_y (N/m²)", d.lateral_stiffness),
+        (
+            "the circumferential stiffness c_x (N/m²)",
+            d.circumferential_stiffness,
+        ),
+        ("the radial stiffness c_r (N/m²)", d.radial_stiffness),
+        ("n̄", d.n_bar),
+    ]
+    .into_iter()
+    .find(|(_, v)| !v.is_finite())
 }
 
 impl Tyre {
@@ -320,6 +454,7 @@ impl Tyre {
         let checker = Checker::new(&origin, FileKind::Tyre, &|_| None);
         checker.positive("inflation.pressure", pressure, "Pa")?;
         checker.mass(&mass)?;
+        checker.closed_form(&geometry, pressure)?;
         Ok(Tyre {
             name,
             description: String::new(),
@@ -336,7 +471,9 @@ impl Tyre {
     /// positive definite mode by mode ([`derived::stability`]).
     pub fn with_coefficients(self, c: Coefficients) -> Result<Tyre, TyreFileError> {
         let origin = format!("Tyre::with_coefficients({})", self.name);
-        Checker::new(&origin, FileKind::Tyre, &|_| None).coefficients(&c)?;
+        let checker = Checker::new(&origin, FileKind::Tyre, &|_| None);
+        checker.coefficients(&c)?;
+        checker.relaxation_length(&c, self.geometry.tread_radius())?;
         Ok(Tyre {
             coefficients_override: Some(c),
             ..self
@@ -392,7 +529,10 @@ impl Tyre {
         };
         checker.mass(&mass)?;
         let coefficients_override = match &raw.coefficients {
-            None => None,
+            None => {
+                checker.closed_form(&geometry, pressure)?;
+                None
+            }
             Some(c) => {
                 let c = Coefficients {
                     n0: c.n0,
@@ -402,6 +542,7 @@ impl Tyre {
                     n12: c.n12,
                 };
                 checker.coefficients(&c)?;
+                checker.relaxation_length(&c, geometry.tread_radius())?;
                 Some(c)
             }
         };
@@ -741,7 +882,7 @@ inertia_vertical = 0.5
                 "`geometry.a` = 0.034 m",
                 "`geometry.b` = 0.085 m",
                 "a/b > −cos ψ0 = 0.4478",
-                "a/b = 0.4000",
+                "a/b = 0.4)",
                 ":4",
             ],
         );
@@ -833,6 +974,72 @@ inertia_vertical = 0.5
             &err,
             &["Tyre::with_coefficients(passenger)", "lateral mode m = 0"],
         );
+    }
+
+    #[test]
+    fn coefficients_that_are_not_finite_are_rejected_at_load() {
+        // p b³ overflows (a = 1e200, b = 1e199), underflows (b = 1e-300 with a to match), or
+        // the pressure alone is absurd: each names the keys, the value and the range.
+        for (edits, quantity) in [
+            (
+                vec![("a = 0.2285", "a = 1e200"), ("b = 0.085", "b = 1e199")],
+                "p b³",
+            ),
+            (
+                vec![("a = 0.2285", "a = 2e-300"), ("b = 0.085", "b = 1e-300")],
+                "p b³",
+            ),
+            (vec![("pressure = 2.2e5", "pressure = 1e300")], "p b³"),
+        ] {
+            let mut text = GOOD.to_string();
+            for (line, with) in edits {
+                text = text.replacen(line, with, 1);
+            }
+            let msg = error_of(&text);
+            assert_has(
+                &msg,
+                &[
+                    "`inflation.pressure` =",
+                    "`geometry.b` =",
+                    quantity,
+                    "not finite",
+                    "1e-100 ≤ p b³ ≤ 1e100 N·m",
+                    ":8",
+                ],
+            );
+            assert!(msg.len() < 400, "{msg}");
+        }
+        let g = TorusGeometry::new(1e200, 1e199, 116.6_f64.to_radians()).unwrap();
+        let mass = *Tyre::preset("passenger").unwrap().mass();
+        let msg = Tyre::new("t", g, 2.2e5, mass).unwrap_err().to_string();
+        assert_has(
+            &msg,
+            &["Tyre::new(t)", "`geometry.b` = 1e199 m", "p b³ = inf"],
+        );
+    }
+
+    #[test]
+    fn an_override_with_a_relaxation_length_beyond_the_tyre_is_rejected() {
+        // n3 = 1e-12 N·m: σ = r √(300/1e-12) ≈ 5e6 m (R10 of the survey: accepted as stable).
+        let msg = error_of(&with_override([-300.0, 5000.0, 800.0, 1e-12, 120.0]));
+        assert_has(
+            &msg,
+            &[
+                "outside the model",
+                "σ = r √(−n0/n3) = 5.42998e6 m",
+                "σ ≤ 1000 r = 313.5 m",
+                "coefficients.n3",
+                ":14",
+            ],
+        );
+    }
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        let msg = error_of(&edit("wheel_mass = 20.0", "wheel_mass = -1e300"));
+        assert_has(&msg, &["`mass.wheel_mass` = -1e300 kg"]);
+        let msg = error_of(&edit("a = 0.2285", "a = 1e-300"));
+        assert_has(&msg, &["`geometry.a` = 1e-300 m"]);
     }
 
     #[test]

@@ -13,6 +13,8 @@ use std::path::Path;
 
 use serde::de::DeserializeOwned;
 
+use crate::number_format::fmt_num;
+
 type Table<'a> = toml::de::DeTable<'a>;
 
 /// Where in a tyre or scenario file something went wrong: the file (or preset, built-in, or
@@ -128,7 +130,7 @@ pub enum TomlFileError {
         expected: String,
     },
     /// A numeric value outside its valid range (including NaN and ±inf).
-    #[error("{location}: `{key}` = {value}{} {}: valid range is {range}", spaced(.unit), .kind.out_of_range())]
+    #[error("{location}: `{key}` = {value}{} {}: valid range is {range}", spaced(.unit), .kind.out_of_range(), value = fmt_num(.value))]
     OutOfRange {
         /// File and line.
         location: Location,
@@ -208,7 +210,7 @@ pub(crate) fn parse<'a, T: DeserializeOwned>(
 ) -> Result<(T, Document<'a>), TomlFileError> {
     let table = Table::parse(text).map_err(|e| {
         let line = e.span().map(|s| line_of(text, s.start));
-        let message = e.message().trim().to_string();
+        let message = syntax_message(text, &e);
         stage1_error(origin, format, line, Stage1::Syntax { message })
     })?;
     let doc = Document { text, table };
@@ -219,6 +221,56 @@ pub(crate) fn parse<'a, T: DeserializeOwned>(
             Err(stage1_error(origin, format, line, kind))
         }
     }
+}
+
+/// What the TOML parser said about `text`, with the key named when it is given twice (the
+/// parser's message does not name it; its span is the key as written).
+fn syntax_message(text: &str, e: &toml::de::Error) -> String {
+    let message = e.message().trim();
+    let Some(span) = e.span() else {
+        return message.to_string();
+    };
+    let key = text.get(span.clone()).map(str::trim).unwrap_or("");
+    if message == "duplicate key" && !key.is_empty() {
+        return format!("duplicate key `{key}` (a key may be defined only once in a table)");
+    }
+    match value_key(text, span.start) {
+        Some(key) => format!("{message} in the value of `{key}`"),
+        None => message.to_string(),
+    }
+}
+
+/// The key whose value holds byte offset `offset` of `text`: the last `key =` before it on its
+/// line (inside an inline table, the innermost one).
+fn value_key(text: &str, offset: usize) -> Option<&str> {
+    let offset = offset.min(text.len());
+    let line_start = text.get(..offset)?.rfind('\n').map_or(0, |i| i + 1);
+    let before = text.get(line_start..offset)?;
+    let eq = before.rfind('=')?;
+    let key = before[..eq].rsplit(['{', ',']).next()?.trim();
+    let plain = |c: char| c.is_alphanumeric() || matches!(c, '_' | '-' | '.' | '"' | '\'');
+    (!key.is_empty() && key.chars().all(plain)).then_some(key)
+}
+
+/// `message` with each backticked number (serde writes a float of the wrong type in positional
+/// notation, 300 digits for `1e300`) written by [`fmt_num`] when that is shorter.
+fn short_numbers(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    for (i, part) in message.split('`').enumerate() {
+        if i > 0 {
+            out.push('`');
+        }
+        let short = match part.parse::<f64>() {
+            Ok(x) if i % 2 == 1 => fmt_num(x).to_string(),
+            _ => part.to_string(),
+        };
+        out.push_str(if short.len() < part.len() {
+            &short
+        } else {
+            part
+        });
+    }
+    out
 }
 
 /// A stage-1 error of the file `origin` as a [`TomlFileError`], in the words of `format`.
@@ -255,7 +307,7 @@ impl Document<'_> {
 
     /// Line and kind of a serde error of stage 1.
     fn classify(&self, err: &toml::de::Error, wrong_type: &[&str]) -> (Option<usize>, Stage1) {
-        let message = err.message().trim().to_string();
+        let message = short_numbers(err.message().trim());
         let span = err.span();
         let line = span.as_ref().map(|s| line_of(self.text, s.start));
         let mut path = Vec::new();
@@ -285,6 +337,16 @@ impl Document<'_> {
             let key = join(&path, None);
             return (line, Stage1::WrongType { key, message });
         }
+        let key = match path.is_empty() {
+            false => Some(join(&path, None)),
+            true => span
+                .and_then(|s| value_key(self.text, s.start))
+                .map(str::to_string),
+        };
+        let message = match key {
+            Some(key) => format!("{message} in the value of `{key}`"),
+            None => message,
+        };
         (line, Stage1::Syntax { message })
     }
 
@@ -455,6 +517,59 @@ mod tests {
     use super::*;
     use crate::dynamics::{Scenario, ScenarioError};
     use crate::{Tyre, TyreFileError};
+
+    #[test]
+    fn a_syntax_error_in_a_value_names_its_key() {
+        let text = "duration = 1\n[rig]\nspeed = 2\nload = 1e400\n";
+        let e = Scenario::from_toml_str(text, "s.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("s.toml:4: TOML syntax error") && e.contains("in the value of `rig.load`"),
+            "{e}"
+        );
+        let text = "duration = 1\n[rig]\nspeed = 2\nload = { table = [[0, 1e400]] }\n";
+        let e = Scenario::from_toml_str(text, "s.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("in the value of `rig.load"), "{e}");
+    }
+
+    #[test]
+    fn a_number_of_the_wrong_type_is_short() {
+        let text = "duration = 1\n[numerics]\nnodes = 1e300\n[rig]\nspeed = 2\nload = 300\n";
+        let e = Scenario::from_toml_str(text, "s.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("floating point `1e300`"), "{e}");
+        assert_eq!(
+            short_numbers("found `0.5` and `true`"),
+            "found `0.5` and `true`"
+        );
+    }
+
+    #[test]
+    fn a_duplicate_key_is_named() {
+        let p = crate::PRESETS[0].toml;
+        let text = p.replacen("[mass]\n", "[mass]\nwheel_mass = 1.0\n", 1);
+        let e = Tyre::from_toml_str(&text, "t.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("duplicate key `wheel_mass`"), "{e}");
+        let text = format!("{p}\n[geometry]\na = 1\n");
+        let e = Tyre::from_toml_str(&text, "t.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("duplicate key `geometry`"), "{e}");
+        let text = "duration = 1\nduration = 2\n[rig]\nspeed = 2\nload = 300\n";
+        let e = Scenario::from_toml_str(text, "s.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("s.toml:2: TOML syntax error: duplicate key `duration`"),
+            "{e}"
+        );
+    }
 
     #[test]
     fn tyre_and_scenario_files_share_their_errors() {

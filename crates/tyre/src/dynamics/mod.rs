@@ -66,6 +66,7 @@ mod ring;
 mod scenario;
 mod sine_fit;
 
+use crate::number_format::fmt_num;
 pub use crate::steady::DiscLoads;
 pub use hub::{HubDrive, LoadSchedule, RigCommand, RigSchedule, Vertical};
 pub use integrator::Rattle;
@@ -74,7 +75,9 @@ pub use ring::{DiscState, RingModel, State, TreadField, TreadSamples};
 pub use scenario::{
     chatter_warning, simulate, Channel, ContactEdges, FreeInputs, Inputs, Mode, ResponsePoint,
     RigInputs, Run, Sample, Scenario, ScenarioError, SimOptions, SimulateError, Simulation,
-    SineSteer, SlipAngleInput, TreadSnapshot, VerticalInput, DEFAULT_STABILITY_FRACTION,
+    SineSteer, SlipAngleInput, TooMuchWork, TreadSnapshot, VerticalInput, WorkEstimate, WorkSource,
+    DEFAULT_STABILITY_FRACTION, MAX_NODE_STEPS, MAX_ROWS, MAX_SNAPSHOT_VALUES,
+    MIN_STEPS_PER_PERIOD,
 };
 pub use sine_fit::{fit_sinusoid, SineFit};
 
@@ -91,7 +94,9 @@ pub enum DynamicsError {
     /// A mass property leaves nothing (or less than nothing) for the disc (D5.2).
     #[error(
         "`{field}` = {total} {unit} is too small: the tread alone has {tread} {unit}, so the disc would have {disc} {unit} (valid range: {field} > {tread} {unit}, D5.2)",
-        disc = total - tread
+        total = fmt_num(.total),
+        tread = fmt_num(.tread),
+        disc = fmt_num(total - tread)
     )]
     NonPositiveDiscProperty {
         /// The tyre-file key, e.g. `mass.wheel_mass`.
@@ -104,7 +109,7 @@ pub enum DynamicsError {
         unit: &'static str,
     },
     /// A numeric input outside its valid range (including NaN and ±inf).
-    #[error("{field} = {value} {unit} is not valid: valid range is {range}")]
+    #[error("{field} = {value} {unit} is not valid: valid range is {range}", value = fmt_num(.value))]
     InvalidInput {
         /// Name of the input.
         field: &'static str,
@@ -117,7 +122,9 @@ pub enum DynamicsError {
     },
     /// The two descriptions of the tyre disagree.
     #[error(
-        "`{field}` differs between the rolling tyre ({rolling}) and the mass properties ({mass})"
+        "`{field}` differs between the rolling tyre ({rolling}) and the mass properties ({mass})",
+        rolling = fmt_num(.rolling),
+        mass = fmt_num(.mass)
     )]
     InconsistentTyre {
         /// The quantity.
@@ -145,7 +152,10 @@ pub enum DynamicsError {
     },
     /// The time step exceeds the explicit stability limit (D5.20) at the current speed.
     #[error(
-        "time step {dt} s exceeds the stability limit {dt_max} s of RATTLE at N = {nodes} and tread speed {speed} m/s (D5.20)"
+        "time step {dt} s exceeds the stability limit {dt_max} s of RATTLE at N = {nodes} and tread speed {speed} m/s (D5.20)",
+        dt = fmt_num(.dt),
+        dt_max = fmt_num(.dt_max),
+        speed = fmt_num(.speed)
     )]
     TimeStepTooLarge {
         /// Δt, s.
@@ -159,7 +169,8 @@ pub enum DynamicsError {
     },
     /// The Newton iteration on the link multipliers did not converge.
     #[error(
-        "the link-length constraints could not be solved at t = {time} s: residual {residual:e} (relative to ℓ0²) after {iterations} Newton iterations"
+        "the link-length constraints could not be solved at t = {time} s: residual {residual:e} (relative to ℓ0²) after {iterations} Newton iterations",
+        time = fmt_num(.time)
     )]
     ConstraintSolve {
         /// Time of the state that was being advanced, s.
@@ -170,7 +181,7 @@ pub enum DynamicsError {
         iterations: usize,
     },
     /// The state is no longer finite (the motion left the model's range).
-    #[error("the state became non-finite at t = {time} s")]
+    #[error("the state became non-finite at t = {time} s", time = fmt_num(.time))]
     NonFinite {
         /// Time, s.
         time: f64,

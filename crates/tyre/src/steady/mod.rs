@@ -25,6 +25,7 @@
 //! ```
 
 use crate::derived::Derived;
+use crate::number_format::{fmt_fixed, fmt_num};
 use crate::params::Tyre;
 use crate::sidewall::Reading;
 use crate::stiffness::Coefficients;
@@ -91,6 +92,18 @@ pub struct OperatingPoint {
 }
 
 impl OperatingPoint {
+    /// Checks every field of the point for a solve of `tyre` by `method`, before any work: the
+    /// error [`solve`] would give for it, if any (finite `P > 0`, `F1`, `F2` of the paper
+    /// closure; `|ε| < π/2`; `c ≥ 0`; on a circle `|R| > 2r` (exact) or `|R| > r` (closed form)
+    /// and `ε = 0`). A sweep validates all its points with it before solving one. The closed
+    /// form checks the tyre's coefficients first, as its solve does.
+    pub fn validate(&self, tyre: &RollingTyre, method: SteadyMethod) -> Result<(), SteadyError> {
+        match method {
+            SteadyMethod::Exact => linear::validate_point(tyre, self),
+            SteadyMethod::ClosedForm => closed_form::validate(tyre, self),
+        }
+    }
+
     /// Straight rolling at load `load` (N) and slip angle `slip_angle` (rad), forward, at
     /// 10 m/s, with no longitudinal force and the leading-edge closure.
     pub fn straight(load: f64, slip_angle: f64) -> Self {
@@ -213,7 +226,7 @@ pub struct SteadyState {
 #[non_exhaustive]
 pub enum SteadyError {
     /// An input is outside its valid range.
-    #[error("{field} = {value} {unit} is not valid: {range}")]
+    #[error("{field} = {value} {unit} is not valid: {range}", value = fmt_num(.value))]
     InvalidInput {
         /// Name of the input (as on the command line).
         field: &'static str,
@@ -230,8 +243,30 @@ pub enum SteadyError {
         /// What is wrong.
         reason: String,
     },
+    /// The state found leaves the model: a displacement reaches the size of the tyre.
+    #[error(
+        "the steady state is outside the model: {quantity} = {value} m reaches the tread radius r = {limit} m \
+         (load {load} N; the linear theory holds for displacements well below r: reduce the applied forces)",
+        value = fmt_num(.value),
+        limit = fmt_num(.limit),
+        load = fmt_num(.load)
+    )]
+    OutsideModel {
+        /// The displacement, e.g. `the lateral tread displacement r·max|W|`.
+        quantity: &'static str,
+        /// Its value, m.
+        value: f64,
+        /// The tread radius `r`, m.
+        limit: f64,
+        /// `P`, N.
+        load: f64,
+    },
     /// The root-find for the contact edges did not converge.
-    #[error("no steady state found: {reason} (load {load} N, longitudinal force {longitudinal_force} N)")]
+    #[error(
+        "no steady state found: {reason} (load {load} N, longitudinal force {longitudinal_force} N)",
+        load = fmt_num(.load),
+        longitudinal_force = fmt_num(.longitudinal_force)
+    )]
     NoConvergence {
         /// What happened.
         reason: String,
@@ -240,6 +275,98 @@ pub enum SteadyError {
         /// `F1`, N.
         longitudinal_force: f64,
     },
+}
+
+/// Why a tyre with coefficients `n` and tread radius `r` (m) is unsuitable when one of them is
+/// not finite or `r ≤ 0`: the first such value, named.
+pub(crate) fn not_finite(n: &Coefficients, r: f64) -> String {
+    let names = ["n0", "n1", "n2", "n3", "n12"];
+    match names.into_iter().zip(n.to_array()).find(|(_, v)| !v.is_finite()) {
+        Some((name, value)) => format!(
+            "the coefficient {name} = {} N·m is not finite (check the tyre's pressure and geometry)",
+            fmt_num(value)
+        ),
+        None => format!(
+            "the tread radius r = {} m is not valid: it must be finite and > 0",
+            fmt_num(r)
+        ),
+    }
+}
+
+/// The bound on the lateral tread displacement `max|W|` (of `r`) above which a state is flagged
+/// as leaving the small-deformation theory, the same as the in-plane indicators' (D3.15).
+const LATERAL_LIMIT: f64 = 0.1;
+
+/// The state's displacements against the tyre's size: an error when a tread displacement
+/// (`max|U|`, `max|V|`, `max|W|`, each of `r`) or the deflection `d2` reaches the tread radius
+/// (the linear theory then describes no tyre at all), else the lateral warning when `max|W|`
+/// exceeds [`LATERAL_LIMIT`].
+fn check_size(state: &SteadyState, r: f64) -> Result<Option<ValidityWarning>, SteadyError> {
+    let max_abs = |v: &[f64]| {
+        v.iter().fold(0.0_f64, |m, x| {
+            if x.is_nan() || m.is_nan() {
+                f64::NAN
+            } else {
+                m.max(x.abs())
+            }
+        })
+    };
+    let shape = &state.shape;
+    let measures = [
+        (
+            "the radial tread displacement r·max|U|",
+            max_abs(&shape.radial),
+        ),
+        (
+            "the circumferential tread displacement r·max|V|",
+            max_abs(&shape.circumferential),
+        ),
+        (
+            "the lateral tread displacement r·max|W|",
+            max_abs(&shape.lateral),
+        ),
+        (
+            "the lateral offset of the contact line r·|d3|",
+            state.d3.abs(),
+        ),
+        ("the deflection r·d2", state.d2.abs()),
+    ];
+    for (quantity, value) in measures {
+        if value.is_nan() || value >= 1.0 {
+            return Err(SteadyError::OutsideModel {
+                quantity,
+                value: value * r,
+                limit: r,
+                load: state.operating_point.load,
+            });
+        }
+    }
+    let w = max_abs(&shape.lateral);
+    Ok((w > LATERAL_LIMIT).then(|| ValidityWarning {
+        quantity: "max|W|".into(),
+        value: w,
+        limit: LATERAL_LIMIT,
+        message: format!(
+            "the lateral tread displacement r·max|W| = {} m is {}× the tread radius (limit {}): \
+             the linear lateral theory is not small (D3.15)",
+            fmt_num(w * r),
+            fmt_fixed(w, 2),
+            LATERAL_LIMIT
+        ),
+    }))
+}
+
+impl SteadyError {
+    /// Whether the error is caused by the input (the operating point, or a tyre or state the
+    /// model does not describe) rather than by the solver.
+    pub fn is_input_error(&self) -> bool {
+        matches!(
+            self,
+            SteadyError::InvalidInput { .. }
+                | SteadyError::UnsuitableTyre { .. }
+                | SteadyError::OutsideModel { .. }
+        )
+    }
 }
 
 /// What the steady solvers need to know about a tyre.
@@ -309,16 +436,22 @@ pub struct Characteristics {
 /// Each theory is a module of its own with its straight and circle problems inside
 /// (`linear/`, `closed_form/`), and its `solve` chooses between them by
 /// [`OperatingPoint::path_radius`]. A further theory is one more [`SteadyMethod`] variant and
-/// one more arm here.
+/// one more arm here. A state whose displacement reaches the tread radius is an
+/// [`SteadyError::OutsideModel`] error; a lateral displacement above a tenth of it adds a
+/// warning.
 pub fn solve(
     tyre: &RollingTyre,
     point: &OperatingPoint,
     method: SteadyMethod,
 ) -> Result<SteadyState, SteadyError> {
-    match method {
+    let mut state = match method {
         SteadyMethod::Exact => linear::solve(tyre, point),
         SteadyMethod::ClosedForm => closed_form::solve(tyre, point),
-    }
+    }?;
+    state
+        .warnings
+        .extend(check_size(&state, tyre.tread_radius)?);
+    Ok(state)
 }
 
 /// The characteristics at vertical load `load` (N): straight rolling, `F1 = 0`, forward, the
@@ -328,4 +461,152 @@ pub fn solve(
 /// (D3.14).
 pub fn characteristics(tyre: &RollingTyre, load: f64) -> Result<Characteristics, SteadyError> {
     linear::characteristics(tyre, load)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn passenger() -> RollingTyre {
+        RollingTyre::new(&Tyre::preset("passenger").unwrap(), Reading::Consistent)
+    }
+
+    fn paper(load: f64, lateral_force: f64) -> OperatingPoint {
+        OperatingPoint {
+            closure: LateralClosure::Paper { lateral_force },
+            ..OperatingPoint::straight(load, 0.0)
+        }
+    }
+
+    #[test]
+    fn a_lateral_force_far_beyond_the_tyre_is_outside_the_model() {
+        // F2 = 1 MN at P = 10 N (the survey's P225): passed without a warning before.
+        let t = passenger();
+        for method in [SteadyMethod::Exact, SteadyMethod::ClosedForm] {
+            let e = solve(&t, &paper(10.0, 1e6), method).unwrap_err();
+            assert!(
+                matches!(e, SteadyError::OutsideModel { .. }),
+                "{method:?}: {e}"
+            );
+            assert!(e.is_input_error());
+            let msg = e.to_string();
+            assert!(
+                msg.contains("lateral") && msg.contains("r = 0.3135 m"),
+                "{msg}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_large_lateral_displacement_is_flagged() {
+        let t = passenger();
+        // Find a lateral force whose displacement is between a tenth of r and r.
+        let flagged = [300.0, 1e3, 3e3, 1e4].into_iter().find_map(|f2| {
+            let s = solve(&t, &paper(300.0, f2), SteadyMethod::Exact).ok()?;
+            s.warnings
+                .iter()
+                .any(|w| w.quantity == "max|W|")
+                .then_some(s)
+        });
+        let s = flagged.expect("some F2 gives a flagged state");
+        let w = s.warnings.iter().find(|w| w.quantity == "max|W|").unwrap();
+        assert!(w.value > LATERAL_LIMIT && w.value < 1.0, "{w:?}");
+        // The ordinary point has no lateral warning.
+        let s = solve(
+            &t,
+            &OperatingPoint::straight(300.0, 1f64.to_radians()),
+            SteadyMethod::Exact,
+        )
+        .unwrap();
+        assert!(
+            s.warnings.iter().all(|w| w.quantity != "max|W|"),
+            "{:?}",
+            s.warnings
+        );
+    }
+
+    #[test]
+    fn validate_names_each_field_before_any_work() {
+        let t = passenger();
+        let ok = OperatingPoint::straight(300.0, 0.01);
+        for method in [SteadyMethod::Exact, SteadyMethod::ClosedForm] {
+            assert!(ok.validate(&t, method).is_ok());
+            for (point, field) in [
+                (OperatingPoint { load: 0.0, ..ok }, "load"),
+                (
+                    OperatingPoint {
+                        load: f64::NAN,
+                        ..ok
+                    },
+                    "load",
+                ),
+                (
+                    OperatingPoint {
+                        slip_angle: 1.6,
+                        ..ok
+                    },
+                    "slip-angle",
+                ),
+                (OperatingPoint { speed: -1.0, ..ok }, "speed"),
+                (
+                    OperatingPoint {
+                        longitudinal_force: f64::INFINITY,
+                        ..ok
+                    },
+                    "longitudinal-force",
+                ),
+                (
+                    OperatingPoint {
+                        path_radius: Some(0.1),
+                        slip_angle: 0.0,
+                        ..ok
+                    },
+                    "path-radius",
+                ),
+                (
+                    OperatingPoint {
+                        path_radius: Some(50.0),
+                        ..ok
+                    },
+                    "slip-angle",
+                ),
+                (paper(300.0, f64::NAN), "lateral-force"),
+            ] {
+                let e = point.validate(&t, method).unwrap_err();
+                assert!(
+                    matches!(e, SteadyError::InvalidInput { field: f, .. } if f == field),
+                    "{method:?} {field}: {e}"
+                );
+                assert_eq!(
+                    solve(&t, &point, method).unwrap_err().to_string(),
+                    e.to_string()
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn numbers_in_steady_errors_are_short() {
+        let t = passenger();
+        let e = solve(
+            &t,
+            &OperatingPoint::straight(1e300, 0.0),
+            SteadyMethod::Exact,
+        )
+        .unwrap_err();
+        let msg = e.to_string();
+        assert!(msg.contains("1e300"), "{msg}");
+        assert!(!msg.contains("000000"), "{msg}");
+        let mut bad = t;
+        bad.coefficients.n0 = f64::NEG_INFINITY;
+        let msg = solve(
+            &bad,
+            &OperatingPoint::straight(300.0, 0.0),
+            SteadyMethod::Exact,
+        )
+        .unwrap_err()
+        .to_string();
+        assert!(msg.contains("n0 = -inf N·m is not finite"), "{msg}");
+        assert!(!msg.contains("Coefficients {"), "{msg}");
+    }
 }

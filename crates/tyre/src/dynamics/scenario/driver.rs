@@ -10,6 +10,7 @@ use super::records::{
 };
 use super::steady_start::{free_steady, rig_steady};
 use super::validate::{covers_two_periods, nodes_range, two_periods_range, valid_nodes};
+use super::work::{resolves, TooMuchWork, WorkEstimate, WorkSource, MIN_STEPS_PER_PERIOD};
 use super::{Scenario, DEFAULT_SAMPLES};
 use crate::dynamics::hub::HubDrive;
 use crate::dynamics::rig::{RigSample, RigSim};
@@ -17,6 +18,7 @@ use crate::dynamics::ring::RingModel;
 use crate::dynamics::sine_fit::{amplitude_phase, SineFit};
 use crate::dynamics::DynamicsError;
 use crate::geometry::wrap_angle;
+use crate::number_format::fmt_num;
 use crate::params::MassProperties;
 use crate::steady::{self, RollingTyre, SteadyError};
 use crate::toml_file::{spaced, Location};
@@ -26,7 +28,7 @@ use crate::toml_file::{spaced, Location};
 #[non_exhaustive]
 pub enum SimulateError {
     /// An option (or a scenario value that depends on the tyre) is out of range.
-    #[error("{option} = {value}{} is not valid: valid range is {range}", spaced(.unit))]
+    #[error("{option} = {value}{} is not valid: valid range is {range}", spaced(.unit), value = fmt_num(.value))]
     InvalidOption {
         /// The [`SimOptions`] field when the value came from the options (`nodes`, `dt`,
         /// `damping`, `duration`, `output_interval`, `snapshot_interval`), else the scenario key
@@ -41,7 +43,7 @@ pub enum SimulateError {
     },
     /// A scenario value whose valid range depends on the tyre or the model (the time step, the
     /// hub height).
-    #[error("{location}: `{key}` = {value}{} is not valid for this tyre: valid range is {range}", spaced(.unit))]
+    #[error("{location}: `{key}` = {value}{} is not valid for this tyre: valid range is {range}", spaced(.unit), value = fmt_num(.value))]
     ScenarioValue {
         /// File and line.
         location: Location,
@@ -54,6 +56,9 @@ pub enum SimulateError {
         /// The valid range.
         range: String,
     },
+    /// The estimated work exceeds the budget ([`super::WorkEstimate`]), checked before any work.
+    #[error(transparent)]
+    TooMuchWork(#[from] TooMuchWork),
     /// The steady state at `t = 0` could not be found.
     #[error("run `{run}`: no initial steady state (D5.24): {source}")]
     Steady {
@@ -64,7 +69,7 @@ pub enum SimulateError {
         source: SteadyError,
     },
     /// The model could not be built, started or stepped.
-    #[error("run `{run}` at t = {time} s: {source}")]
+    #[error("run `{run}` at t = {time} s: {source}", time = fmt_num(.time))]
     Dynamics {
         /// The run label.
         run: String,
@@ -75,7 +80,7 @@ pub enum SimulateError {
         source: DynamicsError,
     },
     /// A recorded quantity became non-finite.
-    #[error("run `{run}`: `{quantity}` became non-finite at t = {time} s (the motion left the model's range)")]
+    #[error("run `{run}`: `{quantity}` became non-finite at t = {time} s (the motion left the model's range)", time = fmt_num(.time))]
     NonFinite {
         /// The run label.
         run: String,
@@ -91,7 +96,9 @@ impl SimulateError {
     /// computation (no convergence, a motion outside the model's range).
     pub fn is_input_error(&self) -> bool {
         match self {
-            SimulateError::InvalidOption { .. } | SimulateError::ScenarioValue { .. } => true,
+            SimulateError::InvalidOption { .. }
+            | SimulateError::ScenarioValue { .. }
+            | SimulateError::TooMuchWork(_) => true,
             SimulateError::Steady { source, .. } => {
                 !matches!(source, SteadyError::NoConvergence { .. })
             }
@@ -151,6 +158,52 @@ fn check_option(
             range: range.to_string(),
         })
     }
+}
+
+/// Fails unless every frequency of a sine steer is resolved by the step `dt` (s): at least
+/// [`MIN_STEPS_PER_PERIOD`] steps a period.
+fn check_sine(
+    scenario: &Scenario,
+    frequencies: &[Option<f64>],
+    dt: f64,
+) -> Result<(), SimulateError> {
+    let Some(f) = frequencies.iter().flatten().copied().reduce(f64::max) else {
+        return Ok(());
+    };
+    if resolves(f, dt) {
+        return Ok(());
+    }
+    // The wavelength of that frequency when the sine was given by wavelengths.
+    let wavelength = match &scenario.inputs {
+        Inputs::Rig(rig) => match &rig.slip_angle {
+            SlipAngleInput::Sine(SineSteer {
+                frequencies: fs,
+                wavelengths: Some(ls),
+                ..
+            }) => fs.iter().position(|&x| x == f).map(|i| ls[i]),
+            _ => None,
+        },
+        Inputs::Free(_) => None,
+    };
+    let (key, value, unit) = match wavelength {
+        Some(l) => ("rig.slip_angle_deg.wavelength_m", l, "m"),
+        None => ("rig.slip_angle_deg.frequency_hz", f, "Hz"),
+    };
+    Err(SimulateError::ScenarioValue {
+        location: scenario.location(key),
+        key,
+        value,
+        unit,
+        range: format!(
+            "a sine steer of at most {} Hz at dt = {} s ({MIN_STEPS_PER_PERIOD} steps a period); \
+             f = {} Hz has {} steps a period: a dt ≤ {} s would resolve it",
+            fmt_num(1.0 / (MIN_STEPS_PER_PERIOD * dt)),
+            fmt_num(dt),
+            fmt_num(f),
+            fmt_num(1.0 / (f * dt)),
+            fmt_num(1.0 / (MIN_STEPS_PER_PERIOD * f))
+        ),
+    })
 }
 
 /// Runs `scenario` on the tyre (`tyre` and `mass`, which must agree on ρ and m) with the
@@ -228,7 +281,8 @@ pub fn simulate(
     let dt = match options.dt.or(scenario.dt) {
         Some(dt) => {
             let range = format!(
-                "finite, 0 < dt ≤ dt_max = {dt_max:.4e} s (the RATTLE limit at N = {nodes} and {c_max} m/s, D5.20)"
+                "finite, 0 < dt ≤ dt_max = {dt_max:.4e} s (the RATTLE limit at N = {nodes} and {} m/s, D5.20)",
+                fmt_num(c_max)
             );
             if options.dt.is_none() && !(dt > 0.0 && dt <= dt_max) {
                 return Err(SimulateError::ScenarioValue {
@@ -269,6 +323,42 @@ pub fn simulate(
         check_option("snapshot_interval", s, "s", "finite, > 0 s", s > 0.0)?;
     }
     let snapshot_interval = options.snapshot_interval.or(scenario.snapshot_interval);
+    // Where each number came from: the option, the file's key, or the default.
+    let source = |option: bool, name: &'static str, key: &'static str| {
+        if option {
+            WorkSource::Option(name)
+        } else if scenario.location(key).line.is_some() {
+            WorkSource::Key(key)
+        } else {
+            WorkSource::Default
+        }
+    };
+    WorkEstimate {
+        duration: (
+            duration,
+            source(options.duration.is_some(), "duration", "duration"),
+        ),
+        dt: (dt, source(options.dt.is_some(), "dt", "numerics.dt")),
+        nodes: (
+            nodes,
+            source(options.nodes.is_some(), "nodes", "numerics.nodes"),
+        ),
+        runs: frequencies.len(),
+        output_interval: (
+            interval,
+            source(
+                options.output_interval.is_some(),
+                "output_interval",
+                "output_interval",
+            ),
+        ),
+        snapshot_interval: snapshot_interval.map(|s| {
+            let given = options.snapshot_interval.is_some();
+            (s, source(given, "snapshot_interval", "snapshot_interval"))
+        }),
+    }
+    .check()?;
+    check_sine(scenario, &frequencies, dt)?;
 
     let free_mode = matches!(scenario.inputs, Inputs::Free(_));
     let total = (steps * frequencies.len()) as f64;
@@ -537,6 +627,96 @@ mod tests {
         assert_eq!(s.run_frequencies(), [Some(3.0)]);
         assert_eq!(run_label(&s, 0, Some(3.0)), "f=3Hz");
     }
+    /// Simulates the scenario `text` with `options` on the passenger tyre and returns the error
+    /// (the test fails, rather than hangs, if the work is not refused at once).
+    fn refusal(text: &str, options: SimOptions) -> SimulateError {
+        let t = crate::Tyre::preset("passenger").unwrap();
+        let rolling = RollingTyre::new(&t, crate::Reading::Consistent);
+        let s = Scenario::from_toml_str(text, "s.toml").unwrap();
+        let start = std::time::Instant::now();
+        let e = simulate(&rolling, t.mass(), &s, &options, &mut |_| {}).unwrap_err();
+        assert!(start.elapsed().as_secs_f64() < 5.0, "{e}");
+        assert!(e.is_input_error(), "{e}");
+        e
+    }
+
+    const CONSTANT: &str = "duration = 1\n[rig]\nspeed = 2\nload = 300\n";
+
+    #[test]
+    fn work_beyond_the_budget_is_refused_with_its_estimate() {
+        // The survey's P531 (`--duration 1e9`), P456 (`dt = 1e-12` in the file) and P501
+        // (`snapshot_interval = 1e-12`): each ran until killed.
+        let e = refusal(
+            CONSTANT,
+            SimOptions {
+                duration: Some(1e9),
+                ..Default::default()
+            },
+        );
+        assert!(matches!(e, SimulateError::TooMuchWork(_)), "{e}");
+        assert_has(
+            &e.to_string(),
+            &[
+                "duration 1e9 s (option `duration`)",
+                "(default)",
+                "N = 128 nodes (default)",
+                "node-steps",
+                "the limit is 2e9",
+            ],
+        );
+        let text =
+            "duration = 1\n[numerics]\ndt = 1e-12\nnodes = 64\n[rig]\nspeed = 2\nload = 300\n";
+        assert_has(
+            &refusal(text, SimOptions::default()).to_string(),
+            &[
+                "dt 1e-12 s (`numerics.dt` of the scenario)",
+                "1e12 steps",
+                "N = 64 nodes (`numerics.nodes` of the scenario)",
+            ],
+        );
+        let text = format!("snapshot_interval = 1e-12\n{CONSTANT}");
+        assert_has(
+            &refusal(
+                &text,
+                SimOptions {
+                    duration: Some(1000.0),
+                    ..Default::default()
+                },
+            )
+            .to_string(),
+            &[
+                "snapshot interval 1e-12 s (`snapshot_interval` of the scenario)",
+                "snapshot values",
+                "1e8",
+            ],
+        );
+    }
+
+    #[test]
+    fn a_sine_steer_the_step_does_not_resolve_is_refused() {
+        // The survey's P478: 1 MHz at dt ≈ 1.5 ms ran and printed aliased results.
+        let text = "duration = 0.2\n[rig]\nspeed = 2\nload = 300\nslip_angle_deg = { amplitude_deg = 1, frequency_hz = 1e6 }\n";
+        let e = refusal(text, SimOptions::default()).to_string();
+        assert_has(
+            &e,
+            &[
+                "s.toml:5",
+                "`rig.slip_angle_deg.frequency_hz` = 1e6 Hz",
+                "20 steps a period",
+                "steps a period: a dt ≤ 5e-8 s would resolve it",
+            ],
+        );
+        let text = "duration = 8\n[rig]\nspeed = 2\nload = 300\nslip_angle_deg = { amplitude_deg = 1, wavelength_m = 1e-4 }\n";
+        let e = refusal(text, SimOptions::default()).to_string();
+        assert_has(
+            &e,
+            &[
+                "`rig.slip_angle_deg.wavelength_m` = 0.0001 m",
+                "a dt ≤ 2.5e-6 s",
+            ],
+        );
+    }
+
     #[test]
     fn simulate_rejects_bad_options_before_any_work() {
         let t = crate::Tyre::preset("passenger").unwrap();

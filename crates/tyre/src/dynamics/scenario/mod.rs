@@ -25,7 +25,17 @@
 //! * `records.rs`: what a simulation records ([`Sample`], [`Run`], [`Simulation`]);
 //! * `steady_start.rs`: the steady state at `t = 0` (D5.24);
 //! * `chatter.rs`: the contact-chatter warning of a run;
+//! * `work.rs`: the work estimate and its budget ([`WorkEstimate`]);
 //! * `driver.rs`: [`simulate`].
+//!
+//! # Work budget
+//!
+//! Before any work, [`simulate`] estimates it from the resolved numerics (options over file
+//! over defaults) and refuses a simulation above the budget with the estimate and the key or
+//! option that set each number ([`SimulateError::TooMuchWork`]): at most
+//! [`MAX_NODE_STEPS`] = 2·10⁹ node-steps `N × ⌈T/Δt⌉ × runs` (about a minute), [`MAX_ROWS`] =
+//! 10⁷ output rows and [`MAX_SNAPSHOT_VALUES`] = 10⁸ snapshot values. A sine steer must have
+//! at least [`MIN_STEPS_PER_PERIOD`] = 20 steps a period.
 //!
 //! The sine fit of the frequency response is [`super::SineFit`].
 
@@ -36,6 +46,7 @@ mod inputs;
 mod records;
 mod steady_start;
 mod validate;
+mod work;
 
 pub use chatter::chatter_warning;
 pub use driver::{simulate, SimulateError, DEFAULT_STABILITY_FRACTION};
@@ -44,6 +55,10 @@ pub use inputs::{
 };
 pub use records::{
     ContactEdges, ResponsePoint, Run, Sample, SimOptions, Simulation, TreadSnapshot,
+};
+pub use work::{
+    TooMuchWork, WorkEstimate, WorkSource, MAX_NODE_STEPS, MAX_ROWS, MAX_SNAPSHOT_VALUES,
+    MIN_STEPS_PER_PERIOD,
 };
 
 use std::path::Path;

@@ -5,6 +5,7 @@ use super::driver::SimulateError;
 use super::inputs::{FreeInputs, RunRig};
 use super::Scenario;
 use crate::dynamics::hub::{RigSchedule, Vertical};
+use crate::number_format::fmt_num;
 use crate::steady::{
     self, LateralClosure, OperatingPoint, RollingTyre, SteadyError, SteadyMethod, SteadyState,
 };
@@ -40,7 +41,12 @@ fn load_at_deflection(
     }
     if !(s_lo.d2 <= target && target <= s_hi.d2) {
         return Err(SteadyError::NoConvergence {
-            reason: format!("no load between {lo} N and {hi} N gives the deflection d2 = {target}"),
+            reason: format!(
+                "no load between {} N and {} N gives the deflection d2 = {}",
+                fmt_num(lo),
+                fmt_num(hi),
+                fmt_num(target)
+            ),
             load: hi,
             longitudinal_force: point.longitudinal_force,
         });
@@ -75,7 +81,10 @@ fn load_at_deflection(
         }
     }
     Err(SteadyError::NoConvergence {
-        reason: format!("the load for the deflection d2 = {target} did not converge"),
+        reason: format!(
+            "the load for the deflection d2 = {} did not converge",
+            fmt_num(target)
+        ),
         load: 0.5 * (lo + hi),
         longitudinal_force: point.longitudinal_force,
     })
@@ -138,7 +147,8 @@ pub(super) fn rig_steady(
                     value: z,
                     unit: "m",
                     range: format!(
-                        "0 < height < r = {r} m at t = 0 (the tyre must touch the plane)"
+                        "0 < height < r = {} m at t = 0 (the tyre must touch the plane)",
+                        fmt_num(r)
                     ),
                 });
             }

@@ -258,9 +258,18 @@ impl Checker<'_> {
             damping,
             inputs,
             origin: self.origin.to_string(),
-            lines: ["numerics.dt", "rig.height"]
-                .map(|k| (k, (self.line)(k)))
-                .to_vec(),
+            lines: [
+                "duration",
+                "output_interval",
+                "snapshot_interval",
+                "numerics.dt",
+                "numerics.nodes",
+                "rig.height",
+                "rig.slip_angle_deg.frequency_hz",
+                "rig.slip_angle_deg.wavelength_m",
+            ]
+            .map(|k| (k, (self.line)(k)))
+            .to_vec(),
         })
     }
 

@@ -7,6 +7,7 @@ use num_complex::Complex64;
 
 use super::constants::{slow_fast_roots, HConstants};
 use crate::linalg;
+use crate::number_format::fmt_num;
 use crate::steady::{RollingTyre, SteadyError};
 
 /// The first-order in-plane state: edges, constants, edge reactions and the free solution.
@@ -75,8 +76,9 @@ pub(super) fn in_plane(
     if !(len < TAU && alpha[0] > -PI && alpha[1] < PI) {
         return Err(SteadyError::NoConvergence {
             reason: format!(
-                "the first-order contact [{:.4}, {:.4}] rad leaves no free arc",
-                alpha[0], alpha[1]
+                "the first-order contact [{}, {}] rad leaves no free arc",
+                fmt_num(alpha[0]),
+                fmt_num(alpha[1])
             ),
             load: p,
             longitudinal_force: f1,

@@ -28,7 +28,7 @@
 
 use self::constants::{h_constants, slow_fast_roots, HConstants};
 use self::in_plane::{in_plane, InPlane};
-use self::validate::validate;
+pub(super) use self::validate::validate;
 use super::{OperatingPoint, RollingTyre, SteadyError, SteadyState};
 
 mod assemble;

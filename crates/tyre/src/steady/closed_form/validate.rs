@@ -2,16 +2,20 @@
 
 use std::f64::consts::PI;
 
+use crate::number_format::fmt_num;
 use crate::steady::{LateralClosure, OperatingPoint, RollingTyre, SteadyError};
 
 /// Input validation shared by the straight and circle paths: every field is named as on the
 /// command line.
-pub(super) fn validate(tyre: &RollingTyre, point: &OperatingPoint) -> Result<(), SteadyError> {
+pub(in crate::steady) fn validate(
+    tyre: &RollingTyre,
+    point: &OperatingPoint,
+) -> Result<(), SteadyError> {
     let n = &tyre.coefficients;
     let r = tyre.tread_radius;
     if !(r.is_finite() && r > 0.0) {
         return Err(SteadyError::UnsuitableTyre {
-            reason: format!("tread radius r = {r} m must be positive"),
+            reason: format!("tread radius r = {} m must be positive", fmt_num(r)),
         });
     }
     if !n.to_array().iter().all(|c| c.is_finite())
@@ -22,7 +26,8 @@ pub(super) fn validate(tyre: &RollingTyre, point: &OperatingPoint) -> Result<(),
             reason: format!(
                 "need n0 < 0 (tread in tension) and n3 > 0 (lateral sidewall stiffness), \
                  got n0 = {}, n3 = {} N·m",
-                n.n0, n.n3
+                fmt_num(n.n0),
+                fmt_num(n.n3)
             ),
         });
     }
@@ -32,7 +37,10 @@ pub(super) fn validate(tyre: &RollingTyre, point: &OperatingPoint) -> Result<(),
             reason: format!(
                 "the second-order potential is not positive definite (D1.11a): in-plane minimum \
                  {} N·m at m = {}, lateral minimum {} N·m at m = {}",
-                stab.in_plane_min, stab.in_plane_min_mode, stab.lateral_min, stab.lateral_min_mode
+                fmt_num(stab.in_plane_min),
+                stab.in_plane_min_mode,
+                fmt_num(stab.lateral_min),
+                stab.lateral_min_mode
             ),
         });
     }

@@ -9,6 +9,7 @@ use super::free_arc::tension_perturbation;
 use super::in_plane::InPlane;
 use super::lateral::Lateral;
 use super::model::Model;
+use crate::number_format::{fmt_fixed, fmt_num};
 use crate::steady::{
     DiscLoads, EdgeReaction, OperatingPoint, SteadyMethod, SteadyState, TreadShape, ValidityWarning,
 };
@@ -128,9 +129,9 @@ pub(super) fn assemble(sol: &Solution, point: &OperatingPoint) -> SteadyState {
             value: radial,
             limit: INDICATOR_LIMIT,
             message: format!(
-                "the first-order radial sidewall force is {:.2}× the tread preload (limit {}): \
+                "the first-order radial sidewall force is {}× the tread preload (limit {}): \
                  the linearisation about the inflated state is not small (D3.15)",
-                radial.abs(),
+                fmt_fixed(radial.abs(), 2),
                 INDICATOR_LIMIT
             ),
         });
@@ -150,7 +151,8 @@ pub(super) fn assemble(sol: &Solution, point: &OperatingPoint) -> SteadyState {
             message: format!(
                 "the tension perturbation on the free arc reaches {:.2}× the preload tension \
                  (limit {}) (D3.15)",
-                nu_max, INDICATOR_LIMIT
+                fmt_fixed(nu_max, 2),
+                INDICATOR_LIMIT
             ),
         });
     }
@@ -163,11 +165,11 @@ pub(super) fn assemble(sol: &Solution, point: &OperatingPoint) -> SteadyState {
                 value: spread,
                 limit: INDICATOR_LIMIT,
                 message: format!(
-                    "the aligning moment depends on the route by {:.1} % (ground route {:.4} N·m, \
-                     consistent linear {:.4} N·m): the neglected second-order terms are that large",
-                    100.0 * spread,
-                    m3_ground,
-                    m3_lin
+                    "the aligning moment depends on the route by {} % (ground route {} N·m, \
+                     consistent linear {} N·m): the neglected second-order terms are that large",
+                    fmt_num(100.0 * spread),
+                    fmt_num(m3_ground),
+                    fmt_num(m3_lin)
                 ),
             });
         }

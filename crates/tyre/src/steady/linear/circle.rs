@@ -34,7 +34,8 @@ use super::contact::{Geometry, LateralShape};
 use super::edges::solve_edges;
 use super::lateral::solve_lateral;
 use super::model::Model;
-use super::validate::{invalid, validate};
+use super::validate::validate_circle;
+use crate::number_format::fmt_num;
 use crate::steady::{Direction, OperatingPoint, RollingTyre, SteadyError, SteadyState};
 
 /// The solution's pieces, for the outputs and the tests.
@@ -51,25 +52,9 @@ pub(super) fn solve_raw(
     tyre: &RollingTyre,
     point: &OperatingPoint,
 ) -> Result<CircleSolution, SteadyError> {
-    validate(point)?;
+    validate_circle(tyre, point)?;
     let r = tyre.tread_radius;
     let radius = point.path_radius.unwrap_or(f64::NAN);
-    if !(radius.is_finite() && radius.abs() > 2.0 * r) {
-        return Err(invalid(
-            "path-radius",
-            radius,
-            "m",
-            "finite, |R| > 2r (sign: centre of the turn on the +x2 side for R > 0)",
-        ));
-    }
-    if point.slip_angle != 0.0 {
-        return Err(invalid(
-            "slip-angle",
-            point.slip_angle,
-            "rad",
-            "0 on a circular path (section 4 has no slip angle)",
-        ));
-    }
     let base = Model::new(tyre, point.speed, 0.0)?;
     let n = base.n;
     let sign = match point.direction {
@@ -101,7 +86,10 @@ pub(super) fn solve_raw(
         let ip = solve_edges(&model, point.load, point.longitudinal_force)?;
         let sin_delta = kappa * ip.contact.d1;
         if sin_delta.abs() >= 1.0 {
-            return Err(no_conv(format!("|sin δ| = {} ≥ 1", sin_delta.abs())));
+            return Err(no_conv(format!(
+                "|sin δ| = {} ≥ 1",
+                fmt_num(sin_delta.abs())
+            )));
         }
         let delta_new = sin_delta.asin();
         model.shape = LateralShape::Circle {

@@ -6,6 +6,7 @@ use std::f64::consts::PI;
 
 use super::in_plane::{solve_inplane, InPlane};
 use super::model::Model;
+use crate::number_format::fmt_num;
 use crate::steady::SteadyError;
 
 /// Step 4: damped quasi-Newton on `(ℓ, m) = ((α2 − α1)/2, (α1 + α2)/2)` for `(P, F1)`.
@@ -90,8 +91,8 @@ pub(super) fn solve_edges(model: &Model, load: f64, f1: f64) -> Result<InPlane, 
             }
             return Err(fail(format!(
                 "singular Jacobian at α = [{}, {}]",
-                m - l,
-                m + l
+                fmt_num(m - l),
+                fmt_num(m + l)
             )));
         }
         let mut dl = -(j[1][1] * res[0] - j[0][1] * res[1]) / det;
@@ -133,10 +134,10 @@ pub(super) fn solve_edges(model: &Model, load: f64, f1: f64) -> Result<InPlane, 
             None if norm(res) < 1e-11 => return Ok(cur),
             None => {
                 return Err(fail(format!(
-                    "line search failed at α = [{}, {}], residual {:e}",
-                    m - l,
-                    m + l,
-                    norm(res)
+                    "line search failed at α = [{}, {}], residual {}",
+                    fmt_num(m - l),
+                    fmt_num(m + l),
+                    fmt_num(norm(res))
                 )))
             }
         }
@@ -144,6 +145,9 @@ pub(super) fn solve_edges(model: &Model, load: f64, f1: f64) -> Result<InPlane, 
     if norm(res) < 1e-11 {
         Ok(cur)
     } else {
-        Err(fail(format!("100 Newton steps, residual {:e}", norm(res))))
+        Err(fail(format!(
+            "100 Newton steps, residual {}",
+            fmt_num(norm(res))
+        )))
     }
 }

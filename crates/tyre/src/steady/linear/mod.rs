@@ -29,6 +29,7 @@ mod straight;
 mod validate;
 
 pub(super) use straight::characteristics;
+pub(super) use validate::validate_point;
 
 /// Problem E at `point`: on a circle when it has a path radius, straight otherwise.
 pub(super) fn solve(

@@ -5,7 +5,8 @@ use std::f64::consts::TAU;
 
 use super::contact::{Geometry, LateralShape};
 use super::free_arc::InPlaneRoots;
-use crate::steady::{RollingTyre, SteadyError};
+use crate::number_format::fmt_num;
+use crate::steady::{not_finite, RollingTyre, SteadyError};
 use crate::stiffness::Coefficients;
 
 /// The constants of one solve: tyre, speed and slip angle (step 1 of the implementation notes).
@@ -39,10 +40,7 @@ impl Model {
         let finite = n.to_array().iter().all(|v| v.is_finite());
         if !(finite && r.is_finite() && r > 0.0) {
             return Err(SteadyError::UnsuitableTyre {
-                reason: format!(
-                    "coefficients {:?} and tread radius {r} m must be finite, r > 0",
-                    n
-                ),
+                reason: not_finite(&n, r),
             });
         }
         if !(n.n0 < 0.0 && n.n3 > 0.0) {
@@ -50,7 +48,8 @@ impl Model {
                 reason: format!(
                     "need n0 < 0 < n3 (inflated tread in tension, positive lateral stiffness); \
                      n0 = {} N·m, n3 = {} N·m",
-                    n.n0, n.n3
+                    fmt_num(n.n0),
+                    fmt_num(n.n3)
                 ),
             });
         }
@@ -60,9 +59,9 @@ impl Model {
                 reason: format!(
                     "the second-order potential is not positive definite (D1.11a): in-plane \
                      minimum {} N·m at m = {}, lateral minimum {} N·m at m = {}",
-                    stability.in_plane_min,
+                    fmt_num(stability.in_plane_min),
                     stability.in_plane_min_mode,
-                    stability.lateral_min,
+                    fmt_num(stability.lateral_min),
                     stability.lateral_min_mode
                 ),
             });
@@ -71,7 +70,7 @@ impl Model {
             return Err(SteadyError::UnsuitableTyre {
                 reason: format!(
                     "tread density {} kg/m must be finite and ≥ 0",
-                    tyre.tread_density
+                    fmt_num(tyre.tread_density)
                 ),
             });
         }

@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 
-use crate::steady::{LateralClosure, OperatingPoint, SteadyError};
+use crate::steady::{LateralClosure, OperatingPoint, RollingTyre, SteadyError};
 
 /// The error for input `field` = `value` (in `unit`) outside its valid `range`.
 pub(super) fn invalid(
@@ -18,6 +18,46 @@ pub(super) fn invalid(
         unit,
         range,
     }
+}
+
+/// Checks the operating point of a solve by problem E: straight, or on a circle when it has a
+/// path radius.
+pub(in crate::steady) fn validate_point(
+    tyre: &RollingTyre,
+    point: &OperatingPoint,
+) -> Result<(), SteadyError> {
+    match point.path_radius {
+        Some(_) => validate_circle(tyre, point),
+        None => validate(point),
+    }
+}
+
+/// Checks the operating point of a solve on a circle: the straight checks, a path radius
+/// `|R| > 2r` and no slip angle.
+pub(super) fn validate_circle(
+    tyre: &RollingTyre,
+    point: &OperatingPoint,
+) -> Result<(), SteadyError> {
+    validate(point)?;
+    let r = tyre.tread_radius;
+    let radius = point.path_radius.unwrap_or(f64::NAN);
+    if !(radius.is_finite() && radius.abs() > 2.0 * r) {
+        return Err(invalid(
+            "path-radius",
+            radius,
+            "m",
+            "finite, |R| > 2r (sign: centre of the turn on the +x2 side for R > 0)",
+        ));
+    }
+    if point.slip_angle != 0.0 {
+        return Err(invalid(
+            "slip-angle",
+            point.slip_angle,
+            "rad",
+            "0 on a circular path (section 4 has no slip angle)",
+        ));
+    }
+    Ok(())
 }
 
 /// Checks the operating point of a straight-rolling solve.

@@ -327,7 +327,7 @@ pub fn simulate(
     let source = |option: bool, name: &'static str, key: &'static str| {
         if option {
             WorkSource::Option(name)
-        } else if scenario.location(key).line.is_some() {
+        } else if scenario.given(key) {
             WorkSource::Key(key)
         } else {
             WorkSource::Default
@@ -457,7 +457,13 @@ pub fn simulate(
             if let Some(every) = snapshot_interval {
                 if rs.time >= next_snapshot - 0.5 * dt {
                     snapshots.push(snapshot(&model, &sim));
-                    while next_snapshot <= rs.time + 0.5 * dt {
+                    let now = rs.time + 0.5 * dt;
+                    // An interval far below the step (one snapshot a step) skips ahead at
+                    // once rather than in steps of the interval.
+                    if (now - next_snapshot) / every > 1e3 {
+                        next_snapshot = every * (now / every).floor();
+                    }
+                    while next_snapshot <= now {
                         next_snapshot += every;
                     }
                 }
@@ -674,6 +680,16 @@ mod tests {
                 "N = 64 nodes (`numerics.nodes` of the scenario)",
             ],
         );
+        // A [numerics] table without dt: the step is the default (P452 said `numerics.dt`).
+        let text = "duration = 1e9\n[numerics]\nnodes = 32\n[rig]\nspeed = 2\nload = 300\n";
+        assert_has(
+            &refusal(text, SimOptions::default()).to_string(),
+            &[
+                "(`duration` of the scenario)",
+                "s (default) is",
+                "N = 32 nodes (`numerics.nodes`",
+            ],
+        );
         let text = format!("snapshot_interval = 1e-12\n{CONSTANT}");
         assert_has(
             &refusal(
@@ -714,6 +730,25 @@ mod tests {
                 "`rig.slip_angle_deg.wavelength_m` = 0.0001 m",
                 "a dt ≤ 2.5e-6 s",
             ],
+        );
+    }
+
+    #[test]
+    fn a_snapshot_interval_far_below_the_step_takes_one_a_step() {
+        // The survey's P501 (`snapshot_interval = 1e-12`): the next snapshot time was advanced
+        // by 1e-12 s at a time, 1e9 additions a step.
+        let t = crate::Tyre::preset("passenger").unwrap();
+        let rolling = RollingTyre::new(&t, crate::Reading::Consistent);
+        let text = "duration = 0.01\nsnapshot_interval = 1e-12\n[numerics]\nnodes = 32\n[rig]\nspeed = 2\nload = 300\n";
+        let s = Scenario::from_toml_str(text, "s.toml").unwrap();
+        let start = std::time::Instant::now();
+        let sim = simulate(&rolling, t.mass(), &s, &SimOptions::default(), &mut |_| {}).unwrap();
+        assert!(start.elapsed().as_secs_f64() < 10.0);
+        let run = &sim.runs[0];
+        assert_eq!(
+            run.snapshots.len(),
+            sim.steps + 1,
+            "one snapshot a step and one at t = 0"
         );
     }
 

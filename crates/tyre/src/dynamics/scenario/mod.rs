@@ -210,6 +210,8 @@ pub struct Scenario {
     origin: String,
     #[serde(skip)]
     lines: Vec<(&'static str, Option<usize>)>,
+    /// Whether the file gave `numerics.nodes` (else [`DEFAULT_NODES`]).
+    nodes_given: bool,
 }
 
 impl PartialEq for Scenario {
@@ -228,6 +230,19 @@ impl PartialEq for Scenario {
 
 impl Scenario {
     /// File and line of `key` (for errors found when the scenario meets a tyre).
+    /// Whether the file gave the value of `key` (`duration`, `output_interval`,
+    /// `snapshot_interval`, `numerics.dt`, `numerics.nodes`), rather than the default.
+    fn given(&self, key: &str) -> bool {
+        match key {
+            "duration" => true,
+            "output_interval" => self.output_interval.is_some(),
+            "snapshot_interval" => self.snapshot_interval.is_some(),
+            "numerics.dt" => self.dt.is_some(),
+            "numerics.nodes" => self.nodes_given,
+            _ => false,
+        }
+    }
+
     fn location(&self, key: &str) -> Location {
         Location {
             origin: self.origin.clone(),

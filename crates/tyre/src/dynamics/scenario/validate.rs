@@ -193,12 +193,14 @@ impl Checker<'_> {
         let output_interval = positive_s("output_interval", raw.output_interval)?;
         let snapshot_interval = positive_s("snapshot_interval", raw.snapshot_interval)?;
         let (mut nodes, mut dt, mut damping) = (DEFAULT_NODES, None, DEFAULT_DAMPING);
+        let mut nodes_given = false;
         if let Some(n) = raw.numerics {
             if let Some(k) = n.nodes {
                 if !usize::try_from(k).is_ok_and(valid_nodes) {
                     return Err(self.out_of_range("numerics.nodes", k as f64, "", nodes_range()));
                 }
                 nodes = k as usize;
+                nodes_given = true;
             }
             dt = positive_s("numerics.dt", n.dt)?;
             if let Some(c) = n.damping {
@@ -257,13 +259,10 @@ impl Checker<'_> {
             dt,
             damping,
             inputs,
+            nodes_given,
             origin: self.origin.to_string(),
             lines: [
-                "duration",
-                "output_interval",
-                "snapshot_interval",
                 "numerics.dt",
-                "numerics.nodes",
                 "rig.height",
                 "rig.slip_angle_deg.frequency_hz",
                 "rig.slip_angle_deg.wavelength_m",

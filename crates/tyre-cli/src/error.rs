@@ -23,15 +23,12 @@ impl Failure {
     }
 
     /// The exit status: 2 for bad input (command line, tyre files, preset names, inputs the
-    /// steady solver rejects, tyres it cannot roll), 1 for anything else; `None` for a closed
+    /// steady solver rejects, tyres it cannot roll, states outside the model), 1 for anything else; `None` for a closed
     /// pipe (`tyre | head`), which is not worth a message.
     pub fn exit_status(&self) -> Option<u8> {
         match self {
             Failure::User(_) | Failure::Usage(_) => Some(2),
-            Failure::Steady(
-                SteadyError::InvalidInput { .. } | SteadyError::UnsuitableTyre { .. },
-            ) => Some(2),
-            Failure::Steady(_) => Some(1),
+            Failure::Steady(e) => Some(if e.is_input_error() { 2 } else { 1 }),
             Failure::Other(e) => {
                 let broken_pipe = e
                     .chain()

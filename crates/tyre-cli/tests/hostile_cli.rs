@@ -440,3 +440,22 @@ fn plots_of_a_tyre_outside_the_model_do_not_panic() {
         }
     }
 }
+
+#[test]
+fn a_state_outside_the_model_is_bad_input() {
+    // R6: the paper closure with F2 = 1 MN at 10 N exited 0 without a warning; the library now
+    // refuses the state (`SteadyError::OutsideModel`), an input error: status 2.
+    let (rc, out, err) = run(&[
+        "steady",
+        "--load",
+        "10",
+        "--closure",
+        "paper",
+        "--lateral-force",
+        "1e6",
+    ]);
+    assert_eq!(rc, 2, "{err}");
+    assert!(out.is_empty(), "{out}");
+    assert!(err.contains("outside the model"), "{err}");
+    assert!(err.contains("tread radius"), "{err}");
+}

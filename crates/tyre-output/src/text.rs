@@ -8,16 +8,11 @@ use tyre::steady::ValidityWarning;
 
 pub use tyre::text::significant as num;
 
-/// A value as a message quotes it: [`num`] with [`SIG`] digits, and `NaN`, `inf`, `-inf`
-/// spelled out (a message about a bad value must say what was given).
+/// A value as a message quotes it: the library's message rule ([`tyre::fmt_num`]: at most six
+/// significant digits, exponent form outside 1e-4..1e6, `NaN`, `inf`, `-inf` spelled out), so
+/// that the command line's messages quote numbers as the library's do.
 pub fn value(x: f64) -> String {
-    if x.is_nan() {
-        "NaN".into()
-    } else if x.is_infinite() {
-        if x > 0.0 { "inf" } else { "-inf" }.into()
-    } else {
-        num(x, SIG)
-    }
+    tyre::fmt_num(x).to_string()
 }
 
 /// Significant digits of the tables of single values (`tyre coeffs`, `tyre steady`, the

@@ -52,7 +52,6 @@ pub mod dynamics;
 pub mod geometry;
 mod linalg;
 pub mod mesh;
-mod number_format;
 pub mod params;
 pub mod sidewall;
 pub mod steady;
@@ -65,8 +64,8 @@ mod vec3;
 
 pub use derived::{Derived, Stability};
 pub use geometry::{GeometryError, TorusGeometry};
-pub use number_format::{fmt_num, FmtNum};
 pub use params::{MassProperties, Preset, Tyre, TyreFileError, PRESETS};
 pub use sidewall::{Reading, Sidewall, SidewallDisplacement, TreadDisplacement};
 pub use stiffness::{Coefficients, Method};
+pub use text::{fmt_num, FmtNum};
 pub use toml_file::{FileKind, Location, TomlFileError};

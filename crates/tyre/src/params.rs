@@ -46,9 +46,9 @@ use serde::Deserialize;
 
 use crate::derived::{self, Derived};
 use crate::geometry::{GeometryError, TorusGeometry};
-use crate::number_format::fmt_num;
 use crate::sidewall::Reading;
 use crate::stiffness::{self, Coefficients, Method};
+use crate::text::fmt_num;
 pub use crate::toml_file::Location;
 use crate::toml_file::{self, FileKind, Format, TomlFileError};
 

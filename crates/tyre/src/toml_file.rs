@@ -13,7 +13,7 @@ use std::path::Path;
 
 use serde::de::DeserializeOwned;
 
-use crate::number_format::fmt_num;
+use crate::text::fmt_num;
 
 type Table<'a> = toml::de::DeTable<'a>;
 

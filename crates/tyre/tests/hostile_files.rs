@@ -146,15 +146,6 @@ const OVERRIDE_KEYS: &[(&str, &str)] = &[
     ("coefficients.n12", "120"),
 ];
 
-/// Whether the file gives ψ0 below 1°: there the shape functions lose every digit (R1 of the
-/// survey, fixed on branch `robust-core`); such files are skipped until it is merged.
-fn small_psi0(text: &str) -> bool {
-    text.lines()
-        .filter_map(|l| l.strip_prefix("psi0_deg = "))
-        .filter_map(|v| v.parse::<f64>().ok())
-        .any(|v| v > 0.0 && v < 1.0)
-}
-
 fn check_tyre(text: &str) -> Result<(), TestCaseError> {
     let keys: Vec<&str> = TYRE_KEYS
         .iter()
@@ -194,7 +185,6 @@ proptest! {
 
     #[test]
     fn tyre_files_are_read_or_rejected_by_key(text in file(TYRE_KEYS)) {
-        prop_assume!(!small_psi0(&text));
         check_tyre(&text)?;
     }
 
@@ -202,7 +192,6 @@ proptest! {
     fn overrides_are_read_or_rejected_by_key(
         text in (file(TYRE_KEYS), file(OVERRIDE_KEYS)).prop_map(|(t, o)| format!("{t}{o}"))
     ) {
-        prop_assume!(!small_psi0(&text));
         check_tyre(&text)?;
     }
 

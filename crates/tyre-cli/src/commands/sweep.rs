@@ -129,10 +129,7 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
                 if let Some(bar) = &progress {
                     bar.inc(1);
                 }
-                let input_error = matches!(
-                    r,
-                    Err(SteadyError::InvalidInput { .. } | SteadyError::UnsuitableTyre { .. })
-                );
+                let input_error = r.as_ref().is_err_and(SteadyError::is_input_error);
                 let (row, error) = csv_row(*inputs, &r, circle);
                 (row, error, input_error)
             })

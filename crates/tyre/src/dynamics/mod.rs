@@ -67,8 +67,8 @@ mod ring;
 mod scenario;
 mod sine_fit;
 
-use crate::number_format::fmt_num;
 pub use crate::steady::DiscLoads;
+use crate::text::fmt_num;
 pub use final_point::final_point;
 pub use hub::{HubDrive, LoadSchedule, RigCommand, RigSchedule, Vertical};
 pub use integrator::Rattle;

@@ -25,10 +25,10 @@
 //! ```
 
 use crate::derived::Derived;
-use crate::number_format::{fmt_fixed, fmt_num};
 use crate::params::Tyre;
 use crate::sidewall::Reading;
 use crate::stiffness::Coefficients;
+use crate::text::{fmt_fixed, fmt_num};
 
 mod against_load;
 mod closed_form;

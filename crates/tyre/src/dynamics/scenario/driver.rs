@@ -18,9 +18,9 @@ use crate::dynamics::ring::RingModel;
 use crate::dynamics::sine_fit::{amplitude_phase, SineFit};
 use crate::dynamics::DynamicsError;
 use crate::geometry::wrap_angle;
-use crate::number_format::fmt_num;
 use crate::params::MassProperties;
 use crate::steady::{self, RollingTyre, SteadyError};
+use crate::text::fmt_num;
 use crate::toml_file::{spaced, Location};
 
 /// Why a simulation could not be run or did not finish.

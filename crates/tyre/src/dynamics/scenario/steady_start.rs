@@ -5,10 +5,10 @@ use super::driver::SimulateError;
 use super::inputs::{FreeInputs, RunRig};
 use super::Scenario;
 use crate::dynamics::hub::{RigSchedule, Vertical};
-use crate::number_format::fmt_num;
 use crate::steady::{
     self, LateralClosure, OperatingPoint, RollingTyre, SteadyError, SteadyMethod, SteadyState,
 };
+use crate::text::fmt_num;
 
 /// The load whose straight (or circular) steady state has `d2 = target`, by bracketing and the
 /// Illinois variant of regula falsi on `d2(P)`, which increases with P.

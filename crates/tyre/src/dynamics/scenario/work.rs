@@ -13,7 +13,7 @@
 
 use std::fmt;
 
-use crate::number_format::fmt_num;
+use crate::text::fmt_num;
 
 /// The most node-steps (tread nodes × time steps × runs) a simulation may take: about a minute
 /// of computing.

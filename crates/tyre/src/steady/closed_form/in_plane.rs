@@ -7,8 +7,8 @@ use num_complex::Complex64;
 
 use super::constants::{slow_fast_roots, HConstants};
 use crate::linalg;
-use crate::number_format::fmt_num;
 use crate::steady::{RollingTyre, SteadyError};
+use crate::text::fmt_num;
 
 /// The first-order in-plane state: edges, constants, edge reactions and the free solution.
 #[derive(Debug, Clone)]

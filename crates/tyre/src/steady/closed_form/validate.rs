@@ -2,8 +2,8 @@
 
 use std::f64::consts::PI;
 
-use crate::number_format::fmt_num;
 use crate::steady::{LateralClosure, OperatingPoint, RollingTyre, SteadyError};
+use crate::text::fmt_num;
 
 /// Input validation shared by the straight and circle paths: every field is named as on the
 /// command line.

@@ -9,10 +9,10 @@ use super::free_arc::tension_perturbation;
 use super::in_plane::InPlane;
 use super::lateral::Lateral;
 use super::model::Model;
-use crate::number_format::{fmt_fixed, fmt_num};
 use crate::steady::{
     DiscLoads, EdgeReaction, OperatingPoint, SteadyMethod, SteadyState, TreadShape, ValidityWarning,
 };
+use crate::text::{fmt_fixed, fmt_num};
 
 /// Samples of the tread shape around the circumference.
 pub(super) const SHAPE_SAMPLES: usize = 361;

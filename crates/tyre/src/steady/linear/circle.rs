@@ -35,8 +35,8 @@ use super::edges::solve_edges;
 use super::lateral::solve_lateral;
 use super::model::Model;
 use super::validate::validate_circle;
-use crate::number_format::fmt_num;
 use crate::steady::{Direction, OperatingPoint, RollingTyre, SteadyError, SteadyState};
+use crate::text::fmt_num;
 
 /// The solution's pieces, for the outputs and the tests.
 #[derive(Debug, Clone, Copy)]

@@ -6,8 +6,8 @@ use std::f64::consts::PI;
 
 use super::in_plane::{solve_inplane, InPlane};
 use super::model::Model;
-use crate::number_format::fmt_num;
 use crate::steady::SteadyError;
+use crate::text::fmt_num;
 
 /// Step 4: damped quasi-Newton on `(ℓ, m) = ((α2 − α1)/2, (α1 + α2)/2)` for `(P, F1)`.
 ///

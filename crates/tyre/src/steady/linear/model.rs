@@ -5,9 +5,9 @@ use std::f64::consts::TAU;
 
 use super::contact::{Geometry, LateralShape};
 use super::free_arc::InPlaneRoots;
-use crate::number_format::fmt_num;
 use crate::steady::{not_finite, RollingTyre, SteadyError};
 use crate::stiffness::Coefficients;
+use crate::text::fmt_num;
 
 /// The constants of one solve: tyre, speed and slip angle (step 1 of the implementation notes).
 #[derive(Debug, Clone, Copy)]

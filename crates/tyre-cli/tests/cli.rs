@@ -93,7 +93,7 @@ fn broken_tyre_file_exits_2_and_names_the_key() {
         "broken.toml",
         "geometry.psi0_deg",
         "180",
-        "0 < psi0_deg < 180",
+        "5 ≤ psi0_deg < 180",
     ] {
         assert!(err.contains(needle), "`{needle}` missing from: {err}");
     }

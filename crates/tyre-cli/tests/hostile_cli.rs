@@ -432,8 +432,12 @@ fn plots_of_a_tyre_outside_the_model_do_not_panic() {
         ]);
         assert_ne!(rc, 101, "{kind}: {err}");
         if rc != 0 {
+            // Since the library refuses such an override at load (σ > 1000 r is outside the
+            // model, status 2), the picture is never attempted.
             assert!(
-                err.contains("cannot plot") || err.contains("cannot draw"),
+                err.contains("cannot plot")
+                    || err.contains("cannot draw")
+                    || (rc == 2 && err.contains("outside the model")),
                 "{kind}: {err}"
             );
             assert!(!out.exists(), "{kind}: no picture under the final name");

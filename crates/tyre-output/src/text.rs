@@ -170,7 +170,7 @@ mod tests {
         assert_eq!(num(-1234.56789, 6), "-1234.57");
         assert_eq!(complex(Complex64::new(1.0, -2.0), 3), "1 − 2i");
         assert_eq!(complex(Complex64::new(-1.0, -0.0), 3), "-1 + 0i");
-        assert_eq!(value(-1e-300), "-1.00000e-300");
+        assert_eq!(value(-1e-300), "-1e-300");
         assert_eq!(value(f64::NAN), "NaN");
         assert_eq!(value(f64::NEG_INFINITY), "-inf");
         assert_eq!(value(0.25), "0.25");

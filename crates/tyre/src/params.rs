@@ -15,7 +15,7 @@
 //! [geometry]
 //! a = 0.2285        # m, wheel axis to the centre circle of the torus tube
 //! b = 0.085         # m, tube radius; r = a + b is the tread radius
-//! psi0_deg = 116.6  # degrees, bead half-angle, 0 < ψ0 < 180
+//! psi0_deg = 116.6  # degrees, bead half-angle, 5 ≤ ψ0 < 180
 //!
 //! [inflation]
 //! pressure = 2.2e5  # Pa, gauge, > 0
@@ -45,7 +45,7 @@ use std::path::Path;
 use serde::Deserialize;
 
 use crate::derived::{self, Derived};
-use crate::geometry::{GeometryError, TorusGeometry};
+use crate::geometry::{GeometryError, TorusGeometry, LENGTH_RANGE_M, MIN_BEAD_HALF_ANGLE_DEG};
 use crate::sidewall::Reading;
 use crate::stiffness::{self, Coefficients, Method};
 use crate::text::fmt_num;
@@ -156,9 +156,9 @@ pub enum TyreFileError {
         /// `r`, m.
         tread_radius: f64,
     },
-    /// The geometry was rejected by [`TorusGeometry::new`] (not reached from files, which are
-    /// checked key by key first).
-    #[error("{location}: invalid geometry: {source}")]
+    /// The geometry was rejected by [`TorusGeometry::new`] (from files only for what no single
+    /// key decides, e.g. the aspect ratio: each key is checked on its own first).
+    #[error("{location}: invalid `geometry` (`a`, `b`, `psi0_deg`): {source}")]
     Geometry {
         /// File.
         location: Location,
@@ -291,7 +291,7 @@ fn expectation(key: &str) -> &'static str {
         "coefficients" => "an optional table [coefficients] with n0, n1, n2, n3, n12 (N·m)",
         "geometry.a" => "a number, m, finite, > 0 and > geometry.b",
         "geometry.b" => "a number, m, finite, > 0 and < geometry.a",
-        "geometry.psi0_deg" => "a number, degrees, 0 < psi0_deg < 180",
+        "geometry.psi0_deg" => "a number, degrees, 5 ≤ psi0_deg < 180",
         "inflation.pressure" => "a number, Pa (gauge), finite, > 0",
         "mass.tread_density" => "a number, kg/m, finite, > 0",
         "mass.wheel_mass" => "a number, kg, finite, > 0",
@@ -496,14 +496,32 @@ impl Tyre {
         let checker = Checker::new(origin, FileKind::Tyre, &line);
 
         let g = &raw.geometry;
-        let a = checker.positive("geometry.a", g.a, "m")?;
-        let b = checker.positive("geometry.b", g.b, "m")?;
+        // The geometry's own bounds (`geometry::LENGTH_RANGE_M`, `MIN_BEAD_HALF_ANGLE_DEG`),
+        // checked here so that the message names the key.
+        let (min_length, max_length) = LENGTH_RANGE_M;
+        let length = |key: &str, value: f64| {
+            checker.check(
+                key,
+                value,
+                "m",
+                format!(
+                    "finite, {min_length:e} m ≤ {} ≤ {max_length:e} m",
+                    &key[9..]
+                ),
+                |v| (min_length..=max_length).contains(&v),
+            )
+        };
+        let a = length("geometry.a", g.a)?;
+        let b = length("geometry.b", g.b)?;
         let psi0_deg = checker.check(
             "geometry.psi0_deg",
             g.psi0_deg,
             "degrees",
-            "0 < psi0_deg < 180 degrees",
-            |v| v > 0.0 && v < 180.0,
+            format!(
+                "{MIN_BEAD_HALF_ANGLE_DEG} ≤ psi0_deg < 180 degrees (below \
+                 {MIN_BEAD_HALF_ANGLE_DEG}° the shape functions (1.9) lose their digits)"
+            ),
+            |v| (MIN_BEAD_HALF_ANGLE_DEG..180.0).contains(&v),
         )?;
         if a + b * psi0_deg.to_radians().cos() <= 0.0 {
             return Err(TyreFileError::SidewallCrossesAxle {
@@ -773,7 +791,7 @@ inertia_vertical = 0.5
             &[
                 "missing key `geometry.psi0_deg`",
                 "degrees",
-                "0 < psi0_deg < 180",
+                "5 ≤ psi0_deg < 180",
             ],
         );
         let msg = error_of(&edit("[inflation]\npressure = 2.2e5\n", ""));
@@ -802,19 +820,34 @@ inertia_vertical = 0.5
             &["`inflation.pressure` = NaN Pa", "finite, > 0 Pa", ":8"],
         );
         let msg = error_of(&edit("a = 0.2285", "a = inf"));
-        assert_has(&msg, &["`geometry.a` = inf m", "finite, > 0 m"]);
+        assert_has(
+            &msg,
+            &["`geometry.a` = inf m", "finite, 1e-6 m ≤ a ≤ 1e6 m"],
+        );
         let msg = error_of(&edit("psi0_deg = 116.6", "psi0_deg = -nan"));
         assert_has(
             &msg,
-            &["`geometry.psi0_deg` = NaN degrees", "0 < psi0_deg < 180"],
+            &["`geometry.psi0_deg` = NaN degrees", "5 ≤ psi0_deg < 180"],
         );
     }
 
     #[test]
     fn non_positive_values_are_rejected() {
         for (line, with, key, value, range) in [
-            ("b = 0.085", "b = 0.0", "geometry.b", "0 m", "> 0 m"),
-            ("a = 0.2285", "a = -0.2", "geometry.a", "-0.2 m", "> 0 m"),
+            (
+                "b = 0.085",
+                "b = 0.0",
+                "geometry.b",
+                "0 m",
+                "1e-6 m ≤ b ≤ 1e6 m",
+            ),
+            (
+                "a = 0.2285",
+                "a = -0.2",
+                "geometry.a",
+                "-0.2 m",
+                "1e-6 m ≤ a ≤ 1e6 m",
+            ),
             (
                 "pressure = 2.2e5",
                 "pressure = -1e5",
@@ -858,14 +891,14 @@ inertia_vertical = 0.5
 
     #[test]
     fn bead_angle_limits_are_rejected() {
-        for value in ["0", "0.0", "180", "180.0", "200.5"] {
+        for value in ["0", "0.0", "1", "4.9", "180", "180.0", "200.5"] {
             let msg = error_of(&edit("psi0_deg = 116.6", &format!("psi0_deg = {value}")));
             let shown = value.trim_end_matches(".0");
             assert_has(
                 &msg,
                 &[
                     &format!("`geometry.psi0_deg` = {shown} degrees"),
-                    "0 < psi0_deg < 180",
+                    "5 ≤ psi0_deg < 180",
                     ":6",
                 ],
             );
@@ -978,18 +1011,11 @@ inertia_vertical = 0.5
 
     #[test]
     fn coefficients_that_are_not_finite_are_rejected_at_load() {
-        // p b³ overflows (a = 1e200, b = 1e199), underflows (b = 1e-300 with a to match), or
-        // the pressure alone is absurd: each names the keys, the value and the range.
-        for (edits, quantity) in [
-            (
-                vec![("a = 0.2285", "a = 1e200"), ("b = 0.085", "b = 1e199")],
-                "p b³",
-            ),
-            (
-                vec![("a = 0.2285", "a = 2e-300"), ("b = 0.085", "b = 1e-300")],
-                "p b³",
-            ),
-            (vec![("pressure = 2.2e5", "pressure = 1e300")], "p b³"),
+        // p b³ overflows (p = 1e300) or underflows (p = 1e-200) within the geometry's own
+        // length bounds: each names the keys, the value and the range.
+        for edits in [
+            vec![("pressure = 2.2e5", "pressure = 1e300")],
+            vec![("pressure = 2.2e5", "pressure = 1e-200")],
         ] {
             let mut text = GOOD.to_string();
             for (line, with) in edits {
@@ -1001,7 +1027,7 @@ inertia_vertical = 0.5
                 &[
                     "`inflation.pressure` =",
                     "`geometry.b` =",
-                    quantity,
+                    "p b³",
                     "not finite",
                     "1e-100 ≤ p b³ ≤ 1e100 N·m",
                     ":8",
@@ -1009,12 +1035,23 @@ inertia_vertical = 0.5
             );
             assert!(msg.len() < 400, "{msg}");
         }
-        let g = TorusGeometry::new(1e200, 1e199, 116.6_f64.to_radians()).unwrap();
-        let mass = *Tyre::preset("passenger").unwrap().mass();
-        let msg = Tyre::new("t", g, 2.2e5, mass).unwrap_err().to_string();
+        // Lengths that would overflow or underflow p b³ are refused by the geometry first
+        // (`geometry::LENGTH_RANGE_M`), naming the key.
+        for (line, with, key) in [
+            ("a = 0.2285", "a = 1e200", "`geometry.a` = 1e200 m"),
+            ("b = 0.085", "b = 1e-300", "`geometry.b` = 1e-300 m"),
+        ] {
+            let msg = error_of(&GOOD.replacen(line, with, 1));
+            assert_has(&msg, &[key, "1e-6 m ≤", "≤ 1e6 m"]);
+            assert!(msg.len() < 400, "{msg}");
+        }
+        let passenger = Tyre::preset("passenger").unwrap();
+        let msg = Tyre::new("t", *passenger.geometry(), 1e300, *passenger.mass())
+            .unwrap_err()
+            .to_string();
         assert_has(
             &msg,
-            &["Tyre::new(t)", "`geometry.b` = 1e199 m", "p b³ = inf"],
+            &["Tyre::new(t)", "`inflation.pressure` = 1e300", "p b³ ="],
         );
     }
 

@@ -5,7 +5,7 @@
 //! ([`text`], [`table`]), the JSON documents of the `--json` options ([`json`]), CSV files
 //! ([`csv`]), pictures ([`plot`], SVG or PNG), 3D files of the deformed tyre ([`export`]: VTK
 //! XML, ParaView collections, binary glTF), the self-contained report page ([`report`]) and the
-//! atomic writer every output file goes through ([`file`]).
+//! atomic writer every output file goes through ([`file`](mod@file)).
 //! Nothing here solves the model: the numbers come from the `tyre` library.
 
 pub mod csv;

@@ -245,7 +245,7 @@ where
     Ok(chart.draw_series(LineSeries::new(last, style))?)
 }
 
-/// As [`line`], dashed in `c` ([`dashed`]).
+/// As [`line()`], dashed in `c` ([`dashed`]).
 pub fn dashed_line<'c, 'a: 'c, DB, X, Y>(
     chart: &'c mut ChartContext<'a, DB, Cartesian2d<X, Y>>,
     points: impl IntoIterator<Item = (f64, f64)>,

@@ -171,6 +171,7 @@ fn method_text(m: SteadyMethod) -> &'static str {
     match m {
         SteadyMethod::Exact => "exact, problem E",
         SteadyMethod::ClosedForm => "closed form",
+        SteadyMethod::Finite => "finite deformation",
     }
 }
 

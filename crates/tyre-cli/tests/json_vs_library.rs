@@ -203,7 +203,7 @@ fn expected_steady(t: &Tyre, s: &SteadyState) -> Value {
     json!({
         "tyre": t.name(),
         "reading": "consistent",
-        "method": match s.method { SteadyMethod::Exact => "exact", SteadyMethod::ClosedForm => "closed-form" },
+        "method": match s.method { SteadyMethod::Exact => "exact", SteadyMethod::ClosedForm => "closed-form", SteadyMethod::Finite => "finite" },
         "operating_point": {
             "load_n": op.load,
             "longitudinal_force_n": op.longitudinal_force,

@@ -11,6 +11,7 @@ pub fn method_name(m: SteadyMethod) -> &'static str {
     match m {
         SteadyMethod::Exact => "exact",
         SteadyMethod::ClosedForm => "closed-form",
+        SteadyMethod::Finite => "finite",
     }
 }
 
@@ -39,6 +40,7 @@ pub fn steady(tyre: &Tyre, reading: Reading, s: &SteadyState) -> String {
     let how = match s.method {
         SteadyMethod::Exact => "exact solution of the linearised problem (problem E, D3.10)",
         SteadyMethod::ClosedForm => "the paper's first-order closed forms, corrected (D3.23, D4.5)",
+        SteadyMethod::Finite => "the finite-deformation theory (D6)",
     };
     out.push_str(&format!(
         "method: {} — {how}; reading of (1.12): {}\n\n",

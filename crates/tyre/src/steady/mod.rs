@@ -25,14 +25,17 @@
 //! ```
 
 use crate::derived::Derived;
+use crate::geometry::TorusGeometry;
 use crate::params::Tyre;
 use crate::sidewall::Reading;
+use crate::sidewall_law::{SidewallLaw, SidewallPotential};
 use crate::stiffness::Coefficients;
 use crate::text::{fmt_fixed, fmt_num};
 
 mod against_load;
 mod closed_form;
 mod defaults;
+mod finite;
 mod linear;
 
 pub use against_load::{
@@ -78,6 +81,32 @@ pub enum SteadyMethod {
     Exact,
     /// The paper's first-order closed forms (3.9)–(3.11), (4.8), corrected (D3.23, D4.5).
     ClosedForm,
+    /// The finite-deformation theory (D6, `docs/derivation-finite.md`): the same hypotheses
+    /// without linearisation — an exactly inextensible tread with exact kinematics and an exact
+    /// sticking contact, the sidewall through the tyre's [`SidewallLaw`]. The steady state of
+    /// the simulator's own model.
+    Finite,
+}
+
+/// The theory a [`SteadyMethod`] belongs to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Theory {
+    /// The linearised theory of the paper (problem E and its closed forms).
+    Linear,
+    /// The finite-deformation theory (D6).
+    #[default]
+    Finite,
+}
+
+impl SteadyMethod {
+    /// The theory the method belongs to.
+    pub fn theory(self) -> Theory {
+        match self {
+            SteadyMethod::Exact | SteadyMethod::ClosedForm => Theory::Linear,
+            SteadyMethod::Finite => Theory::Finite,
+        }
+    }
 }
 
 /// Where the wheel is going and what is applied to it.
@@ -110,6 +139,7 @@ impl OperatingPoint {
         match method {
             SteadyMethod::Exact => linear::validate_point(tyre, self),
             SteadyMethod::ClosedForm => closed_form::validate(tyre, self),
+            SteadyMethod::Finite => finite::validate_point(tyre, self),
         }
     }
 
@@ -389,6 +419,13 @@ pub struct RollingTyre {
     pub tread_density: f64,
     /// `m`, kg: wheel mass (for the centripetal force on a circle).
     pub wheel_mass: f64,
+    /// The torus of the sidewall (the exact-arcs law needs it).
+    pub geometry: TorusGeometry,
+    /// `p`, Pa: gauge inflation pressure (the exact-arcs law needs it).
+    pub pressure: f64,
+    /// The sidewall law of the finite theory and of the simulator ([`SidewallLaw`]); the linear
+    /// theory sees only its second-order part, (1.13), which is the same for every law.
+    pub sidewall: SidewallLaw,
 }
 
 impl RollingTyre {
@@ -399,7 +436,28 @@ impl RollingTyre {
             tread_radius: tyre.geometry().tread_radius(),
             tread_density: tyre.mass().tread_density,
             wheel_mass: tyre.mass().wheel_mass,
+            geometry: *tyre.geometry(),
+            pressure: tyre.pressure(),
+            sidewall: SidewallLaw::default(),
         }
+    }
+
+    /// The same tyre with the sidewall law `law`.
+    pub fn with_sidewall(self, law: SidewallLaw) -> Self {
+        Self {
+            sidewall: law,
+            ..self
+        }
+    }
+
+    /// The sidewall potential of this tyre: its law, coefficients, torus and pressure.
+    pub fn sidewall_potential(&self) -> SidewallPotential {
+        SidewallPotential::new(
+            self.sidewall,
+            self.coefficients,
+            self.geometry,
+            self.pressure,
+        )
     }
 
     /// Derived quantities (roots, relaxation length, …).
@@ -456,6 +514,7 @@ pub fn solve(
     let mut state = match method {
         SteadyMethod::Exact => linear::solve(tyre, point),
         SteadyMethod::ClosedForm => closed_form::solve(tyre, point),
+        SteadyMethod::Finite => finite::solve(tyre, point),
     }?;
     state
         .warnings

@@ -168,6 +168,7 @@ mod tests {
             tread_radius: 0.3135,
             tread_density: 2.0,
             wheel_mass: 20.0,
+            ..tyre()
         }
     }
 

@@ -3,7 +3,8 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use tyre::steady::DEFAULT_SPEED;
+use tyre::steady::{SteadyMethod, Theory, DEFAULT_METHOD, DEFAULT_SPEED};
+use tyre::SidewallLaw;
 use tyre_output::text::{num, value as quote};
 
 use crate::defaults;
@@ -13,8 +14,8 @@ use crate::defaults;
 /// With no subcommand, `tyre` behaves like `tyre coeffs`: it prints the potential-energy
 /// coefficients n0, n1, n2, n3, n12 (N·m) of the built-in `passenger` tyre and what follows
 /// from them (tread tension, foundation stiffnesses, relaxation length, free-arc roots,
-/// stability), then the steady-rolling characteristics at a load of 300 N. All quantities are
-/// SI; angles on the command line are in degrees.
+/// stability), then the steady-rolling characteristics at the tyre's nominal load (its `[load]
+/// nominal`). All quantities are SI; angles on the command line are in degrees.
 #[derive(Debug, Parser)]
 #[command(name = "tyre", version, args_conflicts_with_subcommands = true)]
 pub struct Cli {
@@ -122,10 +123,77 @@ pub struct PointArgs {
     )]
     pub lateral_force: Option<f64>,
 
-    /// Method: `exact` (the exact solution of the linearised problem, default) or `closed-form`
-    /// (the paper's corrected first-order results).
-    #[arg(long, value_enum, default_value_t = MethodArg::Exact)]
-    pub method: MethodArg,
+    /// Method of the linear theory (giving it selects the linear theory).
+    #[arg(long, value_enum, help = method_help())]
+    pub method: Option<MethodArg>,
+
+    /// The theory and the sidewall law.
+    #[command(flatten)]
+    pub model: ModelArgs,
+}
+
+/// The theory of the steady states and the tyre's sidewall law: shared by every command that
+/// computes steady states.
+#[derive(Debug, Args, Clone, Default)]
+pub struct ModelArgs {
+    /// Theory of the steady states.
+    #[arg(long, value_enum, help = theory_help())]
+    pub theory: Option<TheoryArg>,
+
+    /// Sidewall law of the finite theory (and of the simulator).
+    #[arg(long, value_enum, help = sidewall_help())]
+    pub sidewall: Option<SidewallArg>,
+}
+
+/// The theory of [`DEFAULT_METHOD`], as `--theory` names it.
+pub fn default_theory() -> TheoryArg {
+    match DEFAULT_METHOD.theory() {
+        Theory::Linear => TheoryArg::Linear,
+        Theory::Finite => TheoryArg::Finite,
+    }
+}
+
+/// The method of the linear theory when `--method` is not given: [`DEFAULT_METHOD`] if it is
+/// linear, else the exact solution.
+pub fn default_linear_method() -> MethodArg {
+    match DEFAULT_METHOD {
+        SteadyMethod::ClosedForm => MethodArg::ClosedForm,
+        _ => MethodArg::Exact,
+    }
+}
+
+/// The name clap gives a value of a `ValueEnum`.
+fn name_of(value: impl ValueEnum) -> String {
+    value
+        .to_possible_value()
+        .map_or_else(String::new, |v| v.get_name().to_string())
+}
+
+fn theory_help() -> String {
+    format!(
+        "Theory of the steady states: `finite` (finite deformations: an exactly inextensible \
+         tread, exact contact, the sidewall law of --sidewall; D6) or `linear` (the paper's \
+         linearised theory; --method chooses its method) [default: {}]",
+        name_of(default_theory())
+    )
+}
+
+fn method_help() -> String {
+    format!(
+        "Method of the linear theory: `exact` (the exact solution of the linearised problem, \
+         D3.10) or `closed-form` (the paper's corrected first-order results); giving it selects \
+         the linear theory, and it cannot be combined with --theory finite [default: {}]",
+        name_of(default_linear_method())
+    )
+}
+
+fn sidewall_help() -> String {
+    format!(
+        "Sidewall law of the finite theory and the simulator: `quadratic` (the paper's \
+         second-order law (1.13)) or `exact-arcs` (the pressure's work with exact circular \
+         half-fibres); overrides the tyre file's [model] sidewall [default: the file's, else {}]",
+        SidewallLaw::default().name()
+    )
 }
 
 impl Default for PointArgs {
@@ -143,9 +211,10 @@ impl Default for PointArgs {
 /// The steady operating point shared by `tyre steady` and `tyre shape`.
 #[derive(Debug, Args, Clone)]
 pub struct SteadyPointArgs {
-    /// Vertical load P on the disc, N (> 0).
+    /// Vertical load P on the disc, N (> 0) [default: the tyre's nominal load, its `[load]
+    /// nominal`].
     #[arg(long, value_name = "P", allow_hyphen_values = true)]
-    pub load: f64,
+    pub load: Option<f64>,
 
     /// Slip angle ε between the wheel plane and the velocity of the centre, degrees (straight
     /// rolling; default 0).
@@ -337,7 +406,8 @@ pub struct CharacteristicsArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
 
-    /// Loads P, N, comma-separated (default: 10,30,100,200,300,500,1000,2000,3000).
+    /// Loads P, N, comma-separated [default: 8 loads from 0.25 to 2 times the tyre's nominal
+    /// load, its `[load] nominal`].
     #[arg(
         long,
         value_name = "P1,P2,...",
@@ -345,6 +415,10 @@ pub struct CharacteristicsArgs {
         allow_hyphen_values = true
     )]
     pub loads: Option<Vec<f64>>,
+
+    /// The theory and the sidewall law.
+    #[command(flatten)]
+    pub model: ModelArgs,
 
     /// Print one JSON object instead of a table.
     #[arg(long)]
@@ -409,8 +483,8 @@ pub struct PlotArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
 
-    /// Vertical load P, N, of tread-shape and contact-top-view (default 300); for
-    /// lateral-force, a single load instead of `--loads`.
+    /// Vertical load P, N, of tread-shape and contact-top-view (default: the tyre's nominal
+    /// load); for lateral-force, a single load instead of `--loads`.
     #[arg(long, value_name = "P", allow_hyphen_values = true)]
     pub load: Option<f64>,
 
@@ -435,8 +509,9 @@ pub struct PlotArgs {
     #[command(flatten)]
     pub sim: ScenarioArgs,
 
-    /// Loads P, N, comma-separated: the curves of lateral-force (default 100,300,1000), the
-    /// load axis of load (default 40 loads from 10 to 3000, evenly spaced on a log scale).
+    /// Loads P, N, comma-separated: the curves of lateral-force (default: 0.25, 1 and 2 times
+    /// the tyre's nominal load), the load axis of load (default: 40 loads from 0.25 to 2 times
+    /// the nominal load, evenly spaced).
     #[arg(
         long,
         value_name = "P1,P2,...",
@@ -544,6 +619,10 @@ pub struct ReportArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
 
+    /// The theory and the sidewall law.
+    #[command(flatten)]
+    pub model: ModelArgs,
+
     /// The page to write (one self-contained HTML file; no network access needed to view it).
     #[arg(long, value_name = "FILE.html")]
     pub html: PathBuf,
@@ -618,6 +697,10 @@ pub struct SimulateArgs {
     /// The scenario and its numerics.
     #[command(flatten)]
     pub sim: ScenarioArgs,
+
+    /// Sidewall law of the simulator.
+    #[arg(long, value_enum, help = sidewall_help())]
+    pub sidewall: Option<SidewallArg>,
 
     /// List the built-in scenarios with their descriptions and exit.
     #[arg(long, conflicts_with = "scenario")]
@@ -723,6 +806,33 @@ pub enum MethodArg {
     ClosedForm,
 }
 
+/// `--theory` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum TheoryArg {
+    /// The finite-deformation theory (D6).
+    Finite,
+    /// The paper's linearised theory (problem E or its closed forms, `--method`).
+    Linear,
+}
+
+/// `--sidewall` values.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SidewallArg {
+    /// The paper's second-order law (1.13).
+    Quadratic,
+    /// The pressure's work with exact circular half-fibres.
+    ExactArcs,
+}
+
+impl From<SidewallArg> for SidewallLaw {
+    fn from(s: SidewallArg) -> Self {
+        match s {
+            SidewallArg::Quadratic => SidewallLaw::Quadratic,
+            SidewallArg::ExactArcs => SidewallLaw::ExactArcs,
+        }
+    }
+}
+
 impl From<MethodArg> for tyre::steady::SteadyMethod {
     fn from(m: MethodArg) -> Self {
         match m {
@@ -754,6 +864,20 @@ mod tests {
         assert!(parse_sweepable("0:1").is_err());
         assert!(parse_sweepable("a:1:1").is_err());
         assert!(parse_sweepable("0:1e9:1e-3").is_err());
+    }
+
+    #[test]
+    fn the_value_names_are_the_library_names() {
+        for (arg, law) in [
+            (SidewallArg::Quadratic, SidewallLaw::Quadratic),
+            (SidewallArg::ExactArcs, SidewallLaw::ExactArcs),
+        ] {
+            assert_eq!(name_of(arg), law.name());
+            assert_eq!(SidewallLaw::from(arg), law);
+        }
+        assert_eq!(name_of(TheoryArg::Finite), "finite");
+        assert_eq!(name_of(MethodArg::ClosedForm), "closed-form");
+        assert!(theory_help().contains(&format!("[default: {}]", name_of(default_theory()))));
     }
 
     #[test]

@@ -1,7 +1,9 @@
 //! The command line's own defaults, each declared once (clap's `default_value_t` and the
 //! commands name them). Physics and numerics defaults live in the library:
-//! [`tyre::steady::DEFAULT_LOAD`], [`tyre::steady::DEFAULT_SPEED`],
-//! [`tyre::steady::DEFAULT_CHARACTERISTICS_LOADS`], [`tyre::dynamics::DEFAULT_NODES`],
+//! [`tyre::steady::DEFAULT_METHOD`] (the theory), [`tyre::steady::DEFAULT_SPEED`],
+//! [`tyre::steady::characteristics_loads`] and [`tyre::steady::LOAD_SPAN`] (the loads against
+//! load, from the tyre's nominal load [`tyre::Tyre::nominal_load`], which is also the default
+//! load of one steady state), [`tyre::dynamics::DEFAULT_NODES`],
 //! [`tyre::dynamics::DEFAULT_DAMPING`].
 
 use crate::cli::Resolution;
@@ -15,15 +17,16 @@ pub const SLIP_ANGLE_DEG: f64 = 0.0;
 /// Slip angle of `tyre plot tread-shape|contact-top-view` and of the report's 3D view, deg.
 pub const SHAPE_SLIP_ANGLE_DEG: f64 = 1.0;
 
-/// Loads of the `tyre plot lateral-force` curves, N.
-pub const CURVE_LOADS: [f64; 3] = [100.0, 300.0, 1000.0];
+/// Loads of the `tyre plot lateral-force` curves, as multiples of the tyre's nominal load
+/// (the ends and the middle of [`tyre::steady::LOAD_SPAN`]'s nominal).
+pub const CURVE_LOAD_FRACTIONS: [f64; 3] = [0.25, 1.0, 2.0];
 
 /// Slip angles of `tyre plot lateral-force`, deg: (START, STOP, STEP).
 pub const SLIP_RANGE_DEG: (f64, f64, f64) = (-5.0, 5.0, 0.25);
 
-/// The load axis of `tyre plot load`: `LOAD_AXIS.2` loads from `LOAD_AXIS.0` to `LOAD_AXIS.1`
-/// N, evenly spaced on a log scale.
-pub const LOAD_AXIS: (f64, f64, usize) = (10.0, 3000.0, 40);
+/// Number of loads on the axis of `tyre plot load`, evenly spaced over
+/// [`tyre::steady::LOAD_SPAN`] times the tyre's nominal load ([`tyre::steady::load_span`]).
+pub const LOAD_AXIS_COUNT: usize = 40;
 
 /// Displacement scale factor of `tyre shape`, `tyre simulate --pvd` and the report's 3D view.
 pub const SHAPE_SCALE: f64 = 5.0;

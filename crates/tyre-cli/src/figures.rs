@@ -2,9 +2,11 @@
 //! sweeps and simulations a picture needs, computed with the library and put into the figure
 //! types of [`tyre_output::plot`].
 //!
-//! * `history`: F₂, M₃ and the contact edges of every run; dashed, the exact steady state
-//!   ([`steady::solve`], problem E) at the run's final inputs when they are held at the end of
-//!   the run ([`final_point`]).
+//! * `lateral-force`, `load`, `tread-shape`, `contact-top-view`: steady states in the theory of
+//!   `--theory` / `--method`, by default at the tyre's nominal load or over 0.25–2 times it.
+//! * `history`: F₂, M₃ and the contact edges of every run; dashed, the steady state
+//!   ([`steady::solve`], in the theory of `--theory`) at the run's final inputs when they are
+//!   held at the end of the run ([`final_point`]).
 //! * `response`: the fitted gain `|F₂/ε| / C_Fα` and phase of every sine run against its
 //!   frequency; dashed, the first-order relaxation model `1/(1 + iωσ_F/c)` with
 //!   `σ_F = σ + a` and the stretched string's response ([`StretchedString::frequency_response`]
@@ -16,7 +18,7 @@ use std::f64::consts::TAU;
 use clap::ValueEnum as _;
 use tyre::dynamics::final_point;
 use tyre::steady::{
-    self, OperatingPoint, RollingTyre, SteadyMethod, SteadyState, DEFAULT_LOAD, DEFAULT_SPEED,
+    self, load_span, OperatingPoint, RollingTyre, SteadyMethod, SteadyState, DEFAULT_SPEED,
 };
 use tyre::stretched_string::StretchedString;
 use tyre::Tyre;
@@ -35,12 +37,20 @@ use tyre_output::text::num;
 use crate::cli::{PlotArgs, PlotKind, Sweepable};
 use crate::defaults;
 use crate::error::Failure;
-use crate::inputs::{operating_point, run_simulation, scenario_of};
+use crate::inputs::{nominal_load, operating_point, run_simulation, scenario_of, steady_method};
 
-/// The default load axis of `load` ([`defaults::LOAD_AXIS`]).
-pub fn default_load_axis() -> Vec<f64> {
-    let (from, to, n) = defaults::LOAD_AXIS;
-    log_spaced(from, to, n)
+/// The default load axis of `load` for a tyre of nominal load `nominal` (N):
+/// [`defaults::LOAD_AXIS_COUNT`] loads over [`steady::LOAD_SPAN`] times it.
+pub fn default_load_axis(nominal: f64) -> Vec<f64> {
+    load_span(nominal, defaults::LOAD_AXIS_COUNT)
+}
+
+/// The default loads of the `lateral-force` curves for a tyre of nominal load `nominal` (N).
+pub fn default_curve_loads(nominal: f64) -> Vec<f64> {
+    defaults::CURVE_LOAD_FRACTIONS
+        .iter()
+        .map(|k| k * nominal)
+        .collect()
 }
 
 /// One picture of `tyre plot`, computed and ready to draw.
@@ -139,17 +149,17 @@ fn check_inputs(args: &PlotArgs) -> Result<(), Failure> {
 /// `args` (`args.out` and `args.size` are not used).
 pub fn picture(args: &PlotArgs, tyre: &Tyre, rolling: &RollingTyre) -> Result<Picture, Failure> {
     check_inputs(args)?;
-    let method = SteadyMethod::from(args.point.method);
+    let method = steady_method(&args.point.model, args.point.method)?;
     let name = tyre.name();
     Ok(match args.kind {
-        PlotKind::History => Picture::History(history(args, tyre, rolling)?),
-        PlotKind::Response => Picture::Response(response(args, tyre, rolling)?),
+        PlotKind::History => Picture::History(history(args, tyre, rolling, method)?),
+        PlotKind::Response => Picture::Response(response(args, tyre, rolling, method)?),
         PlotKind::LateralForce => {
-            Picture::LateralForce(lateral_force(args, rolling, method, name)?)
+            Picture::LateralForce(lateral_force(args, tyre, rolling, method)?)
         }
-        PlotKind::Load => Picture::Load(load_sweep(args, rolling, method, name)?),
+        PlotKind::Load => Picture::Load(load_sweep(args, tyre, rolling, method)?),
         PlotKind::TreadShape => {
-            let state = single_state(args, rolling, method)?;
+            let state = single_state(args, tyre, rolling, method)?;
             Picture::TreadShape(TreadShapePlot::of_state(
                 &state,
                 rolling.tread_radius,
@@ -157,7 +167,7 @@ pub fn picture(args: &PlotArgs, tyre: &Tyre, rolling: &RollingTyre) -> Result<Pi
             ))
         }
         PlotKind::ContactTopView => {
-            let state = single_state(args, rolling, method)?;
+            let state = single_state(args, tyre, rolling, method)?;
             Picture::ContactTopView(TopView::of_state(
                 &state,
                 rolling.tread_radius,
@@ -207,6 +217,7 @@ fn point(args: &PlotArgs, load: f64, slip_angle_deg: f64) -> Result<OperatingPoi
 
 fn single_state(
     args: &PlotArgs,
+    tyre: &Tyre,
     rolling: &RollingTyre,
     method: SteadyMethod,
 ) -> Result<SteadyState, Failure> {
@@ -215,9 +226,13 @@ fn single_state(
             "this plot shows one steady state: give --load and --slip-angle-deg, not --loads or --slip-range-deg".into(),
         ));
     }
+    let load = match args.load {
+        Some(p) => p,
+        None => nominal_load(tyre, "--load")?,
+    };
     let p = point(
         args,
-        args.load.unwrap_or(DEFAULT_LOAD),
+        load,
         args.slip_angle_deg
             .unwrap_or(defaults::SHAPE_SLIP_ANGLE_DEG),
     )?;
@@ -226,10 +241,11 @@ fn single_state(
 
 fn lateral_force(
     args: &PlotArgs,
+    tyre: &Tyre,
     rolling: &RollingTyre,
     method: SteadyMethod,
-    name: &str,
 ) -> Result<LateralForce, Failure> {
+    let name = tyre.name();
     if args.slip_angle_deg.is_some() {
         return Err(Failure::Usage(
             "lateral-force sweeps the slip angle: give --slip-range-deg START:STOP:STEP instead of --slip-angle-deg".into(),
@@ -248,7 +264,7 @@ fn lateral_force(
         }
         (Some(l), None) => l.clone(),
         (None, Some(p)) => vec![p],
-        (None, None) => defaults::CURVE_LOADS.to_vec(),
+        (None, None) => default_curve_loads(nominal_load(tyre, "--loads")?),
     };
     if loads.is_empty() {
         return Err(Failure::Usage("--loads needs at least one load (N)".into()));
@@ -316,17 +332,21 @@ fn lateral_force(
 
 fn load_sweep(
     args: &PlotArgs,
+    tyre: &Tyre,
     rolling: &RollingTyre,
     method: SteadyMethod,
-    name: &str,
 ) -> Result<LoadSweep, Failure> {
+    let name = tyre.name();
     if args.load.is_some() || args.slip_range_deg.is_some() {
         return Err(Failure::Usage(
             "the load plot sweeps the load: give --loads P1,P2,... (not --load or --slip-range-deg)"
                 .into(),
         ));
     }
-    let mut loads = args.loads.clone().unwrap_or_else(default_load_axis);
+    let mut loads = match &args.loads {
+        Some(loads) => loads.clone(),
+        None => default_load_axis(nominal_load(tyre, "--loads")?),
+    };
     if loads.len() < 2 {
         return Err(Failure::Usage(
             "the load plot needs at least two loads in --loads".into(),
@@ -349,12 +369,17 @@ fn load_sweep(
     })
 }
 
-/// `tyre plot history`.
-fn history(args: &PlotArgs, tyre: &Tyre, rolling: &RollingTyre) -> Result<TimeHistories, Failure> {
+/// `tyre plot history`; the steady reference by `method`.
+fn history(
+    args: &PlotArgs,
+    tyre: &Tyre,
+    rolling: &RollingTyre,
+    method: SteadyMethod,
+) -> Result<TimeHistories, Failure> {
     let scenario = scenario_of(&args.sim)?;
     let sim = run_simulation(rolling, tyre.mass(), &scenario, &args.sim, None)?;
     let steady = match final_point(&scenario, sim.duration) {
-        Some(point) => match steady::solve(rolling, &point, SteadyMethod::Exact) {
+        Some(point) => match steady::solve(rolling, &point, method) {
             Ok(state) => Some(SteadyReference::from(&state)),
             Err(e) => {
                 eprintln!("warning: no steady reference at the final inputs: {e}");
@@ -379,12 +404,13 @@ fn history(args: &PlotArgs, tyre: &Tyre, rolling: &RollingTyre) -> Result<TimeHi
     })
 }
 
-/// `tyre plot response`. Exit status 2 (before any simulation) when the scenario has no
-/// sinusoidal steer.
+/// `tyre plot response`, the models' contact half-length from the steady state by `method`.
+/// Exit status 2 (before any simulation) when the scenario has no sinusoidal steer.
 fn response(
     args: &PlotArgs,
     tyre: &Tyre,
     rolling: &RollingTyre,
+    method: SteadyMethod,
 ) -> Result<FrequencyResponse, Failure> {
     let scenario = scenario_of(&args.sim)?;
     if scenario.run_frequencies().iter().all(Option::is_none) {
@@ -414,7 +440,7 @@ fn response(
     };
     let mut point = OperatingPoint::straight(load, 0.0);
     point.speed = speed;
-    let state = steady::solve(rolling, &point, SteadyMethod::Exact)?;
+    let state = steady::solve(rolling, &point, method)?;
     let half_length = 0.5 * state.contact_length;
     let string = StretchedString::of_tyre(rolling, half_length).map_err(|e| {
         Failure::Other(anyhow::Error::new(e).context("the stretched string of this tyre"))

@@ -8,12 +8,15 @@ use std::path::Path;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use tyre::dynamics::{simulate, Scenario, SimOptions, SimulateError, Simulation};
 use tyre::mesh::MeshError;
-use tyre::steady::{Direction, LateralClosure, OperatingPoint, RollingTyre};
-use tyre::{MassProperties, Tyre};
+use tyre::steady::{Direction, LateralClosure, OperatingPoint, RollingTyre, SteadyMethod};
+use tyre::{MassProperties, SidewallLaw, Tyre};
 use tyre_output::file::{check_output_path, OutputFile};
 use tyre_output::text::value as quote;
 
-use crate::cli::{ClosureArg, PointArgs, ScenarioArgs, SteadyPointArgs, TyreArgs};
+use crate::cli::{
+    default_linear_method, ClosureArg, MethodArg, ModelArgs, PointArgs, ScenarioArgs, SidewallArg,
+    SteadyPointArgs, TheoryArg, TyreArgs,
+};
 use crate::defaults;
 use crate::error::Failure;
 
@@ -23,6 +26,65 @@ pub fn load_tyre(args: &TyreArgs) -> Result<Tyre, tyre::TyreFileError> {
         Some(path) => Tyre::from_path(path),
         None => Tyre::preset(args.preset.as_deref().unwrap_or(defaults::PRESET)),
     }
+}
+
+/// The tyre of `args` with the sidewall law of `--sidewall` when given (it overrides the
+/// file's `[model] sidewall`). `--sidewall exact-arcs` on a tyre with a `[coefficients]`
+/// override is a usage error (exit status 2).
+pub fn load_tyre_with_law(args: &TyreArgs, sidewall: Option<SidewallArg>) -> Result<Tyre, Failure> {
+    let tyre = load_tyre(args)?;
+    let Some(law) = sidewall.map(SidewallLaw::from) else {
+        return Ok(tyre);
+    };
+    if law == SidewallLaw::ExactArcs && tyre.coefficients_override().is_some() {
+        return Err(Failure::Usage(format!(
+            "--sidewall exact-arcs cannot be used with tyre `{}`: its file overrides the \
+             coefficients ([coefficients]), and the exact-arcs law is computed from the geometry \
+             and the pressure (use --sidewall quadratic, or a file without [coefficients])",
+            tyre.name()
+        )));
+    }
+    Ok(tyre.with_sidewall_law(law)?)
+}
+
+/// The steady method of `--theory` and `--method`: the finite theory is
+/// [`SteadyMethod::Finite`]; the linear theory is the method of `--method` (default
+/// [`default_linear_method`]); `--method` alone selects the linear theory; neither gives
+/// [`tyre::steady::DEFAULT_METHOD`]. `--method` with `--theory finite` is a usage error naming
+/// both flags.
+pub fn steady_method(
+    model: &ModelArgs,
+    method: Option<MethodArg>,
+) -> Result<SteadyMethod, Failure> {
+    match (model.theory, method) {
+        (None, None) => Ok(tyre::steady::DEFAULT_METHOD),
+        (Some(TheoryArg::Finite), None) => Ok(SteadyMethod::Finite),
+        (Some(TheoryArg::Finite), Some(m)) => {
+            let name = match m {
+                MethodArg::Exact => "exact",
+                MethodArg::ClosedForm => "closed-form",
+            };
+            Err(Failure::Usage(format!(
+                "--method {name} cannot be combined with --theory finite: --method chooses the \
+                 method of the linear theory (exact or closed-form); use --theory linear \
+                 --method {name}, or drop --method for the finite theory"
+            )))
+        }
+        (Some(TheoryArg::Linear) | None, Some(m)) => Ok(m.into()),
+        (Some(TheoryArg::Linear), None) => Ok(default_linear_method().into()),
+    }
+}
+
+/// The tyre's nominal load, N (`[load] nominal`), the default load of the steady commands; a
+/// tyre without one is a usage error naming `flag` and the key.
+pub fn nominal_load(tyre: &Tyre, flag: &str) -> Result<f64, Failure> {
+    tyre.nominal_load().ok_or_else(|| {
+        Failure::Usage(format!(
+            "tyre `{}` has no nominal load, the default of {flag}: give {flag}, or add to its \
+             tyre file a table [load] with nominal = P (N)",
+            tyre.name()
+        ))
+    })
 }
 
 /// The operating point from the command line: `load` in N, `slip_angle_deg` in degrees,
@@ -106,9 +168,14 @@ pub fn check_point(point: &OperatingPoint) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The operating point of `tyre steady` / `tyre shape` options.
-pub fn point_of(args: &SteadyPointArgs) -> Result<OperatingPoint, Failure> {
-    operating_point(args.load, args.slip_angle_deg, args.speed, &args.point)
+/// The operating point of `tyre steady` / `tyre shape` options on `tyre`, whose nominal load
+/// is the default of `--load`.
+pub fn point_of(args: &SteadyPointArgs, tyre: &Tyre) -> Result<OperatingPoint, Failure> {
+    let load = match args.load {
+        Some(p) => p,
+        None => nominal_load(tyre, "--load")?,
+    };
+    operating_point(load, args.slip_angle_deg, args.speed, &args.point)
 }
 
 /// The scenario named by `--scenario`: a built-in name, else a file.
@@ -251,4 +318,38 @@ pub fn output_file(flag: &str, path: &Path, extensions: &[&str]) -> Result<Outpu
 pub fn commit(file: OutputFile) -> Result<(), Failure> {
     file.commit()
         .map_err(|e| Failure::Other(anyhow::anyhow!(e)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn model(theory: Option<TheoryArg>) -> ModelArgs {
+        ModelArgs {
+            theory,
+            sidewall: None,
+        }
+    }
+
+    #[test]
+    fn theory_and_method_map_to_the_library() {
+        let method = |t, m| steady_method(&model(t), m).ok();
+        assert_eq!(method(None, None), Some(tyre::steady::DEFAULT_METHOD));
+        assert_eq!(
+            method(Some(TheoryArg::Finite), None),
+            Some(SteadyMethod::Finite)
+        );
+        assert_eq!(
+            method(Some(TheoryArg::Linear), None),
+            Some(default_linear_method().into())
+        );
+        for (arg, m) in [
+            (MethodArg::Exact, SteadyMethod::Exact),
+            (MethodArg::ClosedForm, SteadyMethod::ClosedForm),
+        ] {
+            assert_eq!(method(None, Some(arg)), Some(m));
+            assert_eq!(method(Some(TheoryArg::Linear), Some(arg)), Some(m));
+            assert_eq!(method(Some(TheoryArg::Finite), Some(arg)), None);
+        }
+    }
 }

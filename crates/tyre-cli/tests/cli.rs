@@ -134,9 +134,13 @@ fn presets_are_listed() {
     for name in ["passenger", "truck", "bicycle"] {
         assert!(out.contains(name), "{out}");
     }
+    for p in tyre::PRESETS {
+        assert!(out.contains(p.name), "{}: {out}", p.name);
+    }
     let v: Value = serde_json::from_str(&stdout_of(tyre().args(["presets", "--json"]))).unwrap();
     assert!(v.as_array().unwrap().len() >= 3);
-    for name in ["truck", "bicycle"] {
+    assert_eq!(v.as_array().unwrap().len(), tyre::PRESETS.len());
+    for name in ["truck", "bicycle", "passenger-205-60-r15"] {
         let v = json_of(tyre().args(["coeffs", "--json", "--preset", name]));
         assert_eq!(v["tyre"]["name"], name);
         assert_eq!(v["stability"]["stable"], true);

@@ -98,6 +98,13 @@ fn tyre_json(t: &Tyre) -> Value {
             "inertia_axle_kg_m2": m.inertia_axle,
             "inertia_vertical_kg_m2": m.inertia_vertical,
         },
+        "load": t.load().map(|l| json!({
+            "nominal_n": l.nominal,
+            "maximum_n": l.maximum,
+            "index": l.index,
+            "source": l.source,
+        })),
+        "sidewall": t.sidewall_law().name(),
         "coefficients_override": t.coefficients_override().map(coefficients_json),
     })
 }
@@ -162,7 +169,7 @@ fn expected_coeffs(t: &Tyre, reading: Reading) -> Value {
 
 #[test]
 fn coeffs_json_is_the_library_for_every_preset() {
-    for name in ["passenger", "truck", "bicycle"] {
+    for name in tyre::PRESETS.iter().map(|p| p.name) {
         let t = preset(name);
         let got = json_of(tyre().args(["coeffs", "--preset", name, "--json"]));
         assert_same(&got, &expected_coeffs(&t, Reading::Consistent), name);
@@ -203,6 +210,8 @@ fn expected_steady(t: &Tyre, s: &SteadyState) -> Value {
     json!({
         "tyre": t.name(),
         "reading": "consistent",
+        "theory": match s.method { SteadyMethod::Finite => "finite", _ => "linear" },
+        "sidewall": t.sidewall_law().name(),
         "method": match s.method { SteadyMethod::Exact => "exact", SteadyMethod::ClosedForm => "closed-form", SteadyMethod::Finite => "finite" },
         "operating_point": {
             "load_n": op.load,
@@ -266,9 +275,17 @@ fn steady_json_is_the_library_straight_on_a_circle_and_with_the_paper_closure() 
         p.speed = 10.0;
         p
     };
+    // Each pins linear-theory numbers, so each names the theory (or the linear method).
     let cases: Vec<(Vec<&str>, OperatingPoint, SteadyMethod)> = vec![
         (
-            vec!["--load", "300", "--slip-angle-deg", "1"],
+            vec![
+                "--load",
+                "300",
+                "--slip-angle-deg",
+                "1",
+                "--theory",
+                "linear",
+            ],
             base(300.0, 1.0),
             SteadyMethod::Exact,
         ),
@@ -284,6 +301,8 @@ fn steady_json_is_the_library_straight_on_a_circle_and_with_the_paper_closure() 
                 "7",
                 "--direction",
                 "backward",
+                "--method",
+                "exact",
             ],
             OperatingPoint {
                 longitudinal_force: 15.0,
@@ -294,7 +313,7 @@ fn steady_json_is_the_library_straight_on_a_circle_and_with_the_paper_closure() 
             SteadyMethod::Exact,
         ),
         (
-            vec!["--load", "300", "--path-radius", "30"],
+            vec!["--load", "300", "--path-radius", "30", "--theory", "linear"],
             OperatingPoint {
                 path_radius: Some(30.0),
                 ..base(300.0, 0.0)
@@ -323,6 +342,10 @@ fn steady_json_is_the_library_straight_on_a_circle_and_with_the_paper_closure() 
                 "paper",
                 "--lateral-force",
                 "40",
+                "--theory",
+                "linear",
+                "--method",
+                "exact",
             ],
             OperatingPoint {
                 closure: LateralClosure::Paper {
@@ -338,6 +361,41 @@ fn steady_json_is_the_library_straight_on_a_circle_and_with_the_paper_closure() 
         let got = json_of(tyre().arg("steady").args(&args).arg("--json"));
         assert_same(&got, &expected_steady(&t, &state), &args.join(" "));
     }
+}
+
+#[test]
+fn steady_json_defaults_to_the_nominal_load_and_the_default_theory() {
+    // No --load: the tyre's [load] nominal; no --theory: the library's DEFAULT_METHOD.
+    for name in ["passenger", "passenger-205-60-r15", "truck"] {
+        let t = preset(name);
+        let nominal = t.nominal_load().unwrap();
+        let method = tyre::steady::DEFAULT_METHOD;
+        let rolling = RollingTyre::new(&t, Reading::Consistent);
+        let mut point = OperatingPoint::straight(nominal, 0.0);
+        point.speed = 10.0;
+        let got = json_of(tyre().args(["steady", "--preset", name, "--json"]));
+        // The input exactly; P as the solver's resultant balances it (to its tolerance).
+        assert_eq!(
+            got["operating_point"]["load_n"].as_f64(),
+            Some(nominal),
+            "{name}"
+        );
+        let p = got["P"].as_f64().unwrap();
+        assert!((p / nominal - 1.0).abs() < 1e-9, "{name}: P = {p}");
+        match solve(&rolling, &point, method) {
+            Ok(state) => assert_same(&got, &expected_steady(&t, &state), name),
+            Err(e) => panic!("{name}: the library fails where the binary did not: {e}"),
+        }
+    }
+    let got = json_of(tyre().args(["steady", "--json"]));
+    assert_eq!(got["operating_point"]["load_n"].as_f64(), Some(4000.0));
+    assert!((got["P"].as_f64().unwrap() / 4000.0 - 1.0).abs() < 1e-9);
+    assert_eq!(got["sidewall"], "quadratic");
+    let want = match tyre::steady::DEFAULT_METHOD.theory() {
+        tyre::steady::Theory::Linear => "linear",
+        tyre::steady::Theory::Finite => "finite",
+    };
+    assert_eq!(got["theory"], want);
 }
 
 // ---- characteristics ---------------------------------------------------------------------
@@ -377,6 +435,8 @@ fn characteristics_json_is_the_library_with_the_per_degree_column() {
         let want = json!({
             "tyre": name,
             "reading": "consistent",
+            "theory": "linear",
+            "sidewall": "quadratic",
             "validity_slip_angle_deg": 1.0,
             "rows": rows,
         });
@@ -386,6 +446,8 @@ fn characteristics_json_is_the_library_with_the_per_degree_column() {
             name,
             "--loads",
             "10,100,300,1000",
+            "--theory",
+            "linear",
             "--json",
         ]));
         assert_same(&got, &want, name);
@@ -482,6 +544,8 @@ fn sweep_csv_over_the_slip_angle_is_the_library() {
         "-3:3:0.75",
         "--speed",
         "12",
+        "--theory",
+        "linear",
     ]));
     let csv = Csv::parse(&text);
     let eps = csv.col("slip_angle_deg");
@@ -502,7 +566,15 @@ fn sweep_csv_over_the_slip_angle_is_the_library() {
 
 #[test]
 fn sweep_csv_over_the_load_on_a_circle_is_the_library() {
-    let text = stdout_of(tyre().args(["sweep", "--load", "50:450:100", "--path-radius", "25"]));
+    let text = stdout_of(tyre().args([
+        "sweep",
+        "--load",
+        "50:450:100",
+        "--path-radius",
+        "25",
+        "--method",
+        "exact",
+    ]));
     let csv = Csv::parse(&text);
     assert_eq!(csv.col("load_n"), vec![50.0, 150.0, 250.0, 350.0, 450.0]);
     assert_sweep_is_the_library(&csv, true, |e, p, c| OperatingPoint {

@@ -28,15 +28,21 @@ fn plot(dir: &TempDir, kind: &str, name: &str, args: &[&str]) -> std::path::Path
 #[test]
 fn lateral_force_svg_has_model_and_string_curves_per_load() {
     let dir = TempDir::new();
-    let svg = parse_svg(&plot(&dir, "lateral-force", "lf.svg", &[]));
+    let svg = parse_svg(&plot(
+        &dir,
+        "lateral-force",
+        "lf.svg",
+        &["--theory", "linear"],
+    ));
     assert_eq!((svg.width, svg.height), (900, 900));
     // Default ε from −5° to 5° in 0.25° steps: 41 points; a model line in each panel
-    // (F2 and M3) per load, and the string's dashes (many short polylines).
+    // (F2 and M3) per load (0.25, 1 and 2 times the nominal 4000 N), and the string's dashes
+    // (many short polylines).
     for c in [C0, C1, C2] {
         assert_eq!(svg.long_lines(c, 41).len(), 2, "model lines of {c}");
         assert!(svg.short_lines(c) >= 20, "string dashes of {c}");
     }
-    for load in ["100", "300", "1000"] {
+    for load in ["1000", "4000", "8000"] {
         assert!(svg.has_text_starting(&format!("P = {load} N")), "{load}");
         assert_eq!(
             svg.count_text(&format!("P = {load} N, stretched string")),
@@ -53,7 +59,14 @@ fn lateral_force_svg_has_model_and_string_curves_per_load() {
         &dir,
         "lateral-force",
         "lf2.svg",
-        &["--loads", "50,200", "--slip-range-deg", "-2:2:0.05"],
+        &[
+            "--loads",
+            "50,200",
+            "--slip-range-deg",
+            "-2:2:0.05",
+            "--theory",
+            "linear",
+        ],
     ));
     assert_eq!(svg.long_lines(C0, 81).len(), 2);
     assert_eq!(svg.long_lines(C1, 81).len(), 2);
@@ -65,9 +78,10 @@ fn lateral_force_svg_has_model_and_string_curves_per_load() {
 #[test]
 fn load_svg_has_three_panels_and_validity_shading() {
     let dir = TempDir::new();
-    let svg = parse_svg(&plot(&dir, "load", "load.svg", &[]));
+    let svg = parse_svg(&plot(&dir, "load", "load.svg", &["--theory", "linear"]));
     assert_eq!((svg.width, svg.height), (900, 1050));
-    // Default load axis: 40 loads; one curve per panel, each in its own colour.
+    // Default load axis: 40 loads from 0.25 to 2 times the nominal load; one curve per
+    // panel, each in its own colour.
     for c in [C0, C1, C2] {
         assert_eq!(svg.long_lines(c, 40).len(), 1, "{c}");
     }
@@ -81,7 +95,12 @@ fn load_svg_has_three_panels_and_validity_shading() {
     assert!(svg.rect_fills.iter().filter(|f| *f == "#C8C8C8").count() >= 3);
 
     // Only small loads: inside the validity, nothing shaded.
-    let svg = parse_svg(&plot(&dir, "load", "small.svg", &["--loads", "10,12,14"]));
+    let svg = parse_svg(&plot(
+        &dir,
+        "load",
+        "small.svg",
+        &["--loads", "10,12,14", "--theory", "linear"],
+    ));
     assert_eq!(svg.long_lines(C0, 3).len(), 1);
     assert_eq!(svg.count_text("outside the linear validity (D3.15)"), 0);
     assert!(!svg.rect_fills.iter().any(|f| f == "#C8C8C8"));

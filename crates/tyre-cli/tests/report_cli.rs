@@ -152,7 +152,7 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
         .select(&sel("#characteristics-table tr[data-load]"))
         .collect();
     assert_eq!(rows.len(), want_rows.len());
-    assert_eq!(rows.len(), 9);
+    assert_eq!(rows.len(), tyre::steady::CHARACTERISTICS_LOAD_COUNT);
     for (row, want) in rows.iter().zip(want_rows) {
         let cells: Vec<_> = row.select(&sel("td[data-key]")).collect();
         assert_eq!(cells.len(), 10);
@@ -327,7 +327,8 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
     assert_eq!(points, 180 * 21, "the page's mesh is 180 × 21");
     assert_eq!(triangles, 2 * 180 * 20);
     let view = text_of(doc.select(&sel("#view3d")).next().unwrap());
-    assert!(view.contains("P = 300 N, ε = 1°"), "{view}");
+    // At the tyre's nominal load.
+    assert!(view.contains("P = 4000 N, ε = 1°"), "{view}");
 
     // The viewer: the vendored three.js modules and the bootstrap are inlined.
     let specifiers: Vec<_> = doc

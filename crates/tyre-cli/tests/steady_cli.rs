@@ -6,10 +6,12 @@ mod common;
 use common::{json_of, stderr_of_failure, stdout_of, tyre, TempDir};
 use serde_json::Value;
 
+/// `tyre steady --load 300 --json` in the linear theory (the tests pin its numbers), with
+/// `extra` flags.
 fn steady_json(extra: &[&str]) -> Value {
     json_of(
         tyre()
-            .args(["steady", "--load", "300", "--json"])
+            .args(["steady", "--load", "300", "--json", "--theory", "linear"])
             .args(extra),
     )
 }
@@ -128,7 +130,15 @@ fn bad_slip_angle_is_reported_in_degrees() {
 
 #[test]
 fn steady_table_states_units_signs_and_warnings() {
-    let out = stdout_of(tyre().args(["steady", "--load", "300", "--slip-angle-deg", "1"]));
+    let out = stdout_of(tyre().args([
+        "steady",
+        "--load",
+        "300",
+        "--slip-angle-deg",
+        "1",
+        "--theory",
+        "linear",
+    ]));
     for needle in [
         "α1", "α2", "d1", "d2", "d3", "F1", "F2", "M2", "M3", "N·m", "deg", "rad", "mm", "(2.8)",
     ] {
@@ -195,7 +205,15 @@ fn csv_fields(line: &str) -> Vec<String> {
 
 #[test]
 fn sweep_over_slip_angle() {
-    let text = stdout_of(tyre().args(["sweep", "--slip-angle-deg", "-2:2:1", "--load", "300"]));
+    let text = stdout_of(tyre().args([
+        "sweep",
+        "--slip-angle-deg",
+        "-2:2:1",
+        "--load",
+        "300",
+        "--theory",
+        "linear",
+    ]));
     let (header, rows) = csv(&text);
     assert_eq!(rows.len(), 5, "{text}");
     for col in [
@@ -248,6 +266,8 @@ fn sweep_writes_the_out_file_and_keeps_failed_points() {
             "1e300:0:-2.5e299",
             "--slip-angle-deg",
             "1",
+            "--method",
+            "exact",
         ])
         .arg("--out")
         .arg(&path)
@@ -288,7 +308,13 @@ fn sweep_range_syntax_is_checked() {
 
 #[test]
 fn characteristics_table_and_json() {
-    let out = stdout_of(tyre().args(["characteristics", "--loads", "10,100,300"]));
+    let out = stdout_of(tyre().args([
+        "characteristics",
+        "--loads",
+        "10,100,300",
+        "--theory",
+        "linear",
+    ]));
     for needle in [
         "C_Fα", "C_Mα", "N/rad", "N/deg", "trail", "N/mm", "validity",
     ] {
@@ -300,7 +326,14 @@ fn characteristics_table_and_json() {
             "no row for {load}:\n{out}"
         );
     }
-    let v = json_of(tyre().args(["characteristics", "--loads", "10,300", "--json"]));
+    let v = json_of(tyre().args([
+        "characteristics",
+        "--loads",
+        "10,300",
+        "--json",
+        "--theory",
+        "linear",
+    ]));
     let rows = v["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 2);
     assert_eq!(rows[1]["load_n"], 300.0);
@@ -325,7 +358,7 @@ fn default_command_prints_the_characteristics_section() {
     let out = stdout_of(&mut tyre());
     assert!(out.contains("n0"), "{out}");
     assert!(
-        out.contains("characteristics at the default load P = 300 N"),
+        out.contains("characteristics at the nominal load P = 4000 N"),
         "{out}"
     );
     assert!(out.contains("C_Fα") && out.contains("validity"), "{out}");

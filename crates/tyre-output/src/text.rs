@@ -4,7 +4,8 @@
 use std::fmt::Write as _;
 
 use num_complex::Complex64;
-use tyre::steady::ValidityWarning;
+use tyre::steady::{SteadyMethod, Theory, ValidityWarning};
+use tyre::SidewallLaw;
 
 pub use tyre::text::significant as num;
 
@@ -25,6 +26,34 @@ pub const SIG_COLUMNS: usize = 5;
 
 /// Significant digits of the numbers inside a validity warning.
 pub const SIG_WARNING: usize = 4;
+
+/// The name of a theory in the outputs (`"linear"`, `"finite"`; the JSON's `theory`).
+pub fn theory_name(theory: Theory) -> &'static str {
+    match theory {
+        Theory::Linear => "linear",
+        Theory::Finite => "finite",
+    }
+}
+
+/// `theory: linear (exact, problem E); sidewall law: quadratic`: how a table's steady states
+/// were computed, for its header line. The linear theory uses only the second-order part of
+/// the sidewall law, the same for every law.
+pub fn model_line(method: SteadyMethod, law: SidewallLaw) -> String {
+    let how = match method {
+        SteadyMethod::Exact => "exact solution of the linearised problem, problem E",
+        SteadyMethod::ClosedForm => "the paper's corrected first-order closed forms",
+        SteadyMethod::Finite => "finite deformations, D6",
+    };
+    let law_note = match method.theory() {
+        Theory::Linear => " (the linear theory uses its second-order part, (1.13))",
+        Theory::Finite => "",
+    };
+    format!(
+        "theory: {} ({how}); sidewall law: {}{law_note}",
+        theory_name(method.theory()),
+        law.name()
+    )
+}
 
 /// One line per validity warning, `quantity = value (limit …): message`.
 pub fn warning_line(w: &ValidityWarning) -> String {

@@ -65,7 +65,7 @@ mod vec3;
 
 pub use derived::{Derived, Stability};
 pub use geometry::{GeometryError, TorusGeometry};
-pub use params::{MassProperties, Preset, Tyre, TyreFileError, PRESETS};
+pub use params::{LoadRating, MassProperties, Preset, Tyre, TyreFileError, PRESETS};
 pub use sidewall::{Reading, Sidewall, SidewallDisplacement, TreadDisplacement};
 pub use sidewall_law::{SidewallLaw, SidewallPotential};
 pub use stiffness::{Coefficients, Method};

@@ -3,9 +3,9 @@
 //!
 //! # Format
 //!
-//! All lengths in m, pressure in Pa (gauge), masses in kg, inertias in kg·m². The four tables
-//! `[geometry]`, `[inflation]`, `[mass]` and every key in them are required; unknown keys are
-//! rejected anywhere in the file.
+//! All lengths in m, pressure in Pa (gauge), masses in kg, inertias in kg·m², loads in N. The
+//! three tables `[geometry]`, `[inflation]`, `[mass]` and every key in them are required;
+//! `[load]` and `[model]` are optional; unknown keys are rejected anywhere in the file.
 //!
 //! ```toml
 //! name = "passenger"                 # optional, default: file stem
@@ -26,6 +26,20 @@
 //! inertia_axle = 0.9      # kg·m², J2: about the axle
 //! inertia_vertical = 0.5  # kg·m², J1: about the vertical axis through the centre
 //!
+//! # Optional: the tyre's rating. Without it, a command that needs a default load refuses and
+//! # names `[load] nominal` and its `--load` / `--loads` flag.
+//! [load]
+//! nominal = 4000.0        # N, > 0 and ≤ maximum: the default operating load (FNOMIN)
+//! maximum = 6031.0        # N, optional: the load capacity of the load index
+//! index = "91"            # optional, the load index (or service description) as marked
+//! source = "ETRTO LI 91 = 615 kg"  # optional, free text: where the numbers come from
+//!
+//! # Optional: the sidewall law of the finite theory and the simulator (default "quadratic",
+//! # the paper's (1.13); "exact-arcs" is computed from geometry and pressure and cannot be
+//! # combined with [coefficients]).
+//! [model]
+//! sidewall = "quadratic"
+//!
 //! # Optional: measured coefficients (N·m each) replacing the closed-form ones.
 //! # [coefficients]
 //! # n0 = -1200.0
@@ -36,7 +50,8 @@
 //! ```
 //!
 //! Stage 1 is serde with `deny_unknown_fields` (syntax, unknown/missing keys, wrong types);
-//! stage 2 checks values (finite, positive, ψ0 in (0°, 180°), beads clear of the axle `a + b cos ψ0 > 0`, a stable override).
+//! stage 2 checks values (finite, positive, ψ0 in (0°, 180°), beads clear of the axle `a + b cos ψ0 > 0`, a stable override,
+//! `0 < load.nominal ≤ load.maximum`, a known `model.sidewall`, no override with the exact-arcs law).
 //! Every error is a [`TyreFileError`] that names the file, the dotted key (`geometry.psi0_deg`),
 //! the offending value and the valid range.
 
@@ -47,6 +62,7 @@ use serde::Deserialize;
 use crate::derived::{self, Derived};
 use crate::geometry::{GeometryError, TorusGeometry, LENGTH_RANGE_M, MIN_BEAD_HALF_ANGLE_DEG};
 use crate::sidewall::Reading;
+use crate::sidewall_law::SidewallLaw;
 use crate::stiffness::{self, Coefficients, Method};
 use crate::text::fmt_num;
 pub use crate::toml_file::Location;
@@ -63,6 +79,23 @@ pub struct MassProperties {
     pub inertia_axle: f64,
     /// `J1`, kg·m²: moment of inertia about the vertical axis through the wheel centre.
     pub inertia_vertical: f64,
+}
+
+/// The load rating of a tyre: its nominal load and, where known, its load capacity (the
+/// `[load]` table of a tyre file).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct LoadRating {
+    /// Nominal load, N: the default vertical load of the steady commands (Pacejka's `FNOMIN`;
+    /// users take about 65–70 % of the maximum load of the load index).
+    pub nominal: f64,
+    /// Maximum load, N: the load capacity of the load index (ETRTO / Tire and Rim Association
+    /// tables) or the maker's limit; `None` when not given.
+    pub maximum: Option<f64>,
+    /// The load index or service description as marked on the tyre (`"91"`, `"156/150"`);
+    /// `None` when not given.
+    pub index: Option<String>,
+    /// Where the numbers come from (empty when not given).
+    pub source: String,
 }
 
 /// Why a tyre file (or a [`Tyre::new`] call) was rejected.
@@ -166,6 +199,28 @@ pub enum TyreFileError {
         #[source]
         source: GeometryError,
     },
+    /// A `[model] sidewall` that names no law.
+    #[error(
+        "{location}: `model.sidewall` = \"{value}\" is not valid: valid values are {valid}",
+        valid = SidewallLaw::ALL.map(|l| format!("\"{}\"", l.name())).join(", ")
+    )]
+    UnknownSidewallLaw {
+        /// File and line of `model.sidewall`.
+        location: Location,
+        /// The name given.
+        value: String,
+    },
+    /// The exact-arcs law together with a `[coefficients]` override: the exact law is computed
+    /// from the geometry and the pressure, so the override would not be used consistently.
+    #[error(
+        "{location}: `model.sidewall` = \"exact-arcs\" cannot be combined with a `[coefficients]` override: \
+         the exact-arcs law is computed from the geometry and the pressure (remove `[coefficients]`, or use \
+         sidewall = \"quadratic\")"
+    )]
+    ExactArcsWithOverride {
+        /// File and line of `model.sidewall` (or the call that asked for it).
+        location: Location,
+    },
     /// No built-in preset of that name.
     #[error("unknown preset `{name}`; available presets: {available}")]
     UnknownPreset {
@@ -208,6 +263,11 @@ pub static PRESETS: &[Preset] = &[
         toml: include_str!("../presets/passenger.toml"),
     },
     Preset {
+        name: "passenger-205-60-r15",
+        description: "passenger-car tyre, torus fitted to ETRTO 205/60 R15 91 at 2.2 bar",
+        toml: include_str!("../presets/passenger-205-60-r15.toml"),
+    },
+    Preset {
         name: "truck",
         description: "truck tyre, torus fitted to ETRTO 315/80 R22.5 at 8.5 bar",
         toml: include_str!("../presets/truck.toml"),
@@ -229,6 +289,8 @@ pub struct Tyre {
     pressure: f64,
     mass: MassProperties,
     coefficients_override: Option<Coefficients>,
+    load: Option<LoadRating>,
+    sidewall_law: SidewallLaw,
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -243,7 +305,24 @@ struct RawFile {
     geometry: RawGeometry,
     inflation: RawInflation,
     mass: RawMass,
+    load: Option<RawLoad>,
+    model: Option<RawModel>,
     coefficients: Option<RawCoefficients>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawLoad {
+    nominal: f64,
+    maximum: Option<f64>,
+    index: Option<String>,
+    source: Option<String>,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawModel {
+    sidewall: Option<String>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -289,6 +368,12 @@ fn expectation(key: &str) -> &'static str {
             "a table [mass] with tread_density (kg/m), wheel_mass (kg), inertia_axle and inertia_vertical (kg m^2)"
         }
         "coefficients" => "an optional table [coefficients] with n0, n1, n2, n3, n12 (N·m)",
+        "load" => "an optional table [load] with nominal (N) and optionally maximum (N), index and source",
+        "model" => "an optional table [model] with sidewall (\"quadratic\" or \"exact-arcs\")",
+        "load.nominal" => "a number, N, finite, > 0 and ≤ load.maximum",
+        "load.maximum" => "a number, N, finite, ≥ load.nominal (optional)",
+        "load.index" | "load.source" => "a string (optional)",
+        "model.sidewall" => "a string, \"quadratic\" or \"exact-arcs\" (optional, default \"quadratic\")",
         "geometry.a" => "a number, m, finite, > 0 and > geometry.b",
         "geometry.b" => "a number, m, finite, > 0 and < geometry.a",
         "geometry.psi0_deg" => "a number, degrees, 5 ≤ psi0_deg < 180",
@@ -383,6 +468,56 @@ impl Checker<'_> {
         })
     }
 
+    /// The `[load]` table: finite `0 < nominal ≤ maximum` (N), each key named.
+    fn load(&self, raw: &RawLoad) -> Result<LoadRating, TyreFileError> {
+        let maximum = match raw.maximum {
+            Some(m) => Some(self.check("load.maximum", m, "N", "finite, > 0 N", |v| v > 0.0)?),
+            None => None,
+        };
+        let range = match maximum {
+            Some(m) => format!("finite, 0 N < nominal ≤ load.maximum = {} N", fmt_num(m)),
+            None => "finite, > 0 N".to_string(),
+        };
+        let nominal = self.check("load.nominal", raw.nominal, "N", range, |v| {
+            v > 0.0 && maximum.map_or(true, |m| v <= m)
+        })?;
+        Ok(LoadRating {
+            nominal,
+            maximum,
+            index: raw.index.clone(),
+            source: raw.source.clone().unwrap_or_default(),
+        })
+    }
+
+    /// The `[model]` table's sidewall law (default [`SidewallLaw::Quadratic`]): a known name,
+    /// and not the exact-arcs law beside a `[coefficients]` override.
+    fn sidewall_law(
+        &self,
+        raw: Option<&RawModel>,
+        has_override: bool,
+    ) -> Result<SidewallLaw, TyreFileError> {
+        let Some(name) = raw.and_then(|m| m.sidewall.as_deref()) else {
+            return Ok(SidewallLaw::default());
+        };
+        let law =
+            SidewallLaw::from_name(name).ok_or_else(|| TyreFileError::UnknownSidewallLaw {
+                location: self.location("model.sidewall"),
+                value: name.to_string(),
+            })?;
+        self.law_with_override(law, has_override)?;
+        Ok(law)
+    }
+
+    /// Refuses the exact-arcs law on a tyre with a `[coefficients]` override.
+    fn law_with_override(&self, law: SidewallLaw, has_override: bool) -> Result<(), TyreFileError> {
+        if law == SidewallLaw::ExactArcs && has_override {
+            return Err(TyreFileError::ExactArcsWithOverride {
+                location: self.location("model.sidewall"),
+            });
+        }
+        Ok(())
+    }
+
     /// The closed-form coefficients of `geometry` at `pressure` (Pa), in both readings of
     /// (1.12), and their derived quantities: finite, with the scale `p b³` in
     /// [[`MIN_SCALE`], [`MAX_SCALE`]].
@@ -463,19 +598,51 @@ impl Tyre {
             pressure,
             mass,
             coefficients_override: None,
+            load: None,
+            sidewall_law: SidewallLaw::default(),
         })
     }
 
     /// Replaces the closed-form coefficients by `c` (N·m each), e.g. calibrated to a measured
     /// tyre. Fails unless all are finite, `n0 < 0`, and the complete second-order potential is
-    /// positive definite mode by mode ([`derived::stability`]).
+    /// positive definite mode by mode ([`derived::stability`]), and unless the tyre's sidewall
+    /// law is [`SidewallLaw::Quadratic`] (the exact-arcs law is computed from the geometry).
     pub fn with_coefficients(self, c: Coefficients) -> Result<Tyre, TyreFileError> {
         let origin = format!("Tyre::with_coefficients({})", self.name);
         let checker = Checker::new(&origin, FileKind::Tyre, &|_| None);
+        checker.law_with_override(self.sidewall_law, true)?;
         checker.coefficients(&c)?;
         checker.relaxation_length(&c, self.geometry.tread_radius())?;
         Ok(Tyre {
             coefficients_override: Some(c),
+            ..self
+        })
+    }
+
+    /// Sets the load rating (`[load]`): fails unless `0 < nominal ≤ maximum`, both finite (N).
+    pub fn with_load(self, load: LoadRating) -> Result<Tyre, TyreFileError> {
+        let origin = format!("Tyre::with_load({})", self.name);
+        let checker = Checker::new(&origin, FileKind::Tyre, &|_| None);
+        let raw = RawLoad {
+            nominal: load.nominal,
+            maximum: load.maximum,
+            index: load.index,
+            source: Some(load.source),
+        };
+        Ok(Tyre {
+            load: Some(checker.load(&raw)?),
+            ..self
+        })
+    }
+
+    /// Sets the sidewall law (`[model] sidewall`, the command line's `--sidewall`): fails for
+    /// [`SidewallLaw::ExactArcs`] on a tyre with a `[coefficients]` override.
+    pub fn with_sidewall_law(self, law: SidewallLaw) -> Result<Tyre, TyreFileError> {
+        let origin = format!("Tyre::with_sidewall_law({})", self.name);
+        let checker = Checker::new(&origin, FileKind::Tyre, &|_| None);
+        checker.law_with_override(law, self.coefficients_override.is_some())?;
+        Ok(Tyre {
+            sidewall_law: law,
             ..self
         })
     }
@@ -564,6 +731,9 @@ impl Tyre {
                 Some(c)
             }
         };
+        let load = raw.load.as_ref().map(|l| checker.load(l)).transpose()?;
+        let sidewall_law =
+            checker.sidewall_law(raw.model.as_ref(), coefficients_override.is_some())?;
         let name = raw.name.unwrap_or_else(|| toml_file::default_name(origin));
         Ok(Tyre {
             name,
@@ -573,6 +743,8 @@ impl Tyre {
             pressure,
             mass,
             coefficients_override,
+            load,
+            sidewall_law,
         })
     }
 
@@ -632,6 +804,28 @@ impl Tyre {
         self.coefficients_override.as_ref()
     }
 
+    /// The load rating (`[load]`), if the file gives one.
+    pub fn load(&self) -> Option<&LoadRating> {
+        self.load.as_ref()
+    }
+
+    /// Nominal load, N (`[load] nominal`): the default vertical load of the steady commands;
+    /// `None` when the file has no `[load]` table.
+    pub fn nominal_load(&self) -> Option<f64> {
+        self.load.as_ref().map(|l| l.nominal)
+    }
+
+    /// Maximum load, N (`[load] maximum`), if given.
+    pub fn maximum_load(&self) -> Option<f64> {
+        self.load.as_ref().and_then(|l| l.maximum)
+    }
+
+    /// The sidewall law of the finite theory and of the simulator (`[model] sidewall`,
+    /// default [`SidewallLaw::Quadratic`]).
+    pub fn sidewall_law(&self) -> SidewallLaw {
+        self.sidewall_law
+    }
+
     /// The coefficients `n0, n1, n2, n3, n12` (N·m): the override if present (`reading` is then
     /// irrelevant), else the closed form of (1.13) in the given reading of (1.12).
     pub fn coefficients(&self, reading: Reading) -> Coefficients {
@@ -656,7 +850,17 @@ struct TyreSummary<'a> {
     geometry: GeometrySummary,
     pressure_pa: f64,
     mass: MassSummary,
+    load: Option<LoadSummary<'a>>,
+    sidewall: &'static str,
     coefficients_override: Option<&'a Coefficients>,
+}
+
+#[derive(serde::Serialize)]
+struct LoadSummary<'a> {
+    nominal_n: f64,
+    maximum_n: Option<f64>,
+    index: Option<&'a str>,
+    source: &'a str,
 }
 
 #[derive(serde::Serialize)]
@@ -710,6 +914,13 @@ impl serde::Serialize for Tyre {
                 inertia_axle_kg_m2: m.inertia_axle,
                 inertia_vertical_kg_m2: m.inertia_vertical,
             },
+            load: self.load.as_ref().map(|l| LoadSummary {
+                nominal_n: l.nominal,
+                maximum_n: l.maximum,
+                index: l.index.as_deref(),
+                source: &l.source,
+            }),
+            sidewall: self.sidewall_law.name(),
             coefficients_override: self.coefficients_override.as_ref(),
         }
         .serialize(serializer)
@@ -1141,5 +1352,184 @@ inertia_vertical = 0.5
                 inertia_vertical: 0.5
             }
         );
+    }
+
+    #[test]
+    fn the_load_table_is_read_and_checked_key_by_key() {
+        let text = format!(
+            "{GOOD}[load]\nnominal = 4000.0\nmaximum = 6031.0\nindex = \"91\"\nsource = \"ETRTO\"\n"
+        );
+        let t = Tyre::from_toml_str(&text, ORIGIN).unwrap();
+        assert_eq!(t.nominal_load(), Some(4000.0));
+        assert_eq!(t.maximum_load(), Some(6031.0));
+        assert_eq!(t.load().unwrap().index.as_deref(), Some("91"));
+        assert_eq!(t.load().unwrap().source, "ETRTO");
+        let only = Tyre::from_toml_str(&format!("{GOOD}[load]\nnominal = 300\n"), ORIGIN).unwrap();
+        assert_eq!(
+            (only.nominal_load(), only.maximum_load()),
+            (Some(300.0), None)
+        );
+        // Without the table there is no nominal load (no silent default).
+        assert_eq!(
+            Tyre::from_toml_str(GOOD, ORIGIN).unwrap().nominal_load(),
+            None
+        );
+        for (table, parts) in [
+            (
+                "nominal = nan",
+                vec!["`load.nominal` = NaN N", "finite, > 0 N", ":15"],
+            ),
+            ("nominal = -4000", vec!["`load.nominal` = -4000 N", "> 0 N"]),
+            ("nominal = 0", vec!["`load.nominal` = 0 N"]),
+            ("nominal = inf", vec!["`load.nominal` = inf N"]),
+            (
+                "nominal = 7000\nmaximum = 6031",
+                vec![
+                    "`load.nominal` = 7000 N",
+                    "nominal ≤ load.maximum = 6031 N",
+                    ":15",
+                ],
+            ),
+            (
+                "nominal = 4000\nmaximum = -1",
+                vec!["`load.maximum` = -1 N", "> 0 N", ":16"],
+            ),
+            ("maximum = 6031", vec!["missing key `load.nominal`", "N"]),
+            (
+                "nominal = \"heavy\"",
+                vec!["`load.nominal`", "wrong type", "N"],
+            ),
+            (
+                "nominal = 4000\nrated = 1",
+                vec!["unknown key `load.rated`", "nominal"],
+            ),
+        ] {
+            let msg = error_of(&format!("{GOOD}[load]\n{table}\n"));
+            assert_has(&msg, &parts);
+        }
+        let msg = Tyre::preset("passenger")
+            .unwrap()
+            .with_load(LoadRating {
+                nominal: 1e4,
+                maximum: Some(5e3),
+                index: None,
+                source: String::new(),
+            })
+            .unwrap_err()
+            .to_string();
+        assert_has(
+            &msg,
+            &["Tyre::with_load(passenger)", "`load.nominal` = 10000 N"],
+        );
+    }
+
+    #[test]
+    fn the_model_table_selects_the_sidewall_law() {
+        let quadratic = Tyre::from_toml_str(GOOD, ORIGIN).unwrap();
+        assert_eq!(quadratic.sidewall_law(), SidewallLaw::Quadratic);
+        for law in SidewallLaw::ALL {
+            let text = format!("{GOOD}[model]\nsidewall = \"{}\"\n", law.name());
+            assert_eq!(
+                Tyre::from_toml_str(&text, ORIGIN).unwrap().sidewall_law(),
+                law
+            );
+        }
+        let empty = Tyre::from_toml_str(&format!("{GOOD}[model]\n"), ORIGIN).unwrap();
+        assert_eq!(empty.sidewall_law(), SidewallLaw::Quadratic);
+        let msg = error_of(&format!("{GOOD}[model]\nsidewall = \"cubic\"\n"));
+        assert_has(
+            &msg,
+            &[
+                "`model.sidewall` = \"cubic\"",
+                "\"quadratic\", \"exact-arcs\"",
+                ":15",
+            ],
+        );
+        let msg = error_of(&format!("{GOOD}[model]\nsidewall = 2\n"));
+        assert_has(&msg, &["`model.sidewall`", "wrong type", "exact-arcs"]);
+        let msg = error_of(&format!("{GOOD}[model]\ntheory = \"finite\"\n"));
+        assert_has(&msg, &["unknown key `model.theory`", "sidewall"]);
+        // The exact law is computed from the geometry: an override beside it is refused, from
+        // the file and from the API, whichever comes first.
+        let both = format!(
+            "{}[model]\nsidewall = \"exact-arcs\"\n",
+            with_override([-300.0, 5000.0, 800.0, 900.0, 120.0])
+        );
+        let msg = error_of(&both);
+        assert_has(
+            &msg,
+            &[
+                "exact-arcs",
+                "[coefficients]",
+                "geometry and the pressure",
+                ":21",
+            ],
+        );
+        let n = quadratic.coefficients(Reading::Consistent);
+        let exact = quadratic.with_sidewall_law(SidewallLaw::ExactArcs).unwrap();
+        let msg = exact.clone().with_coefficients(n).unwrap_err().to_string();
+        assert_has(&msg, &["Tyre::with_coefficients(test)", "exact-arcs"]);
+        let overridden = exact
+            .with_sidewall_law(SidewallLaw::Quadratic)
+            .unwrap()
+            .with_coefficients(n)
+            .unwrap();
+        let msg = overridden
+            .with_sidewall_law(SidewallLaw::ExactArcs)
+            .unwrap_err()
+            .to_string();
+        assert_has(&msg, &["Tyre::with_sidewall_law(test)", "[coefficients]"]);
+    }
+
+    #[test]
+    fn every_preset_has_a_nominal_load_within_its_rating() {
+        for p in PRESETS {
+            let t = Tyre::preset(p.name).unwrap();
+            let load = t.load().unwrap_or_else(|| panic!("{}: no [load]", p.name));
+            let maximum = load
+                .maximum
+                .unwrap_or_else(|| panic!("{}: no maximum", p.name));
+            // FNOMIN as users choose it: 40–70 % of the maximum (a bicycle's rider, per wheel).
+            let share = load.nominal / maximum;
+            assert!((0.4..=0.7).contains(&share), "{}: {share}", p.name);
+            assert!(!load.source.is_empty(), "{}", p.name);
+            assert_eq!(t.sidewall_law(), SidewallLaw::Quadratic, "{}", p.name);
+        }
+        let nominal = |name| Tyre::preset(name).unwrap().nominal_load().unwrap();
+        assert_eq!(nominal("passenger"), 4000.0);
+        assert_eq!(nominal("passenger-205-60-r15"), 4000.0);
+        assert_eq!(nominal("truck"), 25000.0);
+    }
+
+    #[test]
+    fn the_205_60_r15_preset_matches_its_fit_rule_and_rolls_at_real_loads() {
+        // Outer radius, section height and rim width of the ETRTO tyre exact (to the rounding of
+        // a, b, ψ0: 0.1 mm); section width 2b free.
+        let t = Tyre::preset("passenger-205-60-r15").unwrap();
+        let g = t.geometry();
+        for (what, value, nominal) in [
+            ("tread radius", g.tread_radius(), 0.3135),
+            ("section height", g.section_height(), 0.123),
+            ("rim width", 2.0 * g.bead_half_width(), 0.1524),
+            ("bead radius", g.bead_radius(), 0.1905),
+        ] {
+            assert!(
+                (value - nominal).abs() < 1e-4,
+                "{what}: {value} vs {nominal}"
+            );
+        }
+        assert_eq!(t.pressure(), 2.2e5);
+        assert_eq!(t.load().unwrap().index.as_deref(), Some("91"));
+        assert!(t.derived(Reading::Consistent).stability.is_stable());
+        let rolling = crate::steady::RollingTyre::new(&t, Reading::Consistent);
+        let mut contact = 0.0;
+        for load in [1000.0, 2000.0, 4000.0, 8000.0] {
+            let point = crate::steady::OperatingPoint::straight(load, 1f64.to_radians());
+            let s = crate::steady::solve(&rolling, &point, crate::steady::SteadyMethod::Exact)
+                .unwrap_or_else(|e| panic!("P = {load}: {e}"));
+            assert!((s.loads.p - load).abs() < 1e-6 * load, "P = {load}");
+            assert!(s.loads.f2 > 0.0 && s.contact_length > contact, "P = {load}");
+            contact = s.contact_length;
+        }
     }
 }

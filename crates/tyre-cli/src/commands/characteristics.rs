@@ -1,6 +1,7 @@
 //! `tyre characteristics`: what a vehicle-dynamics engineer reads off the steady states,
 //! against load (straight rolling, F1 = 0, forward, small slip angle), with the validity of
-//! the linear theory at each load ([`tyre::steady::characteristics_row`]).
+//! the theory at each load ([`tyre::steady::characteristics_row`]). The default loads span 0.25
+//! to 2 times the tyre's nominal load ([`tyre::steady::characteristics_loads`]).
 //!
 //! `--loads` is checked before any work (every entry finite and > 0; the message names each
 //! bad entry). A load whose steady state fails keeps its row, marked, with the reason; the
@@ -8,13 +9,13 @@
 
 use std::io::Write;
 
-use tyre::steady::{characteristics_row, RollingTyre, DEFAULT_CHARACTERISTICS_LOADS};
+use tyre::steady::{characteristics_loads, characteristics_row, RollingTyre};
 use tyre::Reading;
-use tyre_output::text::value as quote;
+use tyre_output::text::{model_line, value as quote};
 
 use crate::cli::CharacteristicsArgs;
 use crate::error::Failure;
-use crate::inputs::load_tyre;
+use crate::inputs::{load_tyre_with_law, nominal_load, steady_method};
 
 /// The loads of `--loads`, each finite and > 0, or a usage error naming every bad entry.
 fn checked_loads(loads: &[f64]) -> Result<(), Failure> {
@@ -39,17 +40,23 @@ fn checked_loads(loads: &[f64]) -> Result<(), Failure> {
 
 /// Runs `tyre characteristics`.
 pub fn run(args: &CharacteristicsArgs) -> Result<(), Failure> {
-    let loads = args
-        .loads
-        .clone()
-        .unwrap_or_else(|| DEFAULT_CHARACTERISTICS_LOADS.to_vec());
-    checked_loads(&loads)?;
-    let tyre = load_tyre(&args.tyre)?;
+    if let Some(loads) = &args.loads {
+        checked_loads(loads)?;
+    }
+    let method = steady_method(&args.model, None)?;
+    let tyre = load_tyre_with_law(&args.tyre, args.model.sidewall)?;
+    let loads = match &args.loads {
+        Some(loads) => loads.clone(),
+        None => {
+            nominal_load(&tyre, "--loads")?;
+            characteristics_loads(&tyre).unwrap_or_default()
+        }
+    };
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
     let rows: Vec<_> = loads
         .iter()
-        .map(|&p| characteristics_row(&rolling, p))
+        .map(|&p| characteristics_row(&rolling, p, method))
         .collect();
     let results: Vec<_> = rows
         .iter()
@@ -59,12 +66,20 @@ pub fn run(args: &CharacteristicsArgs) -> Result<(), Failure> {
     let mut out = std::io::stdout().lock();
     if args.json {
         let json = tyre_output::json::characteristics::characteristics_with_failures(
-            &tyre, reading, &results,
+            &tyre,
+            reading,
+            method.theory(),
+            &results,
         );
         serde_json::to_writer_pretty(&mut out, &json)?;
         writeln!(out)?;
     } else {
-        out.write_all(format!("tyre: {}\n\n", tyre.name()).as_bytes())?;
+        let header = format!(
+            "tyre: {}; {}\n\n",
+            tyre.name(),
+            model_line(method, tyre.sidewall_law())
+        );
+        out.write_all(header.as_bytes())?;
         let table = tyre_output::table::characteristics::characteristics_with_failures(
             &results,
             "Steady-rolling characteristics against load",

@@ -3,7 +3,9 @@
 //! against load (as `tyre characteristics`), the four steady-rolling plots of `tyre plot`
 //! (inline SVG), the time history of the `slip-step` simulation (as `tyre plot history`), the
 //! errata (whole) and a 3D view of the deformed tyre at the default operating point (the GLB
-//! of `tyre shape`, drawn by the vendored three.js). See [`tyre_output::report`].
+//! of `tyre shape`, drawn by the vendored three.js). See [`tyre_output::report`]. The steady
+//! states are those of `--theory` / `--sidewall`, at the tyre's nominal load or over 0.25–2
+//! times it; a tyre without a nominal load is refused (exit status 2).
 
 use std::io::Write;
 
@@ -11,22 +13,20 @@ use tyre::coefficient_report::CoefficientReport;
 use tyre::dynamics::DEFAULT_NODES;
 use tyre::mesh;
 use tyre::steady::{
-    self, characteristics_row, validity_limit, RollingTyre, SteadyMethod,
-    DEFAULT_CHARACTERISTICS_LOADS, DEFAULT_LOAD, DEFAULT_SPEED,
+    self, characteristics_loads, characteristics_row, validity_limit, RollingTyre, SteadyMethod,
+    DEFAULT_SPEED,
 };
-use tyre::{Reading, Sidewall};
+use tyre::{Reading, Sidewall, Tyre};
 use tyre_output::export::glb;
 use tyre_output::report::{self, errata, Model, Page, Plot};
-use tyre_output::text::{num, warning_line};
+use tyre_output::text::{model_line, num, warning_line};
 
-use crate::cli::{PlotArgs, PlotKind, PointArgs, ReportArgs, ScenarioArgs, TyreArgs};
+use crate::cli::{PlotArgs, PlotKind, PointArgs, ReportArgs, ScenarioArgs};
 use crate::defaults;
 use crate::error::Failure;
-use crate::figures::picture;
-use crate::inputs::{commit, load_tyre, operating_point, output_file};
+use crate::figures::{default_curve_loads, picture};
+use crate::inputs::{commit, load_tyre_with_law, operating_point, output_file, steady_method};
 
-/// Load of the 3D view, N (the default operating point of `tyre plot tread-shape`).
-const VIEW_LOAD: f64 = DEFAULT_LOAD;
 /// Slip angle of the 3D view, degrees.
 const VIEW_SLIP_DEG: f64 = defaults::SHAPE_SLIP_ANGLE_DEG;
 /// The scenario of the simulation section.
@@ -41,15 +41,18 @@ pub const SIM_DURATION: f64 = 0.3;
 /// and keeps the page small.
 pub const SIM_OUTPUT_INTERVAL: f64 = 1e-3;
 
-/// `tyre plot KIND` with its defaults.
-fn plot_args(kind: PlotKind, tyre: &TyreArgs) -> PlotArgs {
+/// `tyre plot KIND` with its defaults, in the theory and sidewall law of `args`.
+fn plot_args(kind: PlotKind, args: &ReportArgs) -> PlotArgs {
     PlotArgs {
         kind,
-        tyre: tyre.clone(),
+        tyre: args.tyre.clone(),
         load: None,
         slip_angle_deg: None,
         speed: None,
-        point: PointArgs::default(),
+        point: PointArgs {
+            model: args.model.clone(),
+            ..PointArgs::default()
+        },
         sim: ScenarioArgs::default(),
         loads: None,
         slip_range_deg: None,
@@ -58,13 +61,24 @@ fn plot_args(kind: PlotKind, tyre: &TyreArgs) -> PlotArgs {
     }
 }
 
-/// The four pictures, each with its caption.
-fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plot> {
+/// The four pictures, each with its caption; `nominal` is the tyre's nominal load, N.
+fn plots(
+    args: &ReportArgs,
+    tyre: &Tyre,
+    rolling: &RollingTyre,
+    method: SteadyMethod,
+    nominal: f64,
+) -> Vec<Plot> {
     let (a, b, s) = defaults::SLIP_RANGE_DEG;
-    let loads: Vec<String> = defaults::CURVE_LOADS.iter().map(|p| num(*p, 4)).collect();
+    let loads: Vec<String> = default_curve_loads(nominal)
+        .iter()
+        .map(|p| num(*p, 4))
+        .collect();
+    let (from, to) = steady::LOAD_SPAN;
+    let theory = method_caption(method);
     let shape_point = format!(
         "P = {} N, ε = {}°, c = {} m/s",
-        num(VIEW_LOAD, 4),
+        num(nominal, 4),
         num(VIEW_SLIP_DEG, 4),
         num(DEFAULT_SPEED, 4)
     );
@@ -74,7 +88,7 @@ fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plo
             "plot-lateral-force",
             "Lateral force and aligning moment against slip angle",
             format!(
-                "F2 and M3 against ε from {a}° to {b}° (step {s}°) at P = {} N (exact, problem E), \
+                "F2 and M3 against ε from {a}° to {b}° (step {s}°) at P = {} N ({theory}), \
                  solid; the stretched-string model of the same tyre dashed \
                  (`tyre plot lateral-force`).",
                 loads.join(", ")
@@ -84,9 +98,14 @@ fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plo
             PlotKind::Load,
             "plot-load",
             "Contact length, deflection and vertical stiffness against load",
-            "40 loads from 10 to 3000 N (log-spaced), ε = 0; loads outside the linear validity \
-             shaded (`tyre plot load`)."
-                .to_string(),
+            format!(
+                "{} loads from {} to {} N ({from} to {to} times the nominal load, evenly \
+                 spaced), ε = 0 ({theory}); loads with validity warnings shaded \
+                 (`tyre plot load`).",
+                defaults::LOAD_AXIS_COUNT,
+                num(from * nominal, 4),
+                num(to * nominal, 4)
+            ),
         ),
         (
             PlotKind::TreadShape,
@@ -109,7 +128,7 @@ fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plo
     ]
     .into_iter()
     .map(|(kind, id, heading, caption)| {
-        let svg = picture(&plot_args(kind, &args.tyre), tyre, rolling)
+        let svg = picture(&plot_args(kind, args), tyre, rolling)
             .map_err(|e| e.to_string())
             .and_then(|p| p.to_svg(None).map_err(|e| e.to_string()));
         Plot {
@@ -123,8 +142,8 @@ fn plots(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Vec<Plo
 }
 
 /// The time history of a slip step (as `tyre plot history --scenario slip-step`).
-fn simulation(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Plot {
-    let mut plot = plot_args(PlotKind::History, &args.tyre);
+fn simulation(args: &ReportArgs, tyre: &Tyre, rolling: &RollingTyre) -> Plot {
+    let mut plot = plot_args(PlotKind::History, args);
     plot.sim = ScenarioArgs {
         scenario: Some(SIM_SCENARIO.into()),
         nodes: Some(SIM_NODES),
@@ -141,7 +160,7 @@ fn simulation(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Pl
         caption: format!(
             "The wheel rolls straight at 2 m/s and 300 N; after 2 cm its slip angle is stepped \
              from 0 to 1° (over 1 mm of travel). F2 builds up over the relaxation length and \
-             settles near the dashed exact steady state at ε = 1° (below it by the \
+             settles near the dashed steady state at ε = 1° (below it by the \
              discretisation error of the N = {SIM_NODES} tread nodes, with the node-passage \
              ripple); the spike of M3 at the step is the rig turning the wheel through 1° within \
              0.5 ms. `tyre plot history --scenario {SIM_SCENARIO} --nodes {SIM_NODES}`, {} s of \
@@ -152,16 +171,26 @@ fn simulation(args: &ReportArgs, tyre: &tyre::Tyre, rolling: &RollingTyre) -> Pl
     }
 }
 
-/// The deformed tyre at the default operating point, as GLB.
-fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<Model, String> {
-    let point = operating_point(
-        VIEW_LOAD,
-        VIEW_SLIP_DEG,
-        DEFAULT_SPEED,
-        &PointArgs::default(),
-    )
-    .map_err(|e| e.to_string())?;
-    let state = steady::solve(rolling, &point, SteadyMethod::Exact).map_err(|e| e.to_string())?;
+/// How a caption names the theory of `method`.
+fn method_caption(method: SteadyMethod) -> &'static str {
+    match method {
+        SteadyMethod::Exact => "linear theory, exact solution, problem E",
+        SteadyMethod::ClosedForm => "linear theory, closed forms",
+        SteadyMethod::Finite => "finite theory",
+    }
+}
+
+/// The deformed tyre at the nominal load `load` (N), as GLB.
+fn model(
+    tyre: &Tyre,
+    reading: Reading,
+    rolling: &RollingTyre,
+    method: SteadyMethod,
+    load: f64,
+) -> Result<Model, String> {
+    let point = operating_point(load, VIEW_SLIP_DEG, DEFAULT_SPEED, &PointArgs::default())
+        .map_err(|e| e.to_string())?;
+    let state = steady::solve(rolling, &point, method).map_err(|e| e.to_string())?;
     let sidewall = Sidewall::new(tyre.geometry(), reading);
     let crate::cli::Resolution { n_phi, n_psi } = defaults::COARSE_RESOLUTION;
     let surface = mesh::deformed_sidewall(
@@ -178,15 +207,15 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
     Ok(Model {
         glb,
         description: format!(
-            "Default operating point: straight rolling at P = {} N, ε = {}°, c = {} m/s, F1 = 0 \
-             (exact solution, as `tyre shape --load {} --slip-angle-deg {}`). Displacements drawn \
+            "Default operating point: straight rolling at the nominal load P = {} N, ε = {}°, c = {} m/s, F1 = 0 \
+             ({}, as `tyre shape --slip-angle-deg {}`). Displacements drawn \
              {}× enlarged (true scale in the colours: the colour bar below, from 0 to the largest, {} mm); \
              the contact arc (α1 = {}° to α2 = {}°, deflection r·d2 = {} mm) is tinted red, the \
              undeformed tyre is grey and transparent, drawn behind the deformed one. Mesh {n_phi} × {n_psi} points, {} triangles.",
-            num(VIEW_LOAD, 4),
+            num(load, 4),
             num(VIEW_SLIP_DEG, 4),
             num(DEFAULT_SPEED, 4),
-            num(VIEW_LOAD, 4),
+            method_caption(method),
             num(VIEW_SLIP_DEG, 4),
             num(defaults::SHAPE_SCALE, 4),
             num(
@@ -215,27 +244,36 @@ fn model(tyre: &tyre::Tyre, reading: Reading, rolling: &RollingTyre) -> Result<M
 
 /// Runs `tyre report`.
 pub fn run(args: &ReportArgs) -> Result<(), Failure> {
+    let method = steady_method(&args.model, None)?;
     let mut file = output_file("--html", &args.html, &["html", "htm"])?;
-    let tyre = load_tyre(&args.tyre)?;
+    let tyre = load_tyre_with_law(&args.tyre, args.model.sidewall)?;
+    let (Some(nominal), Some(loads)) = (tyre.nominal_load(), characteristics_loads(&tyre)) else {
+        return Err(Failure::Usage(format!(
+            "tyre `{}` has no nominal load, at which the report computes its steady states: add \
+             to its tyre file a table [load] with nominal = P (N)",
+            tyre.name()
+        )));
+    };
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
-    let characteristics = DEFAULT_CHARACTERISTICS_LOADS
+    let characteristics = loads
         .iter()
-        .map(|&p| characteristics_row(&rolling, p))
+        .map(|&p| characteristics_row(&rolling, p, method))
         .collect::<Result<Vec<_>, _>>()
         .map_err(|e| e.to_string());
     // The validity limit is searched over the table's range of loads.
-    let validity_search_max =
-        DEFAULT_CHARACTERISTICS_LOADS[DEFAULT_CHARACTERISTICS_LOADS.len() - 1];
+    let validity_search_max = loads.last().copied().unwrap_or(nominal);
     let validity_limit = validity_limit(&rolling, validity_search_max).map_err(|e| e.to_string());
-    let plots = plots(args, &tyre, &rolling);
+    let plots = plots(args, &tyre, &rolling, method, nominal);
     let simulation = simulation(args, &tyre, &rolling);
-    let model = model(&tyre, reading, &rolling);
+    let model = model(&tyre, reading, &rolling, method, nominal);
+    let model_line = model_line(method, tyre.sidewall_law());
     let coeffs = CoefficientReport::new(tyre, reading);
     let coeffs_json = serde_json::to_string_pretty(&tyre_output::json::coeffs::coeffs(&coeffs))?;
     let page = Page {
         coeffs: &coeffs,
         coeffs_json,
+        model_line,
         characteristics,
         validity_limit,
         validity_search_max,
@@ -265,7 +303,7 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
         match &page.model {
             Ok(_) => format!(
                 "at P = {} N, ε = {}°",
-                num(VIEW_LOAD, 4),
+                num(nominal, 4),
                 num(VIEW_SLIP_DEG, 4)
             ),
             Err(e) => format!("not available ({e})"),

@@ -5,7 +5,7 @@
 use std::io::Write;
 
 use tyre::mesh;
-use tyre::steady::{self, RollingTyre, SteadyMethod};
+use tyre::steady::{self, RollingTyre};
 use tyre::{Reading, Sidewall};
 use tyre_output::export::{self, Format};
 use tyre_output::text::{num, warning_line, SIG, SIG_COLUMNS};
@@ -13,11 +13,13 @@ use tyre_output::text::{num, warning_line, SIG, SIG_COLUMNS};
 use crate::cli::ShapeArgs;
 use crate::defaults;
 use crate::error::Failure;
-use crate::inputs::{load_tyre, mesh_failure, output_file, point_of};
+use crate::inputs::{load_tyre_with_law, mesh_failure, output_file, point_of, steady_method};
 
 /// Runs `tyre shape`.
 pub fn run(args: &ShapeArgs) -> Result<(), Failure> {
     // Check what is cheap before solving.
+    let point_args = &args.state.point;
+    let method = steady_method(&point_args.model, point_args.method)?;
     let format = Format::from_path(&args.out).map_err(Failure::Usage)?;
     let file = output_file("--out", &args.out, &["vtu", "glb"])?;
     let (scale, defaulted) = match args.scale {
@@ -26,10 +28,9 @@ pub fn run(args: &ShapeArgs) -> Result<(), Failure> {
     };
     let (n_phi, n_psi) = (args.resolution.n_phi, args.resolution.n_psi);
     mesh::check_mesh_inputs(n_phi, n_psi, scale).map_err(mesh_failure)?;
-    let tyre = load_tyre(&args.tyre)?;
+    let tyre = load_tyre_with_law(&args.tyre, point_args.model.sidewall)?;
     let reading = Reading::from(args.tyre.reading);
-    let point = point_of(&args.state)?;
-    let method = SteadyMethod::from(args.state.point.method);
+    let point = point_of(&args.state, &tyre)?;
     let state = steady::solve(&RollingTyre::new(&tyre, reading), &point, method)?;
     let sidewall = Sidewall::new(tyre.geometry(), reading);
     let surface = mesh::deformed_sidewall(tyre.geometry(), &sidewall, &state, n_phi, n_psi, scale)

@@ -25,7 +25,9 @@ use tyre_output::{csv, json, table};
 use crate::cli::{Resolution, SimulateArgs};
 use crate::defaults;
 use crate::error::Failure;
-use crate::inputs::{commit, load_tyre, mesh_failure, output_file, run_simulation, scenario_of};
+use crate::inputs::{
+    commit, load_tyre_with_law, mesh_failure, output_file, run_simulation, scenario_of,
+};
 
 /// `FILE.csv` → `FILE-suffix.csv`.
 fn sibling(out: &Path, suffix: &str) -> PathBuf {
@@ -225,7 +227,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
         None => None,
     };
     let pvd_out = PvdOutput::of(args)?;
-    let tyre = load_tyre(&args.tyre)?;
+    let tyre = load_tyre_with_law(&args.tyre, args.sidewall)?;
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
     // Snapshots: --snapshots, else the scenario's; --pvd needs some, by default
@@ -284,13 +286,19 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
         let mut out = std::io::stdout().lock();
         serde_json::to_writer_pretty(
             &mut out,
-            &json::simulation::summary(&scenario, tyre.name(), &sim, &files),
+            &json::simulation::summary(&scenario, tyre.name(), tyre.sidewall_law(), &sim, &files),
         )?;
         writeln!(out)?;
         out.flush()?;
     } else {
-        let mut text =
-            table::simulation::summary(&scenario, tyre.name(), rolling.tread_radius, &sim, &files);
+        let mut text = table::simulation::summary(
+            &scenario,
+            tyre.name(),
+            tyre.sidewall_law(),
+            rolling.tread_radius,
+            &sim,
+            &files,
+        );
         for n in &notes {
             let _ = writeln!(text, "{n}");
         }

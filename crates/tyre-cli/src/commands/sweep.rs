@@ -14,14 +14,16 @@ use std::io::{IsTerminal, Write};
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
-use tyre::steady::{self, OperatingPoint, RollingTyre, SteadyError, SteadyMethod, DEFAULT_SPEED};
+use tyre::steady::{self, OperatingPoint, RollingTyre, SteadyError, DEFAULT_SPEED};
 use tyre::Reading;
 use tyre_output::csv::sweep::{row as csv_row, CIRCLE_HEADER, HEADER};
 
 use crate::cli::{SweepArgs, Sweepable};
 use crate::defaults;
 use crate::error::Failure;
-use crate::inputs::{check_point, commit, load_tyre, operating_point, output_file};
+use crate::inputs::{
+    check_point, commit, load_tyre_with_law, operating_point, output_file, steady_method,
+};
 
 /// Progress bar only for sweeps longer than this (and only on a terminal).
 const PROGRESS_MIN_POINTS: usize = 200;
@@ -32,6 +34,7 @@ pub const CHUNK_POINTS: usize = 1000;
 
 /// Runs `tyre sweep`.
 pub fn run(args: &SweepArgs) -> Result<(), Failure> {
+    let method = steady_method(&args.point.model, args.point.method)?;
     let slip = args
         .slip_angle_deg
         .unwrap_or(Sweepable::Fixed(defaults::SLIP_ANGLE_DEG));
@@ -83,10 +86,9 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         None => &mut stdout,
     };
 
-    let tyre = load_tyre(&args.tyre)?;
+    let tyre = load_tyre_with_law(&args.tyre, args.point.model.sidewall)?;
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
-    let method = SteadyMethod::from(args.point.method);
 
     let progress = if std::io::stderr().is_terminal() && count > PROGRESS_MIN_POINTS {
         let bar = ProgressBar::with_draw_target(Some(count as u64), ProgressDrawTarget::stderr());

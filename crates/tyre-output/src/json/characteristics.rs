@@ -1,8 +1,10 @@
 //! The JSON object of `tyre characteristics --json`: one row per load, SI units in the keys.
 
 use serde::Serialize;
-use tyre::steady::{CharacteristicsRow, ValidityWarning, VALIDITY_SLIP_ANGLE_DEG};
+use tyre::steady::{CharacteristicsRow, Theory, ValidityWarning, VALIDITY_SLIP_ANGLE_DEG};
 use tyre::{Reading, Tyre};
+
+use crate::text::theory_name;
 
 #[derive(Serialize)]
 struct RowJson<'a> {
@@ -24,6 +26,8 @@ struct RowJson<'a> {
 pub struct CharacteristicsJson<'a> {
     tyre: &'a str,
     reading: &'static str,
+    theory: &'static str,
+    sidewall: &'static str,
     validity_slip_angle_deg: f64,
     rows: Vec<Entry<'a>>,
 }
@@ -36,15 +40,18 @@ enum Entry<'a> {
     Failed { load_n: f64, error: &'a str },
 }
 
-/// The JSON object of `tyre characteristics --json` for `rows` of `tyre` under `reading`.
+/// The JSON object of `tyre characteristics --json` for `rows` of `tyre` under `reading`, in
+/// `theory` (the sidewall law is the tyre's, [`Tyre::sidewall_law`]).
 pub fn characteristics<'a>(
     tyre: &'a Tyre,
     reading: Reading,
+    theory: Theory,
     rows: &'a [CharacteristicsRow],
 ) -> CharacteristicsJson<'a> {
     document(
         tyre,
         reading,
+        theory,
         rows.iter().map(|r| Entry::Row(row_json(r))).collect(),
     )
 }
@@ -54,6 +61,7 @@ pub fn characteristics<'a>(
 pub fn characteristics_with_failures<'a>(
     tyre: &'a Tyre,
     reading: Reading,
+    theory: Theory,
     results: &'a [Result<&'a CharacteristicsRow, (f64, String)>],
 ) -> CharacteristicsJson<'a> {
     let rows = results
@@ -66,13 +74,20 @@ pub fn characteristics_with_failures<'a>(
             },
         })
         .collect();
-    document(tyre, reading, rows)
+    document(tyre, reading, theory, rows)
 }
 
-fn document<'a>(tyre: &'a Tyre, reading: Reading, rows: Vec<Entry<'a>>) -> CharacteristicsJson<'a> {
+fn document<'a>(
+    tyre: &'a Tyre,
+    reading: Reading,
+    theory: Theory,
+    rows: Vec<Entry<'a>>,
+) -> CharacteristicsJson<'a> {
     CharacteristicsJson {
         tyre: tyre.name(),
         reading: reading.name(),
+        theory: theory_name(theory),
+        sidewall: tyre.sidewall_law().name(),
         validity_slip_angle_deg: VALIDITY_SLIP_ANGLE_DEG,
         rows,
     }

@@ -5,7 +5,10 @@ use std::path::PathBuf;
 
 use serde::Serialize;
 use tyre::dynamics::{EventCounts, Mode, ResponsePoint, Run, Sample, Scenario, Simulation};
-use tyre::steady::{DiscLoads, ValidityWarning};
+use tyre::steady::{DiscLoads, Theory, ValidityWarning};
+use tyre::SidewallLaw;
+
+use crate::text::theory_name;
 
 /// Means over the last half of a run.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -104,6 +107,8 @@ pub struct SummaryJson<'a> {
     description: &'a str,
     mode: Mode,
     tyre: &'a str,
+    theory: &'static str,
+    sidewall: &'static str,
     nodes: usize,
     dt_s: f64,
     damping_n_s_per_m2: f64,
@@ -115,10 +120,13 @@ pub struct SummaryJson<'a> {
     files: Vec<String>,
 }
 
-/// The JSON summary of `sim`, a run of `scenario` on the tyre named `tyre` that wrote `files`.
+/// The JSON summary of `sim`, a run of `scenario` on the tyre named `tyre` with the sidewall
+/// law `sidewall` that wrote `files`. Its `theory` is `"finite"`: the time-domain model keeps
+/// the tread's exact kinematics (D5), whatever theory gave its initial state.
 pub fn summary<'a>(
     scenario: &'a Scenario,
     tyre: &'a str,
+    sidewall: SidewallLaw,
     sim: &'a Simulation,
     files: &[PathBuf],
 ) -> SummaryJson<'a> {
@@ -127,6 +135,8 @@ pub fn summary<'a>(
         description: scenario.description(),
         mode: sim.mode,
         tyre,
+        theory: theory_name(Theory::Finite),
+        sidewall: sidewall.name(),
         nodes: sim.nodes,
         dt_s: sim.dt,
         damping_n_s_per_m2: sim.damping,

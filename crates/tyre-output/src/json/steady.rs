@@ -7,6 +7,8 @@ use tyre::steady::{
 };
 use tyre::{Reading, Tyre};
 
+use crate::text::theory_name;
+
 /// The operating point, with units in the keys.
 #[derive(Serialize)]
 pub struct PointJson {
@@ -78,6 +80,8 @@ struct ShapeJson<'a> {
 pub struct SteadyJson<'a> {
     tyre: &'a str,
     reading: &'static str,
+    theory: &'static str,
+    sidewall: &'static str,
     method: SteadyMethod,
     operating_point: PointJson,
     alpha1: f64,
@@ -102,7 +106,8 @@ pub struct SteadyJson<'a> {
     warnings: &'a [ValidityWarning],
 }
 
-/// The JSON object of `tyre steady --json` for the state `s` of `tyre` under `reading`.
+/// The JSON object of `tyre steady --json` for the state `s` of `tyre` under `reading`; its
+/// `theory` is the state's, its `sidewall` the tyre's law ([`Tyre::sidewall_law`]).
 pub fn steady<'a>(tyre: &'a Tyre, reading: Reading, s: &'a SteadyState) -> SteadyJson<'a> {
     let leading = match s.operating_point.direction {
         Direction::Forward => 0,
@@ -111,6 +116,8 @@ pub fn steady<'a>(tyre: &'a Tyre, reading: Reading, s: &'a SteadyState) -> Stead
     SteadyJson {
         tyre: tyre.name(),
         reading: reading.name(),
+        theory: theory_name(s.method.theory()),
+        sidewall: tyre.sidewall_law().name(),
         method: s.method,
         operating_point: PointJson::from(&s.operating_point),
         alpha1: s.alpha1,

@@ -70,6 +70,9 @@ pub struct Page<'a> {
     pub coeffs: &'a CoefficientReport,
     /// The JSON of `tyre coeffs --json` for the same tyre (embedded verbatim).
     pub coeffs_json: String,
+    /// How the steady states of the page were computed: the theory and the sidewall law
+    /// ([`crate::text::model_line`]).
+    pub model_line: String,
     /// Characteristics against load, or why they are missing.
     pub characteristics: Result<Vec<CharacteristicsRow>, String>,
     /// Where this tyre leaves the linear validity ([`tyre::steady::validity_limit`] up to
@@ -548,6 +551,11 @@ fn coefficients(o: &mut String, page: &Page<'_>) {
 fn characteristics(o: &mut String, page: &Page<'_>) {
     o.push_str(
         "<section id=\"characteristics\">\n<h2>Steady-rolling characteristics against load</h2>\n",
+    );
+    let _ = writeln!(
+        o,
+        "<p id=\"model-line\">Steady states of this page: {}.</p>",
+        esc(&page.model_line)
     );
     match &page.characteristics {
         Ok(rows) => {

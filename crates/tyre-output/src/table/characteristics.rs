@@ -111,18 +111,28 @@ pub fn characteristics_with_failures(results: &[LoadResult], heading: &str) -> S
 }
 
 /// The section `tyre coeffs` prints after the coefficients: the characteristics `row` at the
-/// default load `load` (N), or why they are not available.
-pub fn default_load_section(row: &Result<CharacteristicsRow, SteadyError>, load: f64) -> String {
+/// tyre's nominal load `load` (N), computed as `model_line` says, or why they are not
+/// available.
+pub fn nominal_load_section(
+    row: &Result<CharacteristicsRow, SteadyError>,
+    load: f64,
+    model_line: &str,
+) -> String {
     let heading = format!(
-        "Steady-rolling characteristics at the default load P = {} N",
+        "Steady-rolling characteristics at the nominal load P = {} N ({model_line})",
         num(load, SIG_COLUMNS)
     );
     match row {
         Ok(r) => {
             let mut s = characteristics(std::slice::from_ref(r), &heading);
-            s.push_str("  The linear theory's validity for this tyre is limited to small loads (docs/derivation-steady.md\n  D3.15). Other loads: `tyre characteristics [--loads P1,P2,...]`.\n");
+            s.push_str("  The linear theory's validity is limited to small loads (docs/derivation-steady.md D3.15).\n  Other loads: `tyre characteristics [--loads P1,P2,...]`; other theories: `--theory finite|linear`.\n");
             s
         }
         Err(e) => format!("{heading}\n  not available: {e}\n"),
     }
+}
+
+/// The section `tyre coeffs` prints after the coefficients of a tyre without a nominal load.
+pub fn no_nominal_load_section() -> String {
+    "Steady-rolling characteristics: not shown, the tyre has no nominal load (add a table [load]\n  with nominal = P (N) to its file, or run `tyre characteristics --loads P1,P2,...`).\n".to_string()
 }

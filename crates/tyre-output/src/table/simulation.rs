@@ -5,6 +5,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use tyre::dynamics::{Scenario, Simulation};
+use tyre::SidewallLaw;
 
 use crate::json::simulation::{final_of, last_half_means};
 use crate::text::{num, warning_line, Table, SIG_COLUMNS};
@@ -13,18 +14,21 @@ fn opt(x: Option<f64>, k: f64) -> String {
     x.map_or_else(|| "–".into(), |x| num(k * x, SIG_COLUMNS))
 }
 
-/// The summary table of `tyre simulate`; `radius` is the tread radius r, m (for the deflection r·d2).
+/// The summary table of `tyre simulate`; `radius` is the tread radius r, m (for the deflection
+/// r·d2), `sidewall` the simulator's sidewall law.
 pub fn summary(
     scenario: &Scenario,
     tyre: &str,
+    sidewall: SidewallLaw,
     radius: f64,
     sim: &Simulation,
     files: &[PathBuf],
 ) -> String {
     let mut text = format!(
-        "Scenario `{}` ({} mode, tyre `{tyre}`): {}\n  N = {}, dt = {} s, c_E = {} N·s/(m·rad), {} s per run ({} steps, a row every {} steps)\n",
+        "Scenario `{}` ({} mode, tyre `{tyre}`, sidewall law {}): {}\n  N = {}, dt = {} s, c_E = {} N·s/(m·rad), {} s per run ({} steps, a row every {} steps)\n",
         scenario.name(),
         sim.mode,
+        sidewall.name(),
         scenario.description(),
         sim.nodes,
         num(sim.dt, 4),

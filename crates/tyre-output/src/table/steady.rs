@@ -4,7 +4,7 @@
 use tyre::steady::{Direction, LateralClosure, SteadyMethod, SteadyState};
 use tyre::{Reading, Tyre};
 
-use crate::text::{num, warning_line, Table, SIG};
+use crate::text::{num, theory_name, warning_line, Table, SIG};
 
 /// `name` of the method, as on the command line.
 pub fn method_name(m: SteadyMethod) -> &'static str {
@@ -43,8 +43,10 @@ pub fn steady(tyre: &Tyre, reading: Reading, s: &SteadyState) -> String {
         SteadyMethod::Finite => "the finite-deformation theory (D6)",
     };
     out.push_str(&format!(
-        "method: {} — {how}; reading of (1.12): {}\n\n",
+        "theory: {}, method: {} — {how}; sidewall law: {}; reading of (1.12): {}\n\n",
+        theory_name(s.method.theory()),
         method_name(s.method),
+        tyre.sidewall_law().name(),
         reading.name()
     ));
 

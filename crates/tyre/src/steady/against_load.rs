@@ -1,20 +1,53 @@
-//! Steady-rolling quantities against load: the characteristics row with the validity warnings
-//! of the linear theory at that load, the vertical stiffness at any operating point, and the
-//! load sweep of contact length, deflection and vertical stiffness.
+//! Steady-rolling quantities against load: the default loads of a tyre (a span around its
+//! nominal load), the characteristics row with the validity warnings of the theory at that
+//! load, the vertical stiffness at any operating point, and the load sweep of contact length,
+//! deflection and vertical stiffness.
 
 use serde::Serialize;
 
 use super::{characteristics, solve, Characteristics, OperatingPoint, RollingTyre, SteadyError};
-use super::{SteadyMethod, ValidityWarning};
+use super::{LateralClosure, SteadyMethod, Theory, ValidityWarning};
+use crate::params::Tyre;
 
 /// Slip angle of the exact steady state whose warnings decide whether a load is within the
 /// linear theory's validity, deg (D3.15: `(n1 + n12) d2 / |n0| ≪ 1` limits it to small loads).
 pub const VALIDITY_SLIP_ANGLE_DEG: f64 = 1.0;
 
-/// Loads of a characteristics table when none are given, N.
-pub const DEFAULT_CHARACTERISTICS_LOADS: [f64; 9] = [
-    10.0, 30.0, 100.0, 200.0, 300.0, 500.0, 1000.0, 2000.0, 3000.0,
-];
+/// The loads of the quantities against load when none are given, as multiples of the tyre's
+/// nominal load ([`Tyre::nominal_load`]): from a quarter of it to twice it.
+pub const LOAD_SPAN: (f64, f64) = (0.25, 2.0);
+
+/// Number of loads of a characteristics table when none are given.
+pub const CHARACTERISTICS_LOAD_COUNT: usize = 8;
+
+/// `count` loads (N) evenly spaced from `LOAD_SPAN.0 · nominal` to `LOAD_SPAN.1 · nominal`,
+/// both ends included (`count ≥ 2`; one load is the nominal itself). `nominal` is a load in N.
+pub fn load_span(nominal: f64, count: usize) -> Vec<f64> {
+    let (from, to) = LOAD_SPAN;
+    match count {
+        0 => Vec::new(),
+        1 => vec![nominal],
+        _ => (0..count)
+            .map(|i| nominal * (from + (to - from) * i as f64 / (count - 1) as f64))
+            .collect(),
+    }
+}
+
+/// The loads of a characteristics table of `tyre` when none are given, N:
+/// [`CHARACTERISTICS_LOAD_COUNT`] loads over [`LOAD_SPAN`] times its nominal load (0.25, 0.5,
+/// …, 2 × nominal); `None` when the tyre has no nominal load (no `[load]` table).
+pub fn characteristics_loads(tyre: &Tyre) -> Option<Vec<f64>> {
+    tyre.nominal_load()
+        .map(|p| load_span(p, CHARACTERISTICS_LOAD_COUNT))
+}
+
+/// Slip-angle step of the central differences of `C_Fα` and `C_Mα` of a theory without closed
+/// derivatives (the finite theory), rad.
+pub const SLIP_ANGLE_STEP: f64 = 1e-4;
+
+/// Lateral-force step of the standing lateral stiffness `C_Fy` of a theory without closed
+/// derivatives, as a fraction of the load.
+pub const LATERAL_FORCE_STEP: f64 = 1e-4;
 
 /// Relative load step `h/P` of the central difference of [`vertical_stiffness`] (the same
 /// step as [`characteristics`]' vertical stiffness).
@@ -25,7 +58,8 @@ pub const VERTICAL_STIFFNESS_STEP: f64 = 1e-3;
 pub struct CharacteristicsRow {
     /// The characteristics (straight rolling, `F1 = 0`, forward, derivatives at ε = 0).
     pub characteristics: Characteristics,
-    /// Warnings of the exact steady state at this load and ε = [`VALIDITY_SLIP_ANGLE_DEG`].
+    /// Warnings of the steady state of the row's theory at this load and
+    /// ε = [`VALIDITY_SLIP_ANGLE_DEG`].
     pub warnings: Vec<ValidityWarning>,
 }
 
@@ -36,17 +70,71 @@ impl CharacteristicsRow {
     }
 }
 
-/// Characteristics and validity warnings at `load`, N.
+/// Characteristics and validity warnings at `load`, N, in the theory of `method`. The linear
+/// theory's are those of problem E whatever the linear method ([`characteristics`], exact
+/// derivatives; the warnings of the exact state); the finite theory's are central differences
+/// of its steady states ([`SLIP_ANGLE_STEP`], [`LATERAL_FORCE_STEP`],
+/// [`VERTICAL_STIFFNESS_STEP`]) with the warnings of its own state.
 pub fn characteristics_row(
     rolling: &RollingTyre,
     load: f64,
+    method: SteadyMethod,
 ) -> Result<CharacteristicsRow, SteadyError> {
-    let characteristics = characteristics(rolling, load)?;
+    let (characteristics, method) = match method.theory() {
+        Theory::Linear => (characteristics(rolling, load)?, SteadyMethod::Exact),
+        Theory::Finite => (
+            characteristics_by_differences(rolling, load, method)?,
+            method,
+        ),
+    };
     let point = OperatingPoint::straight(load, VALIDITY_SLIP_ANGLE_DEG.to_radians());
-    let warnings = solve(rolling, &point, SteadyMethod::Exact)?.warnings;
+    let warnings = solve(rolling, &point, method)?.warnings;
     Ok(CharacteristicsRow {
         characteristics,
         warnings,
+    })
+}
+
+/// The [`Characteristics`] at `load` (N) from steady states of `method` alone: straight
+/// rolling, `F1 = 0`, forward, the default closure.
+///
+/// `C_Fα = [F2(h) − F2(−h)]/2h` and `C_Mα = −[M3(h) − M3(−h)]/2h` at ε = ±h,
+/// h = [`SLIP_ANGLE_STEP`]; the lateral stiffness of the standing tyre
+/// `C_Fy = F2/y` from the paper closure at ε = 0 with `F2 = ±f`, f = [`LATERAL_FORCE_STEP`]·P
+/// (the contact line offset by `y = −r d3` relative to the wheel plane, the free arc
+/// following; speed does not enter, D3.14), and the relaxation length `C_Fα/C_Fy`; contact
+/// length and deflection of the state at ε = 0, the vertical stiffness by
+/// [`vertical_stiffness`].
+fn characteristics_by_differences(
+    rolling: &RollingTyre,
+    load: f64,
+    method: SteadyMethod,
+) -> Result<Characteristics, SteadyError> {
+    let straight = |eps: f64| solve(rolling, &OperatingPoint::straight(load, eps), method);
+    let paper = |lateral_force: f64| {
+        let point = OperatingPoint {
+            closure: LateralClosure::Paper { lateral_force },
+            ..OperatingPoint::straight(load, 0.0)
+        };
+        solve(rolling, &point, method)
+    };
+    let h = SLIP_ANGLE_STEP;
+    let (plus, minus, zero) = (straight(h)?, straight(-h)?, straight(0.0)?);
+    let cornering = (plus.loads.f2 - minus.loads.f2) / (2.0 * h);
+    let aligning = -(plus.loads.m3 - minus.loads.m3) / (2.0 * h);
+    let f = LATERAL_FORCE_STEP * load;
+    let (right, left) = (paper(f)?, paper(-f)?);
+    let r = rolling.tread_radius;
+    let lateral_stiffness = (2.0 * f) / (-r * (right.d3 - left.d3));
+    Ok(Characteristics {
+        load,
+        cornering_stiffness: cornering,
+        aligning_stiffness: aligning,
+        pneumatic_trail: aligning / cornering,
+        relaxation_length: cornering / lateral_stiffness,
+        contact_length: zero.contact_length,
+        vertical_stiffness: vertical_stiffness(rolling, &zero.operating_point, method)?,
+        deflection: r * zero.d2,
     })
 }
 
@@ -223,8 +311,10 @@ mod tests {
     #[test]
     fn rows_flag_the_loads_outside_the_validity() {
         let t = tyre();
-        assert!(characteristics_row(&t, 10.0).unwrap().within_validity());
-        let r = characteristics_row(&t, 3000.0).unwrap();
+        assert!(characteristics_row(&t, 10.0, SteadyMethod::Exact)
+            .unwrap()
+            .within_validity());
+        let r = characteristics_row(&t, 3000.0, SteadyMethod::Exact).unwrap();
         assert!(!r.within_validity());
         assert_eq!(r.characteristics.load, 3000.0);
     }
@@ -240,13 +330,74 @@ mod tests {
         let below = lim.last_within.unwrap();
         assert!(lim.load / below - 1.0 <= VALIDITY_SEARCH_TOLERANCE);
         assert!(!lim.warnings.is_empty());
-        let at = |p: f64| characteristics_row(&t, p).unwrap().within_validity();
+        let at = |p: f64| {
+            characteristics_row(&t, p, SteadyMethod::Exact)
+                .unwrap()
+                .within_validity()
+        };
         assert!(at(below) && !at(lim.load), "{lim:?}");
-        for p in DEFAULT_CHARACTERISTICS_LOADS {
+        // The loads of the table that was the default before the nominal loads.
+        for p in [
+            10.0, 30.0, 100.0, 200.0, 300.0, 500.0, 1000.0, 2000.0, 3000.0,
+        ] {
             assert_eq!(at(p), p < lim.load, "P = {p} N, limit {lim:?}");
         }
         // Never exceeded below a load under the limit; invalid bound rejected.
         assert_eq!(validity_limit(&t, below).unwrap(), None);
         assert!(validity_limit(&t, f64::NAN).is_err());
+    }
+
+    #[test]
+    fn the_default_loads_span_a_quarter_to_twice_the_nominal() {
+        let loads = characteristics_loads(&Tyre::preset("passenger").unwrap()).unwrap();
+        assert_eq!(loads.len(), CHARACTERISTICS_LOAD_COUNT);
+        let expected = [
+            1000.0, 2000.0, 3000.0, 4000.0, 5000.0, 6000.0, 7000.0, 8000.0,
+        ];
+        for (p, e) in loads.iter().zip(expected) {
+            assert!((p - e).abs() < 1e-9, "{loads:?}");
+        }
+        let axis = load_span(25e3, 40);
+        assert_eq!(axis.len(), 40);
+        assert!((axis[0] - 6250.0).abs() < 1e-9 && (axis[39] - 50e3).abs() < 1e-9);
+        assert!(axis.windows(2).all(|w| w[1] > w[0]));
+        let bare = Tyre::new(
+            "bare",
+            *Tyre::preset("passenger").unwrap().geometry(),
+            2.2e5,
+            *Tyre::preset("passenger").unwrap().mass(),
+        )
+        .unwrap();
+        assert_eq!(characteristics_loads(&bare), None);
+    }
+
+    #[test]
+    fn characteristics_by_differences_reproduce_the_exact_derivatives() {
+        // The route of the finite theory, run on problem E, against its closed derivatives:
+        // the central differences are exact to O(h²) on the lateral problem (linear in sin ε,
+        // so O(h²) ≈ 1e-9 relative) and to the solver's tolerance elsewhere.
+        let t = tyre();
+        for load in [300.0, 4000.0] {
+            let exact = characteristics(&t, load).unwrap();
+            let diff = characteristics_by_differences(&t, load, SteadyMethod::Exact).unwrap();
+            for (name, a, b) in [
+                ("C_Fα", diff.cornering_stiffness, exact.cornering_stiffness),
+                ("C_Mα", diff.aligning_stiffness, exact.aligning_stiffness),
+                (
+                    "relaxation length",
+                    diff.relaxation_length,
+                    exact.relaxation_length,
+                ),
+                ("contact length", diff.contact_length, exact.contact_length),
+                (
+                    "vertical stiffness",
+                    diff.vertical_stiffness,
+                    exact.vertical_stiffness,
+                ),
+                ("deflection", diff.deflection, exact.deflection),
+            ] {
+                assert!((a / b - 1.0).abs() < 1e-6, "P = {load}: {name} {a} vs {b}");
+            }
+        }
     }
 }

@@ -1,10 +1,13 @@
-//! The operating point assumed when a front end is not told otherwise (the command line's
-//! defaults name these).
+//! The operating point and the theory assumed when a front end is not told otherwise (the
+//! command line's defaults name these). The default load is the tyre's own nominal load
+//! ([`crate::Tyre::nominal_load`]), not a constant.
 
-/// Default vertical load `P` on the disc, N. The linear theory's validity for the passenger
-/// tyre is limited to small loads (D3.15): at 300 N the indicator `(n1 + n12) d2 / |n0|` is
-/// already about 1.
-pub const DEFAULT_LOAD: f64 = 300.0;
+use super::SteadyMethod;
+
+/// The steady method used when none is chosen: the command line's `--theory` and `--method`
+/// default to it. [`SteadyMethod::Exact`] (the linear theory's problem E) until the finite
+/// theory passes its checks; then [`SteadyMethod::Finite`].
+pub const DEFAULT_METHOD: SteadyMethod = SteadyMethod::Exact;
 
 /// Default speed `c` of the wheel centre, m/s (the steady state's geometry and loads do not
 /// depend on it, D3.14; the edge reactions do).

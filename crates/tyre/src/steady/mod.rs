@@ -39,11 +39,13 @@ mod finite;
 mod linear;
 
 pub use against_load::{
-    characteristics_row, load_sweep, validity_limit, vertical_stiffness, CharacteristicsRow,
-    LoadSweepPoint, ValidityLimit, DEFAULT_CHARACTERISTICS_LOADS, VALIDITY_SEARCH_START,
-    VALIDITY_SEARCH_TOLERANCE, VALIDITY_SLIP_ANGLE_DEG, VERTICAL_STIFFNESS_STEP,
+    characteristics_loads, characteristics_row, load_span, load_sweep, validity_limit,
+    vertical_stiffness, CharacteristicsRow, LoadSweepPoint, ValidityLimit,
+    CHARACTERISTICS_LOAD_COUNT, LATERAL_FORCE_STEP, LOAD_SPAN, SLIP_ANGLE_STEP,
+    VALIDITY_SEARCH_START, VALIDITY_SEARCH_TOLERANCE, VALIDITY_SLIP_ANGLE_DEG,
+    VERTICAL_STIFFNESS_STEP,
 };
-pub use defaults::{DEFAULT_LOAD, DEFAULT_SPEED};
+pub use defaults::{DEFAULT_METHOD, DEFAULT_SPEED};
 
 /// Rolling direction.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize)]
@@ -429,7 +431,8 @@ pub struct RollingTyre {
 }
 
 impl RollingTyre {
-    /// From a tyre and a reading of (1.12).
+    /// From a tyre and a reading of (1.12), with the tyre's sidewall law
+    /// ([`Tyre::sidewall_law`]).
     pub fn new(tyre: &Tyre, reading: Reading) -> Self {
         Self {
             coefficients: tyre.coefficients(reading),
@@ -438,7 +441,7 @@ impl RollingTyre {
             wheel_mass: tyre.mass().wheel_mass,
             geometry: *tyre.geometry(),
             pressure: tyre.pressure(),
-            sidewall: SidewallLaw::default(),
+            sidewall: tyre.sidewall_law(),
         }
     }
 

@@ -36,20 +36,16 @@ pub fn theory_name(theory: Theory) -> &'static str {
 }
 
 /// `theory: linear (exact, problem E); sidewall law: quadratic`: how a table's steady states
-/// were computed, for its header line. The linear theory uses only the second-order part of
-/// the sidewall law, the same for every law.
+/// were computed, for its header line. (The linear theory uses only the second-order part of
+/// the sidewall law, the same for every law.)
 pub fn model_line(method: SteadyMethod, law: SidewallLaw) -> String {
     let how = match method {
-        SteadyMethod::Exact => "exact solution of the linearised problem, problem E",
-        SteadyMethod::ClosedForm => "the paper's corrected first-order closed forms",
+        SteadyMethod::Exact => "exact, problem E",
+        SteadyMethod::ClosedForm => "closed forms",
         SteadyMethod::Finite => "finite deformations, D6",
     };
-    let law_note = match method.theory() {
-        Theory::Linear => " (the linear theory uses its second-order part, (1.13))",
-        Theory::Finite => "",
-    };
     format!(
-        "theory: {} ({how}); sidewall law: {}{law_note}",
+        "theory: {} ({how}); sidewall law: {}",
         theory_name(method.theory()),
         law.name()
     )

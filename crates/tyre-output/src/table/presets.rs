@@ -13,6 +13,8 @@ pub fn presets(tyres: &[(&Preset, Tyre)]) -> String {
         "b (m)",
         "ψ0 (deg)",
         "p (Pa)",
+        "nominal (N)",
+        "LI",
         "description",
     ]);
     for (p, t) in tyres {
@@ -23,6 +25,11 @@ pub fn presets(tyres: &[(&Preset, Tyre)]) -> String {
             num(g.tube_radius(), SIG_COLUMNS),
             num(g.bead_half_angle().to_degrees(), SIG_COLUMNS),
             num(t.pressure(), SIG_COLUMNS),
+            t.nominal_load()
+                .map_or_else(|| "–".into(), |n| num(n, SIG_COLUMNS)),
+            t.load()
+                .and_then(|l| l.index.clone())
+                .unwrap_or_else(|| "–".into()),
             p.description.to_string(),
         ]);
     }

@@ -246,6 +246,8 @@ fn tyre_file() -> impl Strategy<Value = (String, &'static str, &'static [&'stati
             ("inflation", "pressure"),
             ("mass", "wheel_mass"),
             ("mass", "tread_density"),
+            ("load", "nominal"),
+            ("load", "maximum"),
         ][..],
     );
     let values = proptest::sample::select(
@@ -271,6 +273,7 @@ fn tyre_file() -> impl Strategy<Value = (String, &'static str, &'static [&'stati
                     ("inertia_vertical", "0.5"),
                 ],
             ),
+            ("load", vec![("nominal", "4000.0"), ("maximum", "6031.0")]),
         ] {
             text.push_str(&format!("[{t}]\n"));
             for (k, x) in body {

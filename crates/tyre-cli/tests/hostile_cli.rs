@@ -448,9 +448,12 @@ fn plots_of_a_tyre_outside_the_model_do_not_panic() {
 #[test]
 fn a_state_outside_the_model_is_bad_input() {
     // R6: the paper closure with F2 = 1 MN at 10 N exited 0 without a warning; the library now
-    // refuses the state (`SteadyError::OutsideModel`), an input error: status 2.
+    // refuses the state (`SteadyError::OutsideModel`), an input error: status 2. (The linear
+    // theory's check; the finite theory has limits of its own.)
     let (rc, out, err) = run(&[
         "steady",
+        "--theory",
+        "linear",
         "--load",
         "10",
         "--closure",

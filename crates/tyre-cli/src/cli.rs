@@ -3,7 +3,9 @@
 use std::path::PathBuf;
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
-use tyre::steady::{SteadyMethod, Theory, DEFAULT_METHOD, DEFAULT_SPEED};
+use tyre::steady::{
+    SteadyMethod, Theory, CHARACTERISTICS_LOAD_COUNT, DEFAULT_METHOD, DEFAULT_SPEED, LOAD_SPAN,
+};
 use tyre::SidewallLaw;
 use tyre_output::text::{num, value as quote};
 
@@ -217,7 +219,7 @@ pub struct SteadyPointArgs {
     pub load: Option<f64>,
 
     /// Slip angle ε between the wheel plane and the velocity of the centre, degrees (straight
-    /// rolling; default 0).
+    /// rolling).
     #[arg(
         long = "slip-angle-deg",
         value_name = "DEG",
@@ -363,9 +365,13 @@ pub struct SweepArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
 
-    /// Slip angle ε, degrees: a value, or the swept range START:STOP:STEP (default 0).
+    /// Slip angle ε, degrees: a value, or the swept range START:STOP:STEP.
     #[arg(
         long = "slip-angle-deg",
+        help = format!(
+            "Slip angle ε, degrees: a value, or the swept range START:STOP:STEP [default: {}]",
+            num(defaults::SLIP_ANGLE_DEG, 6)
+        ),
         value_name = "DEG|START:STOP:STEP",
         value_parser = parse_sweepable,
         allow_hyphen_values = true
@@ -381,9 +387,13 @@ pub struct SweepArgs {
     )]
     pub load: Sweepable,
 
-    /// Speed c, m/s: a value, or the swept range START:STOP:STEP (default 10).
+    /// Speed c, m/s: a value, or the swept range START:STOP:STEP.
     #[arg(
         long,
+        help = format!(
+            "Speed c, m/s: a value, or the swept range START:STOP:STEP [default: {}]",
+            num(DEFAULT_SPEED, 6)
+        ),
         value_name = "V|START:STOP:STEP",
         value_parser = parse_sweepable,
         allow_hyphen_values = true
@@ -406,10 +416,14 @@ pub struct CharacteristicsArgs {
     #[command(flatten)]
     pub tyre: TyreArgs,
 
-    /// Loads P, N, comma-separated [default: 8 loads from 0.25 to 2 times the tyre's nominal
-    /// load, its `[load] nominal`].
+    /// Loads P, N, comma-separated (default: a span around the tyre's nominal load).
     #[arg(
         long,
+        help = format!(
+            "Loads P, N, comma-separated [default: {} loads from {} to {} times the tyre's \
+             nominal load, its `[load] nominal`, evenly spaced]",
+            CHARACTERISTICS_LOAD_COUNT, LOAD_SPAN.0, LOAD_SPAN.1
+        ),
         value_name = "P1,P2,...",
         value_delimiter = ',',
         allow_hyphen_values = true
@@ -488,17 +502,31 @@ pub struct PlotArgs {
     #[arg(long, value_name = "P", allow_hyphen_values = true)]
     pub load: Option<f64>,
 
-    /// Slip angle ε, degrees, of the steady states of tread-shape and contact-top-view
-    /// (default 1) and of load (default 0); lateral-force takes `--slip-range-deg`.
+    /// Slip angle ε, degrees, of the steady states of tread-shape, contact-top-view and load;
+    /// lateral-force takes `--slip-range-deg`.
     #[arg(
         long = "slip-angle-deg",
+        help = format!(
+            "Slip angle ε, degrees, of the steady states of tread-shape and contact-top-view \
+             [default: {}] and of load [default: {}]; lateral-force takes `--slip-range-deg`",
+            num(defaults::SHAPE_SLIP_ANGLE_DEG, 6),
+            num(defaults::SLIP_ANGLE_DEG, 6)
+        ),
         value_name = "DEG",
         allow_hyphen_values = true
     )]
     pub slip_angle_deg: Option<f64>,
 
-    /// Speed c of the wheel centre in the steady plots, m/s (≥ 0; default 10).
-    #[arg(long, value_name = "V", allow_hyphen_values = true)]
+    /// Speed c of the wheel centre in the steady plots, m/s (≥ 0).
+    #[arg(
+        long,
+        help = format!(
+            "Speed c of the wheel centre in the steady plots, m/s (≥ 0) [default: {}]",
+            num(DEFAULT_SPEED, 6)
+        ),
+        value_name = "V",
+        allow_hyphen_values = true
+    )]
     pub speed: Option<f64>,
 
     /// The rest of the operating point (as in `tyre steady`).
@@ -509,20 +537,34 @@ pub struct PlotArgs {
     #[command(flatten)]
     pub sim: ScenarioArgs,
 
-    /// Loads P, N, comma-separated: the curves of lateral-force (default: 0.25, 1 and 2 times
-    /// the tyre's nominal load), the load axis of load (default: 40 loads from 0.25 to 2 times
-    /// the nominal load, evenly spaced).
+    /// Loads P, N, comma-separated: the curves of lateral-force, the load axis of load
+    /// (default: multiples of the tyre's nominal load).
     #[arg(
         long,
+        help = format!(
+            "Loads P, N, comma-separated: the curves of lateral-force [default: {} times the \
+             tyre's nominal load], the load axis of load [default: {} loads from {} to {} times \
+             the nominal load, evenly spaced]",
+            defaults::CURVE_LOAD_FRACTIONS.map(|k| num(k, 6)).join(", "),
+            defaults::LOAD_AXIS_COUNT,
+            LOAD_SPAN.0,
+            LOAD_SPAN.1
+        ),
         value_name = "P1,P2,...",
         value_delimiter = ',',
         allow_hyphen_values = true
     )]
     pub loads: Option<Vec<f64>>,
 
-    /// Slip angles of lateral-force, degrees, as START:STOP:STEP (default -5:5:0.25).
+    /// Slip angles of lateral-force, degrees, as START:STOP:STEP.
     #[arg(
         long = "slip-range-deg",
+        help = format!(
+            "Slip angles of lateral-force, degrees, as START:STOP:STEP [default: {}:{}:{}]",
+            num(defaults::SLIP_RANGE_DEG.0, 6),
+            num(defaults::SLIP_RANGE_DEG.1, 6),
+            num(defaults::SLIP_RANGE_DEG.2, 6)
+        ),
         value_name = "START:STOP:STEP",
         value_parser = parse_sweepable,
         allow_hyphen_values = true
@@ -559,9 +601,17 @@ pub struct ShapeArgs {
     #[arg(long, value_name = "FILE.vtu|FILE.glb")]
     pub out: PathBuf,
 
-    /// Displacement scale factor K (> 0): points are drawn at undeformed + K × displacement
-    /// (default 5; 1 is true scale). Point data keep the true displacement.
-    #[arg(long, value_name = "K", allow_hyphen_values = true)]
+    /// Displacement scale factor K (> 0): points are drawn at undeformed + K × displacement.
+    #[arg(
+        long,
+        help = format!(
+            "Displacement scale factor K (> 0): points are drawn at undeformed + K × \
+             displacement (1 is true scale; point data keep the true displacement) [default: {}]",
+            num(defaults::SHAPE_SCALE, 6)
+        ),
+        value_name = "K",
+        allow_hyphen_values = true
+    )]
     pub scale: Option<f64>,
 
     /// Mesh resolution: NPHI columns around the circumference (≥ 3), NPSI rows across the
@@ -638,17 +688,33 @@ pub struct ScenarioArgs {
     #[arg(long, value_name = "NAME|FILE")]
     pub scenario: Option<String>,
 
-    /// Number of tread nodes N (even, ≥ 8; default: the scenario's, else 128).
-    #[arg(long, value_name = "N", allow_hyphen_values = true)]
+    /// Number of tread nodes N (even, ≥ 8).
+    #[arg(
+        long,
+        help = format!(
+            "Number of tread nodes N (even, ≥ 8) [default: the scenario's, else {}]",
+            tyre::dynamics::DEFAULT_NODES
+        ),
+        value_name = "N",
+        allow_hyphen_values = true
+    )]
     pub nodes: Option<usize>,
 
     /// Time step, s (default: min(0.8 dt_max, ℓ0/(8 c_max)), a whole number of steps per run).
     #[arg(long, value_name = "S", allow_hyphen_values = true)]
     pub dt: Option<f64>,
 
-    /// Damping constant c_E of the steady-state-preserving damping (D5.24), N·s/(m·rad) (≥ 0;
-    /// default: the scenario's, else 60).
-    #[arg(long, value_name = "C_E", allow_hyphen_values = true)]
+    /// Damping constant c_E of the steady-state-preserving damping (D5.24), N·s/(m·rad).
+    #[arg(
+        long,
+        help = format!(
+            "Damping constant c_E of the steady-state-preserving damping (D5.24), N·s/(m·rad) \
+             (≥ 0) [default: the scenario's, else {}]",
+            num(tyre::dynamics::DEFAULT_DAMPING, 6)
+        ),
+        value_name = "C_E",
+        allow_hyphen_values = true
+    )]
     pub damping: Option<f64>,
 
     /// Duration of each run, s (default: the scenario's).
@@ -722,15 +788,30 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "FILE.pvd")]
     pub pvd: Option<PathBuf>,
 
-    /// Displacement scale factor K (> 0) of the --pvd frames: points are drawn at undeformed +
-    /// K × displacement (default 5; 1 is true scale). Point data keep the true displacement.
-    #[arg(long, value_name = "K", allow_hyphen_values = true, requires = "pvd")]
-    pub scale: Option<f64>,
-
-    /// Mesh of the --pvd frames: NPHI columns around the circumference (≥ 3), NPSI rows
-    /// across the sidewall (odd, ≥ 3) (default 180,21).
+    /// Displacement scale factor K (> 0) of the --pvd frames.
     #[arg(
         long,
+        help = format!(
+            "Displacement scale factor K (> 0) of the --pvd frames: points are drawn at \
+             undeformed + K × displacement (1 is true scale; point data keep the true \
+             displacement) [default: {}]",
+            num(defaults::SHAPE_SCALE, 6)
+        ),
+        value_name = "K",
+        allow_hyphen_values = true,
+        requires = "pvd"
+    )]
+    pub scale: Option<f64>,
+
+    /// Mesh of the --pvd frames: NPHI columns around the circumference, NPSI rows across the
+    /// sidewall.
+    #[arg(
+        long,
+        help = format!(
+            "Mesh of the --pvd frames: NPHI columns around the circumference (≥ 3), NPSI rows \
+             across the sidewall (odd, ≥ 3) [default: {}]",
+            defaults::COARSE_RESOLUTION
+        ),
         value_name = "NPHI,NPSI",
         value_parser = parse_resolution,
         allow_hyphen_values = true,

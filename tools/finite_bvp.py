@@ -250,6 +250,18 @@ class Problem:
             F = F + np.array([0.0, self.md * self.R * om ** 2, 0.0])
         return F, M
 
+    def kink_loss(self, sol):
+        """(B9) r T_e (1 - cos kappa_k) at each edge, N m: T_e = T - rho r^2 Omega^2 the free
+        tread's effective tension there and kappa_k the angle between the free and the contact
+        tangents (no kink at the leading edge under D3.11)."""
+        xc, tc = self.contact(np.array([sol.p[0], sol.p[1]]), sol.p)
+        out = []
+        for end, k in ((-1, 0), (0, 1)):
+            q = sol.y[3:6, end]
+            T = np.linalg.norm(q)
+            out.append(self.r * self.ns * (T - self.mc(sol.p)) * (1.0 - np.dot(q / T, tc[:, k])))
+        return out
+
     def diagnostics(self, sol):
         """Limits of the hypotheses: contact pressure, tension, clearance of the free arc."""
         p = sol.p
@@ -304,24 +316,19 @@ def load_path(P0, P1, factor=1.6):
     return list(np.geomspace(P0, P1, n + 1)[1:])
 
 
-def straight_from(pb0, sol, **kw):
-    """Continue a straight solution to new inputs by linear steps in them."""
-    args = dict(P=pb0.P, F1=pb0.F1, eps=pb0.eps, speed=pb0.speed, direction=pb0.direction,
-                closure=pb0.closure, F2=pb0.F2_given)
-    target = dict(args, **kw)
-    steps = kw.pop("steps", 4)
-    target.pop("steps", None)
+def straight_from(pb0, sol, steps=4, **target):
+    """Continue a straight solution of pb0 to new inputs P, F1, eps (`target`) in linear steps."""
+    base = dict(P=pb0.P, F1=pb0.F1, eps=pb0.eps)
 
     def make(s):
-        d = dict(target)
-        for k in ("P", "F1", "eps"):
-            d[k] = args[k] + s * (target[k] - args[k])
-        return Problem(pb0.tyre, **d)
+        d = {k: v + s * (target.get(k, v) - v) for k, v in base.items()}
+        return Problem(pb0.tyre, speed=pb0.speed, direction=pb0.direction, closure=pb0.closure,
+                       F2=pb0.F2_given, **d)
     return continue_to(make, (sol.x, sol.y, sol.p), np.linspace(0, 1, steps + 1)[1:])
 
 
 def to_circle(pb0, sol, R, speed):
-    """From a straight solution at eps = 0 to the circle of radius R: steps in 1/R (B9)."""
+    """From a straight solution at eps = 0 to the circle of radius R: steps in 1/R (B10)."""
     p = sol.p
     inv = np.geomspace(1e-5, 1.0 / R, 7)
     y = np.vstack([sol.y, np.zeros((6, sol.y.shape[1]))])
@@ -422,6 +429,16 @@ def case_record(name, pb, coarse, fine):
     dM = np.max(np.abs(M - Ma)) / (pb.P * pb.r)
     check(f"{name}: ground (edge) route = ring route, F and M", dF < 1e-9 and dM < 1e-9,
           f"max |dF|/P = {dF:.1e}, max |dM|/(P r) = {dM:.1e}; rms residual {np.max(best.rms_residuals):.1e}")
+    if not pb.circle:
+        # (B9) the power balance: the ground does no work on the sticking tread; material leaving
+        # the contact through a kink loses T_e (1 - cos kappa) per unit length, material entering
+        # through one would gain it. In both directions M2 + r(...) = L(alpha2) - L(alpha1).
+        o = pb.outputs(best)
+        lhs = o["M2"] + pb.r * (o["F1"] * np.cos(pb.eps) + o["F2"] * np.sin(pb.eps))
+        l1, l2 = pb.kink_loss(best)
+        check(f"{name}: M2 + r(F1 cos eps + F2 sin eps) = r T_e (1 - cos kappa) at alpha2 - the same at alpha1 "
+              "(power balance)", abs(lhs - (l2 - l1)) <= 1e-9 * pb.P * pb.r,
+              f"{lhs:.12f} vs {l2:.12f} - {l1:.12f} N m")
     diag = pb.diagnostics(best)
     rec["diagnostics"] = diag
     print("  diagnostics: " + ", ".join(f"{k} = {v:.6g}" for k, v in diag.items()))
@@ -434,9 +451,7 @@ def run(args):
     P_START = 1.0
 
     def straight(tyre, P, eps, **kw):
-        pb = Problem(tyre, P=P_START, eps=eps, **kw)
-        start = initial_guess(pb, P_START)
-        pb.solve(*start, TOL_PATH)
+        start = initial_guess(Problem(tyre, P=P_START, eps=eps, **kw), P_START)
         return continue_to(lambda s: Problem(tyre, P=s, eps=eps, **kw), start, [P_START] + load_path(P_START, P))
 
     print("== passenger, straight, eps = 1 deg, 20 m/s: continuation in load from P = 1 N ==")

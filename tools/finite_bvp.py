@@ -537,11 +537,13 @@ def limit_checks(args):
     tread's O(omega^2) in-plane inertia, so the circle check is at speed 0 (the static turn)."""
     loads = (2.0, 4.0, 8.0)
 
-    def series(tyre, eps_deg, R=None, speed=20.0):
+    def series(tyre, eps_deg, R=None, speed=20.0, f1_per_load=0.0, direction="forward"):
         rows = []
         start = None
         for P in loads:
-            pb = Problem(tyre, P=P, eps=np.radians(eps_deg) if R is None else 0.0, speed=speed)
+            F1 = f1_per_load * P
+            pb = Problem(tyre, P=P, F1=F1, eps=np.radians(eps_deg) if R is None else 0.0, speed=speed,
+                         direction=direction)
             if start is None:
                 start = initial_guess(pb, P)
             sol = pb.solve(*start, TOL_PATH)
@@ -549,7 +551,7 @@ def limit_checks(args):
             if R is not None:
                 pb, sol = to_circle(pb, sol, R, speed)
             sol = pb.solve(sol.x, sol.y, sol.p, TOL_COARSE)
-            lin = linear_cli(args, tyre, P, eps_deg=eps_deg, speed=speed, R=R)
+            lin = linear_cli(args, tyre, P, eps_deg=eps_deg, speed=speed, F1=F1, R=R, direction=direction)
             rows.append((P, pb.outputs(sol), lin))
         return rows
 
@@ -562,11 +564,15 @@ def limit_checks(args):
                   "rel diff " + ", ".join(f"{v:.3e}" for v in rel) + f" at P = {loads} N; ratios {r1:.3f}, {r2:.3f}")
 
     ratio_test("straight, eps = 0", series("passenger", 0.0), ("alpha2", "d2"))
-    ratio_test("straight, eps = 0.01 deg", series("passenger", 0.01), ("alpha1", "alpha2", "d2", "F2", "M3"))
+    ratio_test("straight, eps = 0.01 deg", series("passenger", 0.01), ("alpha1", "alpha2", "d2", "d3", "F2", "M3"))
+    ratio_test("straight, eps = 0.01 deg, backward", series("passenger", 0.01, direction="backward"),
+               ("alpha1", "alpha2", "d3", "F2", "M3"))
+    ratio_test("straight, eps = 0, F1 = P/4", series("passenger", 0.0, f1_per_load=0.25),
+               ("alpha1", "alpha2", "d1", "d2", "M2"))
     for _, o, lin in series("passenger", 1.0):
         print(f"   eps = 1 deg, P = {o['P']:.0f} N (for comparison): rel diff " +
               ", ".join(f"{k} {abs(o[k] - lin[k]) / abs(lin[k]):.3e}" for k in ("alpha2", "d2", "F2", "M3")))
-    ratio_test("circle R = 30 m, speed 0", series("passenger", 0.0, R=30.0, speed=0.0), ("alpha2", "d2", "F2"))
+    ratio_test("circle R = 30 m, speed 0", series("passenger", 0.0, R=30.0, speed=0.0), ("alpha2", "d2", "delta1", "F2"))
 
 
 def compare(cases, ref):

@@ -7,7 +7,7 @@ sidewall potential of (1.13), Pi = n0 u + n1 u^2/2 + n2 v^2/2 + n3 w^2/2 + n12 u
 the exact disc-frame components of D5.1, sticking contact, no concentrated vertical reaction at
 the edges (2.5), and the lateral closure D3.11 (no kink where the tread enters the contact) or the
 paper's (F2 given). Straight rolling at a slip angle and rolling on a circle, forward and
-backward. The formulation is written up in docs/finite-bvp-notes.md (labels B1-B9).
+backward. The formulation is written up in docs/finite-bvp-notes.md (labels B1-B10).
 
 Unknowns: on the free arc [alpha2, 2 pi + alpha1], mapped to tau in [0, 1], the tread position
 x = rho/r (3) and the tension vector q = T t / (|n0|/r) (3), t the unit tangent; on the circle six
@@ -44,7 +44,7 @@ TYRES = {
                   n3=104371.96463409036, n12=16593.013385285965, r=0.53775, rho=9.0, m=105.0),
 }
 
-TOL_FINE = 1e-10       # the reference values (on the tol-1e-9 mesh bisected)
+TOL_FINE = 1e-10       # the reference values (on a mesh split from the tol-1e-9 one, refine())
 TOL_COARSE = 1e-9      # the convergence check (values at two tolerances) and --check
 TOL_PATH = 1e-6        # the continuation steps
 MAX_NODES = 200000
@@ -254,7 +254,7 @@ class Problem:
         """(B9) r T_e (1 - cos kappa_k) at each edge, N m: T_e = T - rho r^2 Omega^2 the free
         tread's effective tension there and kappa_k the angle between the free and the contact
         tangents (no kink at the leading edge under D3.11)."""
-        xc, tc = self.contact(np.array([sol.p[0], sol.p[1]]), sol.p)
+        _, tc = self.contact(np.array([sol.p[0], sol.p[1]]), sol.p)
         out = []
         for end, k in ((-1, 0), (0, 1)):
             q = sol.y[3:6, end]
@@ -263,7 +263,9 @@ class Problem:
         return out
 
     def diagnostics(self, sol):
-        """Limits of the hypotheses: contact pressure, tension, clearance of the free arc."""
+        """Limits of the hypotheses: the contact pressure (vertical ground reaction), the tension T
+        and the effective tension T - rho r^2 Omega^2 of the free arc (B4 is singular where it
+        vanishes), and how far the free arc dips below the plane (0 when it stays above it)."""
         p = sol.p
         al = np.linspace(p[0], p[1], 201)
         x, tc = self.contact(al, p)
@@ -271,9 +273,10 @@ class Problem:
         tau = np.linspace(0, 1, 2001)
         y = sol.sol(tau)
         T = np.linalg.norm(y[3:6], axis=0) * self.ns
-        gap = (y[2] - sol.y[2, 0]) * self.r
+        height = (y[2] - sol.y[2, 0]) * self.r
         return dict(min_contact_pressure_n_per_rad=float(g3.min()), min_tension_n=float(T.min()),
-                    min_free_clearance_m=float(gap[5:-5].min()))
+                    min_effective_tension_n=float(T.min() - self.mc(p) * self.ns),
+                    free_arc_below_plane_m=float(max(0.0, -height.min())))
 
 
 def initial_guess(pb, P):
@@ -440,6 +443,9 @@ def case_record(name, pb, coarse, fine):
               "(power balance)", abs(lhs - (l2 - l1)) <= 1e-9 * pb.P * pb.r,
               f"{lhs:.12f} vs {l2:.12f} - {l1:.12f} N m")
     diag = pb.diagnostics(best)
+    check(f"{name}: positive contact pressure and effective tension, free arc above the plane",
+          diag["min_contact_pressure_n_per_rad"] > 0 and diag["min_effective_tension_n"] > 0
+          and diag["free_arc_below_plane_m"] < 1e-12)
     rec["diagnostics"] = diag
     print("  diagnostics: " + ", ".join(f"{k} = {v:.6g}" for k, v in diag.items()))
     return rec

@@ -300,6 +300,50 @@ pub enum SteadyError {
         /// `P`, N.
         load: f64,
     },
+    /// The finite theory's Newton iteration, with its continuation in load, did not converge
+    /// (D6.10).
+    #[error(
+        "no finite steady state found: {reason} (last residual {residual}; the continuation in \
+         load stopped at {load_reached} N of {load} N; longitudinal force {longitudinal_force} N)",
+        residual = fmt_num(.residual),
+        load_reached = fmt_num(.load_reached),
+        load = fmt_num(.load),
+        longitudinal_force = fmt_num(.longitudinal_force)
+    )]
+    FiniteNoConvergence {
+        /// What happened.
+        reason: String,
+        /// The last residual (max norm of the dimensionless equations).
+        residual: f64,
+        /// The highest load at which a finite state was found (0 when none), N.
+        load_reached: f64,
+        /// `P`, N.
+        load: f64,
+        /// `F1`, N.
+        longitudinal_force: f64,
+    },
+    /// The finite state leaves the hypotheses of the finite theory (D6.11).
+    #[error(
+        "the steady state is outside the finite theory's hypotheses: {quantity} = {value} {unit} \
+         reaches the limit {limit} {unit} ({meaning}; load {load} N)",
+        value = fmt_num(.value),
+        limit = fmt_num(.limit),
+        load = fmt_num(.load)
+    )]
+    BeyondHypotheses {
+        /// The quantity, e.g. `the radial tread displacement r·max(−U)`.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+        /// The limit.
+        limit: f64,
+        /// Unit of value and limit.
+        unit: &'static str,
+        /// What the limit means.
+        meaning: &'static str,
+        /// `P`, N.
+        load: f64,
+    },
     /// The root-find for the contact edges did not converge.
     #[error(
         "no steady state found: {reason} (load {load} N, longitudinal force {longitudinal_force} N)",
@@ -404,6 +448,7 @@ impl SteadyError {
             SteadyError::InvalidInput { .. }
                 | SteadyError::UnsuitableTyre { .. }
                 | SteadyError::OutsideModel { .. }
+                | SteadyError::BeyondHypotheses { .. }
         )
     }
 }
@@ -528,7 +573,23 @@ pub fn solve(
 /// vertical stiffness is a central difference of P at `P(1 ± 10⁻³)`. Speed does not enter
 /// (D3.14).
 pub fn characteristics(tyre: &RollingTyre, load: f64) -> Result<Characteristics, SteadyError> {
-    linear::characteristics(tyre, load)
+    characteristics_with(tyre, load, SteadyMethod::Exact)
+}
+
+/// The characteristics at vertical load `load` (N) by the theory of `method`: the linear theory's
+/// (problem E, see [`characteristics`]) for [`SteadyMethod::Exact`] and
+/// [`SteadyMethod::ClosedForm`], the finite theory's for [`SteadyMethod::Finite`] (D6.12:
+/// `C_Fα`, `C_Mα` by symmetric differences in ε, error `O(Δε²)`; the relaxation length from the
+/// standing tyre's lateral stiffness, the vertical stiffness by a central difference in P).
+pub fn characteristics_with(
+    tyre: &RollingTyre,
+    load: f64,
+    method: SteadyMethod,
+) -> Result<Characteristics, SteadyError> {
+    match method.theory() {
+        Theory::Linear => linear::characteristics(tyre, load),
+        Theory::Finite => finite::characteristics(tyre, load),
+    }
 }
 
 #[cfg(test)]

@@ -1,0 +1,234 @@
+//! The start and the continuation (D6.10): the free arc is started from the linear theory's
+//! exact state (problem E) at the same point; if Newton's method does not converge from there,
+//! the applied forces are scaled by λ and raised from a light load in steps that adapt to the
+//! convergence, each started from the previous finite state.
+
+#![allow(clippy::needless_range_loop)] // index loops over state components and stages are the clearest form here
+
+use super::dual::{Dual, V3};
+use super::edges::{Closure, Problem};
+use super::free_arc::{arc_length, graded_mesh, rhs_value, Arc, Collocation, Layout, Params};
+use super::model::{frame, Model};
+use super::newton::{self, Failure};
+use crate::steady::{
+    solve as solve_any, LateralClosure, OperatingPoint, RollingTyre, SteadyMethod, SteadyState,
+};
+
+/// Stages per collocation element.
+pub(super) const STAGES: usize = 4;
+/// Width of the mesh's first element at either edge, rad of α.
+const FIRST_ELEMENT: f64 = 0.06;
+/// Growth factor of the element widths away from the edges.
+const GROWTH: f64 = 1.45;
+/// Largest element, rad of α.
+const LARGEST_ELEMENT: f64 = 0.7;
+/// Load at which the continuation starts (or the target, if lighter), N.
+const START_LOAD: f64 = 50.0;
+/// Smallest ratio of consecutive continuation loads before giving up.
+const MIN_RATIO: f64 = 1.01;
+/// Most continuation steps.
+const MAX_STEPS: usize = 200;
+
+/// Where a failed solve stopped.
+pub(super) struct Stopped {
+    pub(super) failure: Failure,
+    /// The highest load fraction λ at which a state was found (0 when none).
+    pub(super) lambda: f64,
+}
+
+/// The linear state's parameters `[α1, α2, q1, d2, q3]`.
+fn linear_params(lin: &SteadyState) -> Params {
+    match (lin.delta, lin.delta1) {
+        (Some(delta), Some(delta1)) => [lin.alpha1, lin.alpha2, delta, lin.d2, delta1],
+        _ => [lin.alpha1, lin.alpha2, lin.d1, lin.d2, lin.d3],
+    }
+}
+
+/// Linear interpolation of the shape sample `field` at `alpha`.
+fn interp(alpha: &[f64], field: &[f64], x: f64) -> f64 {
+    let k = alpha.partition_point(|&a| a <= x).clamp(1, alpha.len() - 1);
+    let (a0, a1) = (alpha[k - 1], alpha[k]);
+    let w = if a1 > a0 { (x - a0) / (a1 - a0) } else { 0.0 };
+    field[k - 1] + w * (field[k] - field[k - 1])
+}
+
+/// The state `(ŷ, m̂)` of the linear shape at `alpha` (accumulators zero).
+fn linear_state(model: &Model, lin: &SteadyState, kappa: f64, alpha: f64) -> [f64; 8] {
+    let sh = &lin.shape;
+    let tension: Vec<f64> = sh.tension.iter().map(|t| t.unwrap_or(f64::NAN)).collect();
+    let point = |x: f64| -> [f64; 3] {
+        let (e1, e3) = frame(Dual::<0>::cst(x));
+        let u = interp(&sh.alpha, &sh.radial, x);
+        let v = interp(&sh.alpha, &sh.circumferential, x);
+        let w = interp(&sh.alpha, &sh.lateral, x);
+        std::array::from_fn(|i| (1.0 + u) * e1[i].v + if i == 1 { w } else { 0.0 } - v * e3[i].v)
+    };
+    let y = point(alpha);
+    let step = 2e-3;
+    let (yp, ym) = (point(alpha + step), point(alpha - step));
+    let mut t: [f64; 3] = std::array::from_fn(|i| yp[i] - ym[i]);
+    let norm = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+    t.iter_mut().for_each(|c| *c /= norm);
+    let mut tens = interp(&sh.alpha, &tension, alpha);
+    if !tens.is_finite() {
+        tens = model.t0;
+    }
+    let s = tens / model.t0 - model.moving_tension(kappa);
+    let (e1, e3) = frame(Dual::<0>::cst(alpha));
+    let yd: V3<0> = y.map(Dual::cst);
+    let [u, v, w] = Model::displacements(&yd, &e1, &e3);
+    let du = t[0] * e1[0].v + t[2] * e1[2].v + v.v;
+    let p = model.partials([u, v, Dual::cst(w.v), Dual::cst(du)])[3].v / model.n0;
+    let mut out = [0.0; 8];
+    for i in 0..3 {
+        out[i] = y[i];
+        out[3 + i] = s * t[i] + p * e1[i].v;
+    }
+    out
+}
+
+/// A discretised free arc started from the linear state `lin`.
+pub(super) fn start_from_linear(prob: &Problem, lin: &SteadyState) -> Arc {
+    let params = linear_params(lin);
+    let kappa = lin.spin_ratio.map_or(0.0, |s| 1.0 / s);
+    let l = arc_length(&params);
+    let mesh = graded_mesh(l, FIRST_ELEMENT, GROWTH, LARGEST_ELEMENT);
+    let scheme = Collocation::new(STAGES);
+    let layout = Layout {
+        d: prob.d,
+        elements: mesh.len() - 1,
+        m: STAGES,
+    };
+    let mut x = vec![0.0; layout.len()];
+    let d = prob.d;
+    let state = |s: f64| linear_state(&prob.model, lin, kappa, params[1] + l * s);
+    let mut q = [0.0; 2];
+    let mut prev = state(0.0);
+    for i in 0..=layout.elements {
+        let mut y = state(mesh[i]);
+        if i > 0 {
+            let ds = l * (mesh[i] - mesh[i - 1]);
+            q[0] += 0.5 * ds * (prev[0] + y[0]);
+            q[1] += 0.5 * ds * (prev[1] + y[1]);
+        }
+        prev = y;
+        if d == 8 {
+            y[6] = q[0];
+            y[7] = q[1];
+        }
+        x[layout.node(i)..layout.node(i) + d].copy_from_slice(&y[..d]);
+    }
+    for i in 0..layout.elements {
+        let h = mesh[i + 1] - mesh[i];
+        for j in 0..STAGES {
+            let s = mesh[i] + scheme.c[j] * h;
+            let y = state(s);
+            let (f, _) = rhs_value(&prob.model, d, s, &y, &params);
+            let o = layout.stage(i, j);
+            x[o..o + d].copy_from_slice(&f[..d]);
+        }
+    }
+    let o = layout.params();
+    x[o..o + 5].copy_from_slice(&params);
+    Arc {
+        mesh,
+        scheme,
+        layout,
+        x,
+    }
+}
+
+/// The problem with its applied forces scaled by `lambda`.
+fn scaled(prob: &Problem, lambda: f64) -> Problem {
+    let closure = match prob.closure {
+        Closure::LateralForce(f2) => Closure::LateralForce(lambda * f2),
+        other => other,
+    };
+    Problem {
+        load: lambda * prob.load,
+        f1: lambda * prob.f1,
+        closure,
+        ..*prob
+    }
+}
+
+/// The linear state of `tyre` at `point` with its forces scaled by `lambda`.
+fn linear_at(tyre: &RollingTyre, point: &OperatingPoint, lambda: f64) -> Option<SteadyState> {
+    let mut p = *point;
+    p.load *= lambda;
+    p.longitudinal_force *= lambda;
+    if let LateralClosure::Paper { lateral_force } = p.closure {
+        p.closure = LateralClosure::Paper {
+            lateral_force: lambda * lateral_force,
+        };
+    }
+    solve_any(tyre, &p, SteadyMethod::Exact).ok()
+}
+
+/// Solves `prob` (the finite form of `point` for `tyre`): Newton from the linear state, then,
+/// if that fails, continuation in the applied forces.
+pub(super) fn solve_with_continuation(
+    tyre: &RollingTyre,
+    point: &OperatingPoint,
+    prob: &Problem,
+) -> Result<(Arc, f64), Stopped> {
+    let mut last_failure = Failure {
+        reason: "the linear theory gives no starting state".into(),
+        residual: f64::NAN,
+    };
+    if let Some(lin) = linear_at(tyre, point, 1.0) {
+        let mut arc = start_from_linear(prob, &lin);
+        match newton::solve(prob, &mut arc) {
+            Ok((res, _)) => return Ok((arc, res)),
+            Err(f) => last_failure = f,
+        }
+    }
+    // Continuation from a light load.
+    let p_newton = prob.load * prob.model.t0;
+    let mut lambda = (START_LOAD / p_newton).min(0.5);
+    let mut arc = loop {
+        if let Some(lin) = linear_at(tyre, point, lambda) {
+            let mut a = start_from_linear(&scaled(prob, lambda), &lin);
+            match newton::solve(&scaled(prob, lambda), &mut a) {
+                Ok(_) => break a,
+                Err(f) => last_failure = f,
+            }
+        }
+        lambda *= 0.25;
+        if lambda < 1e-4 {
+            return Err(Stopped {
+                failure: last_failure,
+                lambda: 0.0,
+            });
+        }
+    };
+    let mut ratio = 2.0_f64;
+    for _ in 0..MAX_STEPS {
+        let next = (lambda * ratio).min(1.0);
+        let mut trial = arc.clone();
+        match newton::solve(&scaled(prob, next), &mut trial) {
+            Ok((res, its)) => {
+                if next >= 1.0 {
+                    return Ok((trial, res));
+                }
+                arc = trial;
+                lambda = next;
+                if its <= 4 {
+                    ratio = ratio * ratio;
+                }
+                ratio = ratio.min(4.0);
+            }
+            Err(f) => {
+                last_failure = f;
+                ratio = ratio.sqrt();
+                if ratio < MIN_RATIO {
+                    break;
+                }
+            }
+        }
+    }
+    Err(Stopped {
+        failure: last_failure,
+        lambda,
+    })
+}

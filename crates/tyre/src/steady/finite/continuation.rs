@@ -14,14 +14,28 @@ use crate::steady::{
     solve as solve_any, LateralClosure, OperatingPoint, RollingTyre, SteadyMethod, SteadyState,
 };
 
-/// Stages per collocation element.
-pub(super) const STAGES: usize = 4;
-/// Width of the mesh's first element at either edge, rad of α.
-const FIRST_ELEMENT: f64 = 0.06;
-/// Growth factor of the element widths away from the edges.
-const GROWTH: f64 = 1.45;
-/// Largest element, rad of α.
-const LARGEST_ELEMENT: f64 = 0.7;
+/// The discretisation of the free arc: stages per element and the graded mesh (D6.7).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Discretisation {
+    /// Gauss–Legendre stages per element.
+    pub(super) stages: usize,
+    /// Width of the first element at either edge, rad of α.
+    pub(super) first: f64,
+    /// Growth factor of the element widths away from the edges.
+    pub(super) growth: f64,
+    /// Largest element, rad of α.
+    pub(super) largest: f64,
+}
+
+/// The discretisation of every solve (D6.7: interval defects ≤ 1.2e-11 at 300 N and 4000 N on
+/// the passenger tyre, from the scan in the tests).
+pub(super) const DISCRETISATION: Discretisation = Discretisation {
+    stages: 7,
+    first: 0.06,
+    growth: 1.3,
+    largest: 0.6,
+};
+
 /// Load at which the continuation starts (or the target, if lighter), N.
 const START_LOAD: f64 = 50.0;
 /// Smallest ratio of consecutive continuation loads before giving up.
@@ -88,16 +102,16 @@ fn linear_state(model: &Model, lin: &SteadyState, kappa: f64, alpha: f64) -> [f6
 }
 
 /// A discretised free arc started from the linear state `lin`.
-pub(super) fn start_from_linear(prob: &Problem, lin: &SteadyState) -> Arc {
+pub(super) fn start_from_linear(prob: &Problem, lin: &SteadyState, disc: &Discretisation) -> Arc {
     let params = linear_params(lin);
     let kappa = lin.spin_ratio.map_or(0.0, |s| 1.0 / s);
     let l = arc_length(&params);
-    let mesh = graded_mesh(l, FIRST_ELEMENT, GROWTH, LARGEST_ELEMENT);
-    let scheme = Collocation::new(STAGES);
+    let mesh = graded_mesh(l, disc.first, disc.growth, disc.largest);
+    let scheme = Collocation::new(disc.stages);
     let layout = Layout {
         d: prob.d,
         elements: mesh.len() - 1,
-        m: STAGES,
+        m: disc.stages,
     };
     let mut x = vec![0.0; layout.len()];
     let d = prob.d;
@@ -120,7 +134,7 @@ pub(super) fn start_from_linear(prob: &Problem, lin: &SteadyState) -> Arc {
     }
     for i in 0..layout.elements {
         let h = mesh[i + 1] - mesh[i];
-        for j in 0..STAGES {
+        for j in 0..disc.stages {
             let s = mesh[i] + scheme.c[j] * h;
             let y = state(s);
             let (f, _) = rhs_value(&prob.model, d, s, &y, &params);
@@ -177,7 +191,7 @@ pub(super) fn solve_with_continuation(
         residual: f64::NAN,
     };
     if let Some(lin) = linear_at(tyre, point, 1.0) {
-        let mut arc = start_from_linear(prob, &lin);
+        let mut arc = start_from_linear(prob, &lin, &DISCRETISATION);
         match newton::solve(prob, &mut arc) {
             Ok((res, _)) => return Ok((arc, res)),
             Err(f) => last_failure = f,
@@ -188,7 +202,7 @@ pub(super) fn solve_with_continuation(
     let mut lambda = (START_LOAD / p_newton).min(0.5);
     let mut arc = loop {
         if let Some(lin) = linear_at(tyre, point, lambda) {
-            let mut a = start_from_linear(&scaled(prob, lambda), &lin);
+            let mut a = start_from_linear(&scaled(prob, lambda), &lin, &DISCRETISATION);
             match newton::solve(&scaled(prob, lambda), &mut a) {
                 Ok(_) => break a,
                 Err(f) => last_failure = f,

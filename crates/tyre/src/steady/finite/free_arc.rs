@@ -18,35 +18,78 @@ pub(super) const RHS_SLOTS: usize = 10;
 const SLOT_ALPHA: usize = 8;
 const SLOT_DELTA1: usize = 9;
 
-/// Gauss–Legendre collocation of `m` stages on `[0, 1]`: nodes `c`, weights `b`, and
-/// `a[j][l] = ∫_0^{c_j} ℓ_l` (the implicit Runge–Kutta matrix, order 2m at the mesh points).
+/// Radau IIA collocation of `m` stages on `[0, 1]` (the nodes are the zeros of
+/// `P_m(2τ − 1) − P_{m−1}(2τ − 1)`, the last at `τ = 1`): weights `b`, and
+/// `a[j][l] = ∫_0^{c_j} ℓ_l` (the implicit Runge–Kutta matrix; order 2m − 1 at the mesh points,
+/// L-stable, so modes far faster than an element decay across it instead of persisting, D6.7).
 #[derive(Debug, Clone)]
 pub(super) struct Collocation {
     pub(super) m: usize,
     pub(super) c: Vec<f64>,
     pub(super) b: Vec<f64>,
     pub(super) a: Vec<Vec<f64>>,
+    /// The Gauss–Legendre rule of `m` nodes on `[0, 1]`, for the integrals of the basis.
+    gauss: Vec<(f64, f64)>,
+}
+
+/// `P_n(x)` by the three-term recurrence.
+fn legendre(n: usize, x: f64) -> f64 {
+    let (mut p0, mut p1) = (1.0, x);
+    if n == 0 {
+        return p0;
+    }
+    for k in 1..n {
+        let p2 = ((2 * k + 1) as f64 * x * p1 - k as f64 * p0) / (k + 1) as f64;
+        p0 = p1;
+        p1 = p2;
+    }
+    p1
 }
 
 impl Collocation {
-    /// The `m`-stage scheme.
+    /// The `m`-stage Radau IIA scheme.
     pub(super) fn new(m: usize) -> Self {
         let rule = GaussLegendre::new(NonZeroUsize::new(m).expect("m > 0"));
-        let mut pairs: Vec<(f64, f64)> = rule
+        let gauss: Vec<(f64, f64)> = rule
             .into_node_weight_pairs()
             .iter()
-            .map(|(x, w)| (0.5 * (x + 1.0), 0.5 * w))
+            .map(|&(x, w)| (0.5 * (x + 1.0), 0.5 * w))
             .collect();
-        pairs.sort_by(|p, q| p.0.total_cmp(&q.0));
-        let c: Vec<f64> = pairs.iter().map(|p| p.0).collect();
-        let b: Vec<f64> = pairs.iter().map(|p| p.1).collect();
+        // Zeros of P_m − P_{m−1} on (−1, 1], by a sign scan and bisection.
+        let f = |x: f64| legendre(m, x) - legendre(m - 1, x);
+        let grid = 4000;
+        let mut c = Vec::with_capacity(m);
+        for k in 0..grid {
+            let (mut lo, mut hi) = (
+                -1.0 + 2.0 * k as f64 / grid as f64,
+                -1.0 + 2.0 * (k + 1) as f64 / grid as f64,
+            );
+            if k + 1 == grid {
+                break;
+            }
+            if f(lo) * f(hi) < 0.0 {
+                for _ in 0..200 {
+                    let mid = 0.5 * (lo + hi);
+                    if f(lo) * f(mid) <= 0.0 {
+                        hi = mid;
+                    } else {
+                        lo = mid;
+                    }
+                }
+                c.push(0.25 * (lo + hi) + 0.5);
+            }
+        }
+        c.push(1.0);
+        debug_assert_eq!(c.len(), m);
         let mut me = Self {
             m,
             c: c.clone(),
-            b,
+            b: Vec::new(),
             a: Vec::new(),
+            gauss,
         };
         me.a = c.iter().map(|&cj| me.integrals(cj)).collect();
+        me.b = me.integrals(1.0);
         me
     }
 
@@ -58,12 +101,13 @@ impl Collocation {
             .product()
     }
 
-    /// `∫_0^τ ℓ_l` for every `l` (exact: the m-node rule on `[0, τ]`, degree m − 1).
+    /// `∫_0^τ ℓ_l` for every `l` (exact: the m-node Gauss rule on `[0, τ]`, degree m − 1).
     pub(super) fn integrals(&self, tau: f64) -> Vec<f64> {
         (0..self.m)
             .map(|l| {
-                (0..self.m)
-                    .map(|k| tau * self.b[k] * self.lagrange(l, tau * self.c[k]))
+                self.gauss
+                    .iter()
+                    .map(|&(x, w)| tau * w * self.lagrange(l, tau * x))
                     .sum()
             })
             .collect()

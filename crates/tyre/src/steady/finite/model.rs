@@ -214,12 +214,10 @@ impl Model {
         } else {
             TANGENT_PASSES
         };
-        let mut pi = [Dual::cst(0.0); 4];
         let mut nvec = *m;
         for _ in 0..passes {
             let du = dot(&t, &eta1) + v;
-            pi = self.partials([u, v, w, du]);
-            let p = pi[3] * (1.0 / self.n0);
+            let p = self.partials([u, v, w, du])[3] * (1.0 / self.n0);
             nvec = sub(m, &scale(p, &eta1));
             let t_new = scale(Dual::cst(1.0) / norm(&nvec), &nvec);
             let change = (0..3)
@@ -230,10 +228,9 @@ impl Model {
                 break;
             }
         }
-        if self.hessian.is_none() {
-            let du = dot(&t, &eta1) + v;
-            pi = self.partials([u, v, w, du]);
-        }
+        // Π_v depends on u', hence on the final tangent, for every law.
+        let du = dot(&t, &eta1) + v;
+        let pi = self.partials([u, v, w, du]);
         let s = norm(&nvec);
         let inv = 1.0 / self.n0;
         let h = add(

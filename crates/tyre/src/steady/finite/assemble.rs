@@ -195,19 +195,7 @@ pub(super) fn assemble(
         shape.in_contact.push(false);
         shape.tension.push(Some(tension(s)));
     }
-    // The lowest effective tension over the nodes and stages.
-    let mut s_min = f64::INFINITY;
-    for i in 0..arc.layout.elements {
-        for j in 0..arc.scheme.m {
-            let y = arc.stage_state(i, j);
-            let hh = arc.mesh[i + 1] - arc.mesh[i];
-            let s = arc.mesh[i] + arc.scheme.c[j] * hh;
-            let al = a2 + arc_length(&p) * s;
-            let yy: V3<0> = std::array::from_fn(|k| Dual::cst(y[k]));
-            let mm: V3<0> = std::array::from_fn(|k| Dual::cst(y[3 + k]));
-            s_min = s_min.min(model.free_point(Dual::cst(al), &yy, &mm).s.v);
-        }
-    }
+    let s_min = min_tension(model, arc);
     let warnings = warnings(point, travel, r, &shape, (a2 - a1) / 2.0, mu_n_min, s_min)?;
     let is_circle = circle(model).is_some();
     let (d1, d3) = if is_circle {
@@ -234,6 +222,23 @@ pub(super) fn assemble(
         shape,
         warnings,
     })
+}
+
+/// The lowest effective tension `(T − ρr²Ω²)/T0` over the nodes and stages of the free arc.
+pub(super) fn min_tension(model: &Model, arc: &Arc) -> f64 {
+    let p = arc.params();
+    let mut s_min = f64::INFINITY;
+    for i in 0..arc.layout.elements {
+        let h = arc.mesh[i + 1] - arc.mesh[i];
+        for j in 0..arc.scheme.m {
+            let y = arc.stage_state(i, j);
+            let al = p[1] + arc_length(&p) * (arc.mesh[i] + arc.scheme.c[j] * h);
+            let yy: V3<0> = std::array::from_fn(|k| Dual::cst(y[k]));
+            let mm: V3<0> = std::array::from_fn(|k| Dual::cst(y[3 + k]));
+            s_min = s_min.min(model.free_point(Dual::cst(al), &yy, &mm).s.v);
+        }
+    }
+    s_min
 }
 
 /// The contact half-angle at which the flat contact would bring the tread's centre to the bead

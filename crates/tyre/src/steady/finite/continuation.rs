@@ -48,6 +48,8 @@ pub(super) struct Stopped {
     pub(super) failure: Failure,
     /// The highest load fraction λ at which a state was found (0 when none).
     pub(super) lambda: f64,
+    /// The lowest effective tension `(T − ρr²Ω²)/T0` of that state (NaN when none).
+    pub(super) tension: f64,
 }
 
 /// The linear state's parameters `[α1, α2, q1, d2, q3]`.
@@ -213,6 +215,7 @@ pub(super) fn solve_with_continuation(
             return Err(Stopped {
                 failure: last_failure,
                 lambda: 0.0,
+                tension: f64::NAN,
             });
         }
     };
@@ -244,5 +247,6 @@ pub(super) fn solve_with_continuation(
     Err(Stopped {
         failure: last_failure,
         lambda,
+        tension: super::assemble::min_tension(&prob.model, &arc),
     })
 }

@@ -98,12 +98,28 @@ fn solve_problem(
 ) -> Result<Arc, SteadyError> {
     continuation::solve_with_continuation(tyre, point, prob)
         .map(|(arc, _)| arc)
-        .map_err(|stop| SteadyError::FiniteNoConvergence {
-            reason: stop.failure.reason,
-            residual: stop.failure.residual,
-            load_reached: stop.lambda * point.load,
-            load: point.load,
-            longitudinal_force: point.longitudinal_force,
+        .map_err(|stop| {
+            // The continuation stops where the free tread loses its tension: the string has
+            // no shape beyond it (D6.11).
+            if stop.tension < assemble::TENSION_LIMIT {
+                SteadyError::BeyondHypotheses {
+                    quantity: "the free tread's lowest effective tension (T − ρr²Ω²)/T0",
+                    value: stop.tension,
+                    limit: 0.0,
+                    unit: "T0",
+                    meaning: "the inextensible tread loses its tension and buckles; the \
+                              continuation in load stopped here",
+                    load: stop.lambda * point.load,
+                }
+            } else {
+                SteadyError::FiniteNoConvergence {
+                    reason: stop.failure.reason,
+                    residual: stop.failure.residual,
+                    load_reached: stop.lambda * point.load,
+                    load: point.load,
+                    longitudinal_force: point.longitudinal_force,
+                }
+            }
         })
 }
 

@@ -4,14 +4,20 @@
 //! read off one run; and the throughput of parallel sweeps of 10^5 points (rayon), slip angles
 //! −5°…5° × loads 50…500 N.
 //!
-//! Run: `cargo bench -p tyre --bench steady -- --warm-up-time 1 --measurement-time 3`.
+//! The finite theory (`finite`, D6): one state at the passenger's nominal 4000 N, ε = 1°,
+//! 20 m/s beside the linear exact solve of the same point, and the finite characteristics at
+//! 8 loads from 1000 to 7000 N (the quadratic law's free tread loses its tension near 7.2 kN,
+//! D6.11, so 8000 N has no finite state).
+//!
+//! Run: `cargo bench -p tyre --bench steady -- --warm-up-time 1 --measurement-time 3`
+//! (`-- finite` for the finite group alone).
 //! Medians: `target/criterion/<group>/<bench>/new/estimates.json`, key `median`.
 
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use rayon::prelude::*;
-use tyre::steady::{solve, OperatingPoint, RollingTyre, SteadyMethod};
+use tyre::steady::{characteristics_with, solve, OperatingPoint, RollingTyre, SteadyMethod};
 use tyre::{Reading, Tyre};
 
 /// Points of the parallel sweep.
@@ -77,5 +83,38 @@ fn bench_sweep(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench_single, bench_sweep);
+/// Loads of the finite characteristics benchmark, N.
+const FINITE_CHARACTERISTICS_LOADS: [f64; 8] = [
+    1000.0, 1857.0, 2714.0, 3571.0, 4429.0, 5286.0, 6143.0, 7000.0,
+];
+
+fn bench_finite(c: &mut Criterion) {
+    let tyre = rolling_tyre();
+    let point = OperatingPoint {
+        speed: 20.0,
+        ..OperatingPoint::straight(4000.0, 1f64.to_radians())
+    };
+    let mut group = c.benchmark_group("finite");
+    group.bench_function("finite_4000n", |b| {
+        b.iter(|| solve(black_box(&tyre), black_box(&point), SteadyMethod::Finite))
+    });
+    group.bench_function("exact_4000n", |b| {
+        b.iter(|| solve(black_box(&tyre), black_box(&point), SteadyMethod::Exact))
+    });
+    group.sample_size(10);
+    group.bench_function("characteristics_8_loads", |b| {
+        b.iter(|| {
+            FINITE_CHARACTERISTICS_LOADS
+                .iter()
+                .map(|&p| {
+                    characteristics_with(&tyre, p, SteadyMethod::Finite)
+                        .map(|c| c.cornering_stiffness)
+                })
+                .collect::<Vec<_>>()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_single, bench_sweep, bench_finite);
 criterion_main!(benches);

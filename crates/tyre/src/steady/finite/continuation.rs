@@ -60,41 +60,59 @@ fn linear_params(lin: &SteadyState) -> Params {
     }
 }
 
-/// Linear interpolation of the shape sample `field` at `alpha`.
-fn interp(alpha: &[f64], field: &[f64], x: f64) -> f64 {
-    let k = alpha.partition_point(|&a| a <= x).clamp(1, alpha.len() - 1);
-    let (a0, a1) = (alpha[k - 1], alpha[k]);
-    let w = if a1 > a0 { (x - a0) / (a1 - a0) } else { 0.0 };
-    field[k - 1] + w * (field[k] - field[k - 1])
+/// The linear state's shape as samples of `ŷ` and the tension, for the start.
+struct LinearShape {
+    alpha: Vec<f64>,
+    y: [Vec<f64>; 3],
+    tension: Vec<f64>,
+}
+
+impl LinearShape {
+    fn new(model: &Model, lin: &SteadyState) -> Self {
+        let sh = &lin.shape;
+        let mut y = [Vec::new(), Vec::new(), Vec::new()];
+        for (k, &a) in sh.alpha.iter().enumerate() {
+            let (s, c) = a.sin_cos();
+            let (u, v, w) = (sh.radial[k], sh.circumferential[k], sh.lateral[k]);
+            // ŷ = (1 + U)η1 + W e2 − V η3 (D6.1).
+            y[0].push(-(1.0 + u) * s - v * c);
+            y[1].push(w);
+            y[2].push(-(1.0 + u) * c + v * s);
+        }
+        let tension = sh.tension.iter().map(|t| t.unwrap_or(model.t0)).collect();
+        Self {
+            alpha: sh.alpha.clone(),
+            y,
+            tension,
+        }
+    }
+
+    /// `ŷ` and the tension at `x` by linear interpolation, and the chord tangent there.
+    fn at(&self, x: f64) -> ([f64; 3], [f64; 3], f64) {
+        let k = self
+            .alpha
+            .partition_point(|&a| a <= x)
+            .clamp(1, self.alpha.len() - 1);
+        let (a0, a1) = (self.alpha[k - 1], self.alpha[k]);
+        let w = if a1 > a0 { (x - a0) / (a1 - a0) } else { 0.0 };
+        let lerp = |f: &[f64]| f[k - 1] + w * (f[k] - f[k - 1]);
+        let y = [lerp(&self.y[0]), lerp(&self.y[1]), lerp(&self.y[2])];
+        let mut t: [f64; 3] = std::array::from_fn(|i| self.y[i][k] - self.y[i][k - 1]);
+        let norm = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+        t.iter_mut().for_each(|c| *c /= norm);
+        (y, t, lerp(&self.tension))
+    }
 }
 
 /// The state `(ŷ, m̂)` of the linear shape at `alpha` (accumulators zero).
-fn linear_state(model: &Model, lin: &SteadyState, kappa: f64, alpha: f64) -> [f64; 8] {
-    let sh = &lin.shape;
-    let tension: Vec<f64> = sh.tension.iter().map(|t| t.unwrap_or(f64::NAN)).collect();
-    let point = |x: f64| -> [f64; 3] {
-        let (e1, e3) = frame(Dual::<0>::cst(x));
-        let u = interp(&sh.alpha, &sh.radial, x);
-        let v = interp(&sh.alpha, &sh.circumferential, x);
-        let w = interp(&sh.alpha, &sh.lateral, x);
-        std::array::from_fn(|i| (1.0 + u) * e1[i].v + if i == 1 { w } else { 0.0 } - v * e3[i].v)
-    };
-    let y = point(alpha);
-    let step = 2e-3;
-    let (yp, ym) = (point(alpha + step), point(alpha - step));
-    let mut t: [f64; 3] = std::array::from_fn(|i| yp[i] - ym[i]);
-    let norm = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
-    t.iter_mut().for_each(|c| *c /= norm);
-    let mut tens = interp(&sh.alpha, &tension, alpha);
-    if !tens.is_finite() {
-        tens = model.t0;
-    }
+fn linear_state(model: &Model, shape: &LinearShape, kappa: f64, alpha: f64) -> [f64; 8] {
+    let (y, t, tens) = shape.at(alpha);
     let s = tens / model.t0 - model.moving_tension(kappa);
     let (e1, e3) = frame(Dual::<0>::cst(alpha));
     let yd: V3<0> = y.map(Dual::cst);
     let [u, v, w] = Model::displacements(&yd, &e1, &e3);
     let du = t[0] * e1[0].v + t[2] * e1[2].v + v.v;
-    let p = model.partials([u, v, Dual::cst(w.v), Dual::cst(du)])[3].v / model.n0;
+    let p = model.partials([u, v, w, Dual::cst(du)])[3].v / model.n0;
     let mut out = [0.0; 8];
     for i in 0..3 {
         out[i] = y[i];
@@ -109,7 +127,7 @@ pub(super) fn start_from_linear(prob: &Problem, lin: &SteadyState, disc: &Discre
     let kappa = lin.spin_ratio.map_or(0.0, |s| 1.0 / s);
     let l = arc_length(&params);
     let mesh = graded_mesh(l, disc.first, disc.growth, disc.largest);
-    let scheme = Collocation::new(disc.stages);
+    let scheme = Collocation::cached(disc.stages);
     let layout = Layout {
         d: prob.d,
         elements: mesh.len() - 1,
@@ -117,7 +135,8 @@ pub(super) fn start_from_linear(prob: &Problem, lin: &SteadyState, disc: &Discre
     };
     let mut x = vec![0.0; layout.len()];
     let d = prob.d;
-    let state = |s: f64| linear_state(&prob.model, lin, kappa, params[1] + l * s);
+    let shape = LinearShape::new(&prob.model, lin);
+    let state = |s: f64| linear_state(&prob.model, &shape, kappa, params[1] + l * s);
     let mut q = [0.0; 2];
     let mut prev = state(0.0);
     for i in 0..=layout.elements {

@@ -47,6 +47,18 @@ fn legendre(n: usize, x: f64) -> f64 {
 }
 
 impl Collocation {
+    /// The `m`-stage scheme, built once per `m` and shared.
+    pub(super) fn cached(m: usize) -> Self {
+        static TABLES: std::sync::Mutex<Vec<Collocation>> = std::sync::Mutex::new(Vec::new());
+        let mut tables = TABLES.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(t) = tables.iter().find(|t| t.m == m) {
+            return t.clone();
+        }
+        let t = Self::new(m);
+        tables.push(t.clone());
+        t
+    }
+
     /// The `m`-stage Radau IIA scheme.
     pub(super) fn new(m: usize) -> Self {
         let rule = GaussLegendre::new(NonZeroUsize::new(m).expect("m > 0"));

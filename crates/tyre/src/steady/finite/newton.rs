@@ -65,26 +65,34 @@ pub(super) fn residual_norm(prob: &Problem, arc: &Arc) -> f64 {
     })
 }
 
-/// The Newton step `δx` at `arc`, or `None` when a linear system is singular.
-pub(super) fn step(prob: &Problem, arc: &Arc) -> Option<Vec<f64>> {
+/// The factored Newton matrix at one state: per element the stage system's LU and the
+/// condensed columns `G⁻¹[J | J_p]`, the factored band, the band's solutions for the border
+/// columns, the border rows' derivatives and the Schur complement (D6.7).
+pub(super) struct Factored {
+    elements: Vec<(DenseLu, Vec<f64>)>,
+    band: Band,
+    xp: Vec<Vec<f64>>,
+    border: Vec<[f64; ROW_SLOTS]>,
+    schur: DenseLu,
+    left: usize,
+}
+
+/// Factors the Newton matrix at `arc`, or `None` when a block is singular.
+pub(super) fn factor(prob: &Problem, arc: &Arc) -> Option<Factored> {
     let (lay, sch) = (&arc.layout, &arc.scheme);
     let (d, m, ne) = (lay.d, sch.m, lay.elements);
     let p = arc.params();
     let dm = d * m;
-    let cols = 1 + d + 5;
-    // Per element: X = G⁻¹[−R | J | J_p] (dm × cols), A_i, B_i, c_i.
-    let mut xs: Vec<Vec<f64>> = Vec::with_capacity(ne);
-    let mut recs: Vec<(Vec<f64>, Vec<f64>, Vec<f64>)> = Vec::with_capacity(ne);
+    let cols = d + 5;
+    let mut elements = Vec::with_capacity(ne);
+    let mut recs: Vec<(Vec<f64>, Vec<f64>)> = Vec::with_capacity(ne);
     for i in 0..ne {
         let h = arc.mesh[i + 1] - arc.mesh[i];
         let mut g = vec![0.0; dm * dm];
         let mut b = vec![0.0; dm * cols];
-        let mut next = [0.0; 8];
-        next[..d].copy_from_slice(arc.node(i));
         for j in 0..m {
             let y = arc.stage_state(i, j);
             let r = rhs(&prob.model, d, arc.mesh[i] + sch.c[j] * h, &y, &p);
-            let o = lay.stage(i, j);
             for k in 0..d {
                 let row = j * d + k;
                 g[row * dm + row] += 1.0;
@@ -94,69 +102,59 @@ pub(super) fn step(prob: &Problem, arc: &Arc) -> Option<Vec<f64>> {
                         g[row * dm + l * d + q] -= hal * r.jy[k][q];
                     }
                 }
-                b[row * cols] = -(arc.x[o + k] - r.f[k]);
                 for q in 0..d {
-                    b[row * cols + 1 + q] = r.jy[k][q];
+                    b[row * cols + q] = r.jy[k][q];
                 }
                 for q in 0..5 {
-                    b[row * cols + 1 + d + q] = r.jp[k][q];
+                    b[row * cols + d + q] = r.jp[k][q];
                 }
-                next[k] += h * sch.b[j] * arc.x[o + k];
             }
         }
         let lu = DenseLu::new(g, dm)?;
         lu.solve(&mut b, cols);
         let mut a_i = vec![0.0; d * d];
         let mut b_i = vec![0.0; d * 5];
-        let mut c_i = vec![0.0; d];
-        let y1 = arc.node(i + 1);
         for k in 0..d {
             a_i[k * d + k] = 1.0;
-            c_i[k] = -(y1[k] - next[k]);
             for j in 0..m {
                 let row = (j * d + k) * cols;
                 let hb = h * sch.b[j];
-                c_i[k] += hb * b[row];
                 for q in 0..d {
-                    a_i[k * d + q] += hb * b[row + 1 + q];
+                    a_i[k * d + q] += hb * b[row + q];
                 }
                 for q in 0..5 {
-                    b_i[k * 5 + q] += hb * b[row + 1 + d + q];
+                    b_i[k * 5 + q] += hb * b[row + d + q];
                 }
             }
         }
-        xs.push(b);
-        recs.push((a_i, b_i, c_i));
+        elements.push((lu, b));
+        recs.push((a_i, b_i));
     }
-    // Rows at both ends.
     let rr = rows::<ROW_SLOTS>(prob, arc.node(0), arc.node(ne), &p);
     let (nl, nr) = (rr.left.len(), rr.right.len());
     debug_assert_eq!(nl + nr, d);
     let nb = d * (ne + 1);
     let (kl, ku) = (nl + d - 1, 2 * d - 1 - nl);
     let mut band = Band::zeros(nb, kl, ku);
-    let mut border = vec![0.0; nb * 5];
-    let mut rhs_b = vec![0.0; nb];
+    let mut xp = vec![vec![0.0; nb]; 5];
     for (row, v) in rr.left.iter().enumerate() {
         for q in 0..d {
             band.set(row, q, v.d[q]);
         }
-        for q in 0..5 {
-            border[row * 5 + q] = v.d[16 + q];
+        for (k, col) in xp.iter_mut().enumerate() {
+            col[row] = v.d[16 + k];
         }
-        rhs_b[row] = -v.v;
     }
-    for (i, (a_i, b_i, c_i)) in recs.iter().enumerate() {
+    for (i, (a_i, b_i)) in recs.iter().enumerate() {
         for k in 0..d {
             let row = nl + d * i + k;
             band.set(row, d * (i + 1) + k, 1.0);
             for q in 0..d {
                 band.set(row, d * i + q, -a_i[k * d + q]);
             }
-            for q in 0..5 {
-                border[row * 5 + q] = -b_i[k * 5 + q];
+            for (q, col) in xp.iter_mut().enumerate() {
+                col[row] = -b_i[k * 5 + q];
             }
-            rhs_b[row] = c_i[k];
         }
     }
     for (k, v) in rr.right.iter().enumerate() {
@@ -164,56 +162,110 @@ pub(super) fn step(prob: &Problem, arc: &Arc) -> Option<Vec<f64>> {
         for q in 0..d {
             band.set(row, d * ne + q, v.d[8 + q]);
         }
-        for q in 0..5 {
-            border[row * 5 + q] = v.d[16 + q];
+        for (q, col) in xp.iter_mut().enumerate() {
+            col[row] = v.d[16 + q];
         }
-        rhs_b[row] = -v.v;
     }
     if !band.factor() {
         return None;
     }
-    band.solve(&mut rhs_b);
-    let mut xp = vec![vec![0.0; nb]; 5];
-    for (q, col) in xp.iter_mut().enumerate() {
-        for row in 0..nb {
-            col[row] = border[row * 5 + q];
-        }
+    for col in xp.iter_mut() {
         band.solve(col);
     }
-    // Schur complement on δp: (D − C X_p) δp = r2 − C x0.
+    let border: Vec<[f64; ROW_SLOTS]> = rr.border.iter().map(|v| v.d).collect();
+    let c_dot = |dv: &[f64; ROW_SLOTS], vec: &[f64]| -> f64 {
+        (0..d)
+            .map(|q| dv[q] * vec[q] + dv[8 + q] * vec[d * ne + q])
+            .sum()
+    };
     let mut schur = vec![0.0; 25];
-    let mut r2 = [0.0; 5];
-    for (k, v) in rr.border.iter().enumerate() {
-        let c_dot = |vec: &[f64]| -> f64 {
-            (0..d)
-                .map(|q| v.d[q] * vec[q] + v.d[8 + q] * vec[d * ne + q])
-                .sum()
-        };
-        r2[k] = -v.v - c_dot(&rhs_b);
+    for (k, dv) in border.iter().enumerate() {
         for q in 0..5 {
-            schur[k * 5 + q] = v.d[16 + q] - c_dot(&xp[q]);
+            schur[k * 5 + q] = dv[16 + q] - c_dot(dv, &xp[q]);
         }
     }
-    let lu = DenseLu::new(schur, 5)?;
-    lu.solve(&mut r2, 1);
+    let schur = DenseLu::new(schur, 5)?;
+    Some(Factored {
+        elements,
+        band,
+        xp,
+        border,
+        schur,
+        left: nl,
+    })
+}
+
+/// The step `δx` for the residuals at `arc` with the Newton matrix `fac` (of `arc` itself:
+/// Newton's step; of an earlier state: the simplified Newton step).
+pub(super) fn apply(prob: &Problem, arc: &Arc, fac: &Factored) -> Option<Vec<f64>> {
+    let (lay, sch) = (&arc.layout, &arc.scheme);
+    let (d, m, ne) = (lay.d, sch.m, lay.elements);
+    let p = arc.params();
+    let dm = d * m;
+    let cols = d + 5;
+    let nb = d * (ne + 1);
+    let nl = fac.left;
+    let mut rhs_b = vec![0.0; nb];
+    let mut x0s: Vec<Vec<f64>> = Vec::with_capacity(ne);
+    for i in 0..ne {
+        let h = arc.mesh[i + 1] - arc.mesh[i];
+        let mut x0 = vec![0.0; dm];
+        let mut next = [0.0; 8];
+        next[..d].copy_from_slice(arc.node(i));
+        for j in 0..m {
+            let y = arc.stage_state(i, j);
+            let (f, _) = rhs_value(&prob.model, d, arc.mesh[i] + sch.c[j] * h, &y, &p);
+            let o = lay.stage(i, j);
+            for k in 0..d {
+                x0[j * d + k] = -(arc.x[o + k] - f[k]);
+                next[k] += h * sch.b[j] * arc.x[o + k];
+            }
+        }
+        fac.elements[i].0.solve(&mut x0, 1);
+        let y1 = arc.node(i + 1);
+        for k in 0..d {
+            let mut c = -(y1[k] - next[k]);
+            for j in 0..m {
+                c += h * sch.b[j] * x0[j * d + k];
+            }
+            rhs_b[nl + d * i + k] = c;
+        }
+        x0s.push(x0);
+    }
+    let rr = rows::<0>(prob, arc.node(0), arc.node(ne), &p);
+    for (row, v) in rr.left.iter().enumerate() {
+        rhs_b[row] = -v.v;
+    }
+    for (k, v) in rr.right.iter().enumerate() {
+        rhs_b[nl + d * ne + k] = -v.v;
+    }
+    fac.band.solve(&mut rhs_b);
+    let mut r2 = [0.0; 5];
+    for (k, (dv, v)) in fac.border.iter().zip(&rr.border).enumerate() {
+        let c_dot: f64 = (0..d)
+            .map(|q| dv[q] * rhs_b[q] + dv[8 + q] * rhs_b[d * ne + q])
+            .sum();
+        r2[k] = -v.v - c_dot;
+    }
+    fac.schur.solve(&mut r2, 1);
     let mut dx = vec![0.0; lay.len()];
     for row in 0..nb {
-        dx[row] = rhs_b[row] - (0..5).map(|q| xp[q][row] * r2[q]).sum::<f64>();
+        dx[row] = rhs_b[row] - (0..5).map(|q| fac.xp[q][row] * r2[q]).sum::<f64>();
     }
     let po = lay.params();
     dx[po..po + 5].copy_from_slice(&r2);
-    for (i, x) in xs.iter().enumerate() {
+    for (i, ((_, x), x0)) in fac.elements.iter().zip(&x0s).enumerate() {
         let dy: Vec<f64> = dx[lay.node(i)..lay.node(i) + d].to_vec();
         for j in 0..m {
             let o = lay.stage(i, j);
             for k in 0..d {
                 let row = (j * d + k) * cols;
-                let mut v = x[row];
+                let mut v = x0[j * d + k];
                 for q in 0..d {
-                    v += x[row + 1 + q] * dy[q];
+                    v += x[row + q] * dy[q];
                 }
                 for q in 0..5 {
-                    v += x[row + 1 + d + q] * r2[q];
+                    v += x[row + d + q] * r2[q];
                 }
                 dx[o + k] = v;
             }
@@ -222,8 +274,18 @@ pub(super) fn step(prob: &Problem, arc: &Arc) -> Option<Vec<f64>> {
     dx.iter().all(|v| v.is_finite()).then_some(dx)
 }
 
-/// Newton's method from `arc` with a backtracking line search; on success `arc` holds the
-/// solution and the final residual is returned.
+/// The Newton step `δx` at `arc`, or `None` when a linear system is singular.
+#[cfg(test)]
+pub(super) fn step(prob: &Problem, arc: &Arc) -> Option<Vec<f64>> {
+    apply(prob, arc, &factor(prob, arc)?)
+}
+
+/// Contraction above which a simplified step asks for a fresh Newton matrix.
+const REFACTOR_RATIO: f64 = 0.1;
+
+/// Newton's method from `arc` with a backtracking line search; the Newton matrix is kept while
+/// the simplified steps contract by at least [`REFACTOR_RATIO`]. On success `arc` holds the
+/// solution and the final residual and the iteration count are returned.
 pub(super) fn solve(prob: &Problem, arc: &mut Arc) -> Result<(f64, usize), Failure> {
     let mut res = residual_norm(prob, arc);
     if !res.is_finite() {
@@ -232,39 +294,58 @@ pub(super) fn solve(prob: &Problem, arc: &mut Arc) -> Result<(f64, usize), Failu
             residual: res,
         });
     }
+    let singular = |res: f64| Failure {
+        reason: "the Newton system is singular".into(),
+        residual: res,
+    };
+    let mut fac: Option<Factored> = None;
     for it in 0..MAX_ITERATIONS {
         if res <= TOLERANCE {
             return Ok((res, it));
         }
-        let dx = step(prob, arc).ok_or_else(|| Failure {
-            reason: "the Newton system is singular".into(),
-            residual: res,
-        })?;
+        let fresh = fac.is_none();
+        if fresh {
+            fac = Some(factor(prob, arc).ok_or_else(|| singular(res))?);
+        }
+        let dx = apply(prob, arc, fac.as_ref().expect("factored")).ok_or_else(|| singular(res))?;
         let x0 = arc.x.clone();
         let mut lambda = 1.0;
-        let mut accepted = false;
+        let mut accepted = None;
         for _ in 0..=MAX_HALVINGS {
             for (k, v) in arc.x.iter_mut().enumerate() {
                 *v = x0[k] + lambda * dx[k];
             }
             let r = residual_norm(prob, arc);
-            if r.is_finite() && r < res * (1.0 - 1e-4 * lambda) || (r.is_finite() && r <= TOLERANCE)
-            {
-                res = r;
-                accepted = true;
+            if r.is_finite() && (r < res * (1.0 - 1e-4 * lambda) || r <= TOLERANCE) {
+                accepted = Some(r);
+                break;
+            }
+            if !fresh {
                 break;
             }
             lambda *= 0.5;
         }
-        if !accepted {
-            arc.x = x0;
-            if res <= 1e3 * TOLERANCE {
-                return Ok((res, it));
+        match accepted {
+            Some(r) => {
+                if !fresh && r > REFACTOR_RATIO * res || lambda < 1.0 {
+                    fac = None;
+                }
+                res = r;
             }
-            return Err(Failure {
-                reason: "the line search found no decrease of the residual".into(),
-                residual: res,
-            });
+            None if !fresh => {
+                arc.x = x0;
+                fac = None;
+            }
+            None => {
+                arc.x = x0;
+                if res <= 1e3 * TOLERANCE {
+                    return Ok((res, it));
+                }
+                return Err(Failure {
+                    reason: "the line search found no decrease of the residual".into(),
+                    residual: res,
+                });
+            }
         }
     }
     if res <= TOLERANCE {

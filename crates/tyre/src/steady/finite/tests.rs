@@ -507,3 +507,39 @@ fn radau_tables_integrate_polynomials() {
         }
     }
 }
+
+#[test]
+#[ignore = "timing study for D6.7; prints the minimum and median of 30 solves"]
+fn timing() {
+    use std::time::Instant;
+    let t = tyre();
+    let p = OperatingPoint {
+        speed: 20.0,
+        ..OperatingPoint::straight(4000.0, 1f64.to_radians())
+    };
+    let mut times: Vec<f64> = (0..30)
+        .map(|_| {
+            let t0 = Instant::now();
+            std::hint::black_box(solve(&t, &p).unwrap());
+            t0.elapsed().as_secs_f64()
+        })
+        .collect();
+    times.sort_by(f64::total_cmp);
+    let prob = problem(&t, &p).unwrap();
+    let lin = solve_any(&t, &p, SteadyMethod::Exact).unwrap();
+    let arc = continuation::start_from_linear(&prob, &lin, &continuation::DISCRETISATION);
+    let t0 = Instant::now();
+    let fac = newton::factor(&prob, &arc).unwrap();
+    let t1 = Instant::now();
+    std::hint::black_box(newton::apply(&prob, &arc, &fac));
+    let t2 = Instant::now();
+    let mut a2 = arc.clone();
+    let (_, iterations) = newton::solve(&prob, &mut a2).unwrap();
+    eprintln!(
+        "solve min {:.3} ms median {:.3} ms; factor {:?} apply {:?}; iterations {iterations}",
+        1e3 * times[0],
+        1e3 * times[15],
+        t1 - t0,
+        t2 - t1,
+    );
+}

@@ -5,8 +5,10 @@
 
 use serde::Serialize;
 
-use super::{characteristics, solve, Characteristics, OperatingPoint, RollingTyre, SteadyError};
-use super::{LateralClosure, SteadyMethod, Theory, ValidityWarning};
+use super::{
+    characteristics_with, solve, Characteristics, OperatingPoint, RollingTyre, SteadyError,
+};
+use super::{SteadyMethod, Theory, ValidityWarning};
 use crate::params::Tyre;
 
 /// Slip angle of the exact steady state whose warnings decide whether a load is within the
@@ -41,14 +43,6 @@ pub fn characteristics_loads(tyre: &Tyre) -> Option<Vec<f64>> {
         .map(|p| load_span(p, CHARACTERISTICS_LOAD_COUNT))
 }
 
-/// Slip-angle step of the central differences of `C_Fα` and `C_Mα` of a theory without closed
-/// derivatives (the finite theory), rad.
-pub const SLIP_ANGLE_STEP: f64 = 1e-4;
-
-/// Lateral-force step of the standing lateral stiffness `C_Fy` of a theory without closed
-/// derivatives, as a fraction of the load.
-pub const LATERAL_FORCE_STEP: f64 = 1e-4;
-
 /// Relative load step `h/P` of the central difference of [`vertical_stiffness`] (the same
 /// step as [`characteristics`]' vertical stiffness).
 pub const VERTICAL_STIFFNESS_STEP: f64 = 1e-3;
@@ -80,61 +74,16 @@ pub fn characteristics_row(
     load: f64,
     method: SteadyMethod,
 ) -> Result<CharacteristicsRow, SteadyError> {
-    let (characteristics, method) = match method.theory() {
-        Theory::Linear => (characteristics(rolling, load)?, SteadyMethod::Exact),
-        Theory::Finite => (
-            characteristics_by_differences(rolling, load, method)?,
-            method,
-        ),
+    let method = match method.theory() {
+        Theory::Linear => SteadyMethod::Exact,
+        Theory::Finite => method,
     };
+    let characteristics = characteristics_with(rolling, load, method)?;
     let point = OperatingPoint::straight(load, VALIDITY_SLIP_ANGLE_DEG.to_radians());
     let warnings = solve(rolling, &point, method)?.warnings;
     Ok(CharacteristicsRow {
         characteristics,
         warnings,
-    })
-}
-
-/// The [`Characteristics`] at `load` (N) from steady states of `method` alone: straight
-/// rolling, `F1 = 0`, forward, the default closure.
-///
-/// `C_Fα = [F2(h) − F2(−h)]/2h` and `C_Mα = −[M3(h) − M3(−h)]/2h` at ε = ±h,
-/// h = [`SLIP_ANGLE_STEP`]; the lateral stiffness of the standing tyre
-/// `C_Fy = F2/y` from the paper closure at ε = 0 with `F2 = ±f`, f = [`LATERAL_FORCE_STEP`]·P
-/// (the contact line offset by `y = −r d3` relative to the wheel plane, the free arc
-/// following; speed does not enter, D3.14), and the relaxation length `C_Fα/C_Fy`; contact
-/// length and deflection of the state at ε = 0, the vertical stiffness by
-/// [`vertical_stiffness`].
-fn characteristics_by_differences(
-    rolling: &RollingTyre,
-    load: f64,
-    method: SteadyMethod,
-) -> Result<Characteristics, SteadyError> {
-    let straight = |eps: f64| solve(rolling, &OperatingPoint::straight(load, eps), method);
-    let paper = |lateral_force: f64| {
-        let point = OperatingPoint {
-            closure: LateralClosure::Paper { lateral_force },
-            ..OperatingPoint::straight(load, 0.0)
-        };
-        solve(rolling, &point, method)
-    };
-    let h = SLIP_ANGLE_STEP;
-    let (plus, minus, zero) = (straight(h)?, straight(-h)?, straight(0.0)?);
-    let cornering = (plus.loads.f2 - minus.loads.f2) / (2.0 * h);
-    let aligning = -(plus.loads.m3 - minus.loads.m3) / (2.0 * h);
-    let f = LATERAL_FORCE_STEP * load;
-    let (right, left) = (paper(f)?, paper(-f)?);
-    let r = rolling.tread_radius;
-    let lateral_stiffness = (2.0 * f) / (-r * (right.d3 - left.d3));
-    Ok(Characteristics {
-        load,
-        cornering_stiffness: cornering,
-        aligning_stiffness: aligning,
-        pneumatic_trail: aligning / cornering,
-        relaxation_length: cornering / lateral_stiffness,
-        contact_length: zero.contact_length,
-        vertical_stiffness: vertical_stiffness(rolling, &zero.operating_point, method)?,
-        deflection: r * zero.d2,
     })
 }
 
@@ -272,6 +221,7 @@ pub fn validity_limit(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::steady::characteristics;
     use crate::{Reading, Tyre};
 
     fn tyre() -> RollingTyre {
@@ -369,35 +319,5 @@ mod tests {
         )
         .unwrap();
         assert_eq!(characteristics_loads(&bare), None);
-    }
-
-    #[test]
-    fn characteristics_by_differences_reproduce_the_exact_derivatives() {
-        // The route of the finite theory, run on problem E, against its closed derivatives:
-        // the central differences are exact to O(h²) on the lateral problem (linear in sin ε,
-        // so O(h²) ≈ 1e-9 relative) and to the solver's tolerance elsewhere.
-        let t = tyre();
-        for load in [300.0, 4000.0] {
-            let exact = characteristics(&t, load).unwrap();
-            let diff = characteristics_by_differences(&t, load, SteadyMethod::Exact).unwrap();
-            for (name, a, b) in [
-                ("C_Fα", diff.cornering_stiffness, exact.cornering_stiffness),
-                ("C_Mα", diff.aligning_stiffness, exact.aligning_stiffness),
-                (
-                    "relaxation length",
-                    diff.relaxation_length,
-                    exact.relaxation_length,
-                ),
-                ("contact length", diff.contact_length, exact.contact_length),
-                (
-                    "vertical stiffness",
-                    diff.vertical_stiffness,
-                    exact.vertical_stiffness,
-                ),
-                ("deflection", diff.deflection, exact.deflection),
-            ] {
-                assert!((a / b - 1.0).abs() < 1e-6, "P = {load}: {name} {a} vs {b}");
-            }
-        }
     }
 }

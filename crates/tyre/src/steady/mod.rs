@@ -41,9 +41,8 @@ mod linear;
 pub use against_load::{
     characteristics_loads, characteristics_row, load_span, load_sweep, validity_limit,
     vertical_stiffness, CharacteristicsRow, LoadSweepPoint, ValidityLimit,
-    CHARACTERISTICS_LOAD_COUNT, LATERAL_FORCE_STEP, LOAD_SPAN, SLIP_ANGLE_STEP,
-    VALIDITY_SEARCH_START, VALIDITY_SEARCH_TOLERANCE, VALIDITY_SLIP_ANGLE_DEG,
-    VERTICAL_STIFFNESS_STEP,
+    CHARACTERISTICS_LOAD_COUNT, LOAD_SPAN, VALIDITY_SEARCH_START, VALIDITY_SEARCH_TOLERANCE,
+    VALIDITY_SLIP_ANGLE_DEG, VERTICAL_STIFFNESS_STEP,
 };
 pub use defaults::{DEFAULT_METHOD, DEFAULT_SPEED};
 

@@ -14,8 +14,13 @@
 //! ring (`dynamics`, D5.4) evaluate the law through [`SidewallPotential`]; the linear theory sees
 //! only its second-order part, which is the same for both laws.
 
+mod exact_arcs;
+
 use crate::geometry::TorusGeometry;
-use crate::stiffness::Coefficients;
+use crate::sidewall::Reading;
+use crate::stiffness::{coefficients as coefficients_of, Coefficients, Method};
+use crate::text::fmt_num;
+use exact_arcs::{Dual, NoSection, Section};
 
 /// Which law gives the sidewall's potential.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize)]
@@ -72,6 +77,100 @@ pub struct DensityTerms {
     pub d_du: f64,
 }
 
+impl DensityTerms {
+    /// What [`SidewallPotential::density`] returns outside the range of the law: every field
+    /// `+∞` (never NaN), so that `value.is_finite()` tells a caller to stop.
+    pub const OUT_OF_RANGE: DensityTerms = DensityTerms {
+        value: f64::INFINITY,
+        d_u: f64::INFINITY,
+        d_v: f64::INFINITY,
+        d_w: f64::INFINITY,
+        d_du: f64::INFINITY,
+    };
+
+    /// `[Π_u, Π_v, Π_w, Π_u']`.
+    pub fn gradient(&self) -> [f64; 4] {
+        [self.d_u, self.d_v, self.d_w, self.d_du]
+    }
+}
+
+/// Why the law has no value at a tread state.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum SidewallRangeError {
+    /// A displacement is NaN or infinite.
+    #[error(
+        "the tread displacement (u, v, w, u') = ({u}, {v}, {w}, {du}) is not finite (valid range: finite)",
+        u = fmt_num(.u),
+        v = fmt_num(.v),
+        w = fmt_num(.w),
+        du = fmt_num(.du)
+    )]
+    NonFinite {
+        /// `u`, dimensionless.
+        u: f64,
+        /// `v`, dimensionless.
+        v: f64,
+        /// `w`, dimensionless.
+        w: f64,
+        /// `u'`, dimensionless.
+        du: f64,
+    },
+    /// The tread point is too far from a bead for a circular arc of length `bψ0` (D1.16).
+    #[error(
+        "exact-arcs sidewall law: the tread point (u = {u}, w = {w}) is too far from the bead at y {side} 0: the chord is {ratio} × the fibre length bψ0 (valid range: chord < bψ0, D1.16)",
+        u = fmt_num(.u),
+        w = fmt_num(.w),
+        side = if *.side > 0 { ">" } else { "<" },
+        ratio = fmt_num(.chord_over_length)
+    )]
+    FibreTooShort {
+        /// `u`, dimensionless.
+        u: f64,
+        /// `w`, dimensionless.
+        w: f64,
+        /// `+1`: the bead at `y > 0`; `−1`: the bead at `y < 0`.
+        side: i8,
+        /// Chord bead–tread point over `bψ0` (≥ 1 here).
+        chord_over_length: f64,
+    },
+    /// The tread point is not outside the line of the beads (D1.16).
+    #[error(
+        "exact-arcs sidewall law: the tread point (u = {u}) is not outside the bead radius a + b cos ψ0 (valid range: u > {u_min}, D1.16)",
+        u = fmt_num(.u),
+        u_min = fmt_num(.u_min)
+    )]
+    InsideBeadLine {
+        /// `u`, dimensionless.
+        u: f64,
+        /// `(a + b cos ψ0)/r − 1`, the bead line.
+        u_min: f64,
+    },
+}
+
+/// The exact law cannot use a coefficient override: its second-order part follows from the
+/// torus and the pressure alone.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error(
+    "the exact-arcs sidewall law computes its coefficients from the geometry and the pressure ({implied:?} N·m), but the tyre carries different ones ({given:?} N·m): a `coefficients` override (or the printed reading of (1.12)) cannot be used with sidewall = \"exact-arcs\""
+)]
+pub struct CoefficientsIgnored {
+    /// The coefficients given to the law, `[n0, n1, n2, n3, n12]`, N·m.
+    pub given: [f64; 5],
+    /// The coefficients the law implies, `[n0, n1, n2, n3, n12]`, N·m.
+    pub implied: [f64; 5],
+}
+
+/// The constants of the exact-arcs law of one tyre.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct ExactArcs {
+    section: Section,
+    /// `Q(0, 0)`, m³/rad.
+    q0: f64,
+    /// The coefficients of (1.13) that the law reduces to (consistent reading, D1.8).
+    implied: Coefficients,
+}
+
 /// A sidewall law bound to one tyre: its coefficients (1.13), its torus and its pressure.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct SidewallPotential {
@@ -79,22 +178,43 @@ pub struct SidewallPotential {
     coefficients: Coefficients,
     geometry: TorusGeometry,
     pressure: f64,
+    #[serde(skip)]
+    exact: Option<ExactArcs>,
 }
 
 impl SidewallPotential {
     /// The law `law` for a tyre of torus `geometry` at gauge pressure `pressure` (Pa), whose
     /// second-order coefficients (1.13) are `coefficients` (N·m).
+    ///
+    /// The quadratic law uses `coefficients` alone. The exact-arcs law uses the torus and the
+    /// pressure, and for its `v` terms the coefficients `n2, n12` that they imply
+    /// ([`SidewallPotential::implied_coefficients`]); `coefficients` is then ignored, which
+    /// [`SidewallPotential::check_coefficients`] reports.
     pub fn new(
         law: SidewallLaw,
         coefficients: Coefficients,
         geometry: TorusGeometry,
         pressure: f64,
     ) -> Self {
+        let exact = (law == SidewallLaw::ExactArcs).then(|| {
+            let section = Section::new(&geometry);
+            ExactArcs {
+                section,
+                q0: section.first_moment(0.0, 0.0).map_or(f64::NAN, |q| q.v),
+                implied: coefficients_of(
+                    &geometry,
+                    pressure,
+                    Reading::Consistent,
+                    Method::ClosedForm,
+                ),
+            }
+        });
         Self {
             law,
             coefficients,
             geometry,
             pressure,
+            exact,
         }
     }
 
@@ -103,9 +223,35 @@ impl SidewallPotential {
         self.law
     }
 
-    /// The coefficients of (1.13), N·m.
+    /// The coefficients of (1.13) given to the law, N·m.
     pub fn coefficients(&self) -> &Coefficients {
         &self.coefficients
+    }
+
+    /// The coefficients of (1.13) that the law reduces to at second order, N·m: the given ones
+    /// for the quadratic law; for the exact-arcs law the consistent closed form (D1.8) of its
+    /// torus and pressure (D1.17).
+    pub fn implied_coefficients(&self) -> Coefficients {
+        self.exact.map_or(self.coefficients, |e| e.implied)
+    }
+
+    /// `Err` when the law ignores the coefficients it was given: the exact-arcs law with
+    /// coefficients that differ from [`SidewallPotential::implied_coefficients`] by more than
+    /// 1e-9 of the largest (a `coefficients` override in a tyre file, or the printed reading).
+    /// Callers reject that combination with this message.
+    pub fn check_coefficients(&self) -> Result<(), CoefficientsIgnored> {
+        let given = self.coefficients.to_array();
+        let implied = self.implied_coefficients().to_array();
+        let scale = implied.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        let same = given
+            .iter()
+            .zip(implied)
+            .all(|(g, i)| (g - i).abs() <= 1e-9 * scale);
+        if same {
+            Ok(())
+        } else {
+            Err(CoefficientsIgnored { given, implied })
+        }
     }
 
     /// The torus.
@@ -120,15 +266,109 @@ impl SidewallPotential {
 
     /// The same potential with the law `law`.
     pub fn with_law(self, law: SidewallLaw) -> Self {
-        Self { law, ..self }
+        Self::new(law, self.coefficients, self.geometry, self.pressure)
     }
 
     /// `Π(u, v, w, u')` and its partial derivatives (see [`DensityTerms`]).
+    ///
+    /// The quadratic law is defined everywhere. Outside the range of the exact-arcs law (see
+    /// [`SidewallPotential::try_density`]) this returns [`DensityTerms::OUT_OF_RANGE`] (every
+    /// field `+∞`, never NaN).
     pub fn density(&self, u: f64, v: f64, w: f64, du: f64) -> DensityTerms {
         match self.law {
             SidewallLaw::Quadratic => quadratic_density(&self.coefficients, u, v, w, du),
-            SidewallLaw::ExactArcs => unimplemented!("exact-arcs law: issue 12, item 2"),
+            SidewallLaw::ExactArcs => self
+                .try_density(u, v, w, du)
+                .unwrap_or(DensityTerms::OUT_OF_RANGE),
         }
+    }
+
+    /// `Π(u, v, w, u')` and its partial derivatives, or why the law has none there: a
+    /// displacement that is not finite, or (exact arcs, D1.16) a tread point with no arc of
+    /// length `bψ0` to a bead, or inside the bead line.
+    pub fn try_density(
+        &self,
+        u: f64,
+        v: f64,
+        w: f64,
+        du: f64,
+    ) -> Result<DensityTerms, SidewallRangeError> {
+        if !(u.is_finite() && v.is_finite() && w.is_finite() && du.is_finite()) {
+            return Err(SidewallRangeError::NonFinite { u, v, w, du });
+        }
+        match self.exact {
+            None => Ok(quadratic_density(&self.coefficients, u, v, w, du)),
+            Some(e) => {
+                let q = self.first_moment(&e, u, w)?;
+                let p = self.pressure;
+                let c = &e.implied;
+                // (D1.17): Π = −p[Q(u, w) − Q(0, 0)] + ½n2v² + n12u'v.
+                Ok(DensityTerms {
+                    value: -p * (q.v - e.q0) + 0.5 * c.n2 * v * v + c.n12 * du * v,
+                    d_u: -p * q.g[0],
+                    d_v: c.n2 * v + c.n12 * du,
+                    d_w: -p * q.g[1],
+                    d_du: c.n12 * v,
+                })
+            }
+        }
+    }
+
+    /// The Hessian of `Π` in `(u, v, w, u')`, N·m per radian: analytic for the quadratic law;
+    /// for the exact arcs by forward-mode differentiation of the closed form (D1.15, exact up to
+    /// round-off). Outside the range of the law every entry is `+∞`.
+    pub fn density_hessian(&self, u: f64, v: f64, w: f64, du: f64) -> [[f64; 4]; 4] {
+        self.try_density_hessian(u, v, w, du)
+            .unwrap_or([[f64::INFINITY; 4]; 4])
+    }
+
+    /// [`SidewallPotential::density_hessian`], or why the law has none there.
+    pub fn try_density_hessian(
+        &self,
+        u: f64,
+        v: f64,
+        w: f64,
+        du: f64,
+    ) -> Result<[[f64; 4]; 4], SidewallRangeError> {
+        if !(u.is_finite() && v.is_finite() && w.is_finite() && du.is_finite()) {
+            return Err(SidewallRangeError::NonFinite { u, v, w, du });
+        }
+        let (c, uu, uw, ww) = match self.exact {
+            None => {
+                let c = &self.coefficients;
+                (*c, c.n1, 0.0, c.n3)
+            }
+            Some(e) => {
+                let q = self.first_moment(&e, u, w)?;
+                let p = self.pressure;
+                (e.implied, -p * q.h[0], -p * q.h[1], -p * q.h[2])
+            }
+        };
+        Ok([
+            [uu, 0.0, uw, 0.0],
+            [0.0, c.n2, 0.0, c.n12],
+            [uw, 0.0, ww, 0.0],
+            [0.0, c.n12, 0.0, 0.0],
+        ])
+    }
+
+    /// `Q(u, w)` of the exact section with its derivatives, or the range error.
+    fn first_moment(&self, e: &ExactArcs, u: f64, w: f64) -> Result<Dual, SidewallRangeError> {
+        e.section.first_moment(u, w).map_err(|why| match why {
+            NoSection::ChordTooLong {
+                side,
+                chord_over_length,
+            } => SidewallRangeError::FibreTooShort {
+                u,
+                w,
+                side,
+                chord_over_length,
+            },
+            NoSection::InsideBeadLine { .. } => SidewallRangeError::InsideBeadLine {
+                u,
+                u_min: self.geometry.bead_radius() / self.geometry.tread_radius() - 1.0,
+            },
+        })
     }
 }
 

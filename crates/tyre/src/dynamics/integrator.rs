@@ -80,7 +80,7 @@ impl<'m> Rattle<'m> {
         let dt = self.dt;
         let half = 0.5 * dt;
         if !state.accel_valid {
-            model.accelerations(state, &mut self.u, &mut self.v, &mut self.w);
+            model.accelerations(state, &mut self.u, &mut self.v, &mut self.w)?;
         }
         constraints::links(&state.pos, &mut self.old_links);
         // Kick and drift.
@@ -133,9 +133,9 @@ impl<'m> Rattle<'m> {
             }
         }
         // Second kick and velocity projection.
-        if !model.accelerations(state, &mut self.u, &mut self.v, &mut self.w) {
+        if let Err(e) = model.accelerations(state, &mut self.u, &mut self.v, &mut self.w) {
             state.accel_valid = false;
-            return Err(DynamicsError::NonFinite { time: state.time });
+            return Err(e);
         }
         for j in 0..n {
             for k in 0..3 {

@@ -189,4 +189,15 @@ pub enum DynamicsError {
         /// Time, s.
         time: f64,
     },
+    /// A tread node left the range of the sidewall law (exact arcs: no circular arc of length
+    /// `bψ0` reaches it, D1.16).
+    #[error("tread node {node} at t = {time} s: {reason}", time = fmt_num(.time))]
+    SidewallOutOfRange {
+        /// Time, s.
+        time: f64,
+        /// The node, `0..N`.
+        node: usize,
+        /// What the law says.
+        reason: crate::sidewall_law::SidewallRangeError,
+    },
 }

@@ -5,6 +5,7 @@ use std::f64::consts::{PI, TAU};
 use super::constraints::{self, dot, sub, LinkSolver, Uniform, V3};
 use super::{DiscLoads, DynamicsError};
 use crate::derived::stability;
+use crate::sidewall_law::{DensityTerms, SidewallLaw, SidewallPotential, SidewallRangeError};
 use crate::steady::RollingTyre;
 use crate::stiffness::Coefficients;
 use crate::vec3::cross;
@@ -159,6 +160,7 @@ pub struct RingModel {
     radius: f64,
     rho: f64,
     coefficients: Coefficients,
+    sidewall: SidewallPotential,
     cos: Vec<f64>,
     sin: Vec<f64>,
     m_node: f64,
@@ -220,7 +222,11 @@ impl RingModel {
     /// non-finite or non-positive radius or mass property; [`DynamicsError::InconsistentTyre`]
     /// when `tyre` and `mass` disagree on `ρ` or `m`; [`DynamicsError::NonPositiveDiscProperty`]
     /// when `m ≤ 2πρr`, `J1 ≤ πρr³` or `J2 ≤ 2πρr³`; [`DynamicsError::UnsuitableTyre`] unless
-    /// `n0 < 0` (a tensioned ring) and the complete potential D1.11 is positive definite.
+    /// `n0 < 0` (a tensioned ring) and the complete potential D1.11 is positive definite, or
+    /// when the exact-arcs law would ignore the tyre's coefficients
+    /// ([`SidewallPotential::check_coefficients`]).
+    ///
+    /// The sidewall acts through the tyre's law ([`RollingTyre::sidewall_potential`], D5.4).
     pub fn new(
         tyre: &RollingTyre,
         mass: &MassProperties,
@@ -273,6 +279,12 @@ impl RingModel {
                 ),
             });
         }
+        let sidewall = tyre.sidewall_potential();
+        sidewall
+            .check_coefficients()
+            .map_err(|e| DynamicsError::UnsuitableTyre {
+                reason: e.to_string(),
+            })?;
         let rho = mass.tread_density;
         let rr3 = rho * r.powi(3);
         let parts = [
@@ -304,6 +316,7 @@ impl RingModel {
             radius: r,
             rho,
             coefficients: n,
+            sidewall,
             cos,
             sin,
             m_node: rho * r * h,
@@ -368,6 +381,11 @@ impl RingModel {
     /// The coefficients of (1.13), N·m.
     pub fn coefficients(&self) -> Coefficients {
         self.coefficients
+    }
+
+    /// The sidewall law and its constants.
+    pub fn sidewall(&self) -> &SidewallPotential {
+        &self.sidewall
     }
     /// The applied loads.
     pub fn loads(&self) -> DiscLoads {
@@ -577,7 +595,9 @@ impl RingModel {
     }
 
     /// The discrete potential (D5.4) and, if `grad` is given, `∂V/∂R_j` into it; returns `V`
-    /// (J) and `[∂V/∂X1, ∂V/∂X2, ∂V/∂X3, ∂V/∂β, ∂V/∂θ]`. `u, v, w` are scratch of length N.
+    /// (J) and `[∂V/∂X1, ∂V/∂X2, ∂V/∂X3, ∂V/∂β, ∂V/∂θ]`, or the first node outside the range of
+    /// the sidewall law. `u, v, w` are scratch of length N; they hold the node displacements
+    /// on return, also on error.
     pub(crate) fn potential(
         &self,
         pos: &[V3],
@@ -586,13 +606,116 @@ impl RingModel {
         u: &mut [f64],
         v: &mut [f64],
         w: &mut [f64],
-    ) -> (f64, [f64; 5]) {
+    ) -> Result<(f64, [f64; 5]), (usize, SidewallRangeError)> {
         self.potential_terms::<true>(pos, disc, grad.map(|g| (g, 1.0)), u, v, w)
     }
 
     /// [`RingModel::potential`], with the gradient written times `grad.1` (the accelerations
-    /// take `−1/m_j`) and `V` summed only if `ENERGY` (else 0).
+    /// take `−1/m_j`) and `V` summed only if `ENERGY` (else 0). Dispatches once per call: the
+    /// quadratic law on its own inline path, any other law through its density (D5.4a).
     fn potential_terms<const ENERGY: bool>(
+        &self,
+        pos: &[V3],
+        disc: &DiscState,
+        grad: Option<(&mut [V3], f64)>,
+        u: &mut [f64],
+        v: &mut [f64],
+        w: &mut [f64],
+    ) -> Result<(f64, [f64; 5]), (usize, SidewallRangeError)> {
+        match self.sidewall.law() {
+            SidewallLaw::Quadratic => Ok(self.quadratic_terms::<ENERGY>(pos, disc, grad, u, v, w)),
+            SidewallLaw::ExactArcs => self.law_terms::<ENERGY>(pos, disc, grad, u, v, w),
+        }
+    }
+
+    /// [`RingModel::potential_terms`] through the law's density: `V = hΣΠ(u_j, v_j, w_j, (Du)_j)`
+    /// and its exact gradient (D5.4a), `∂V/∂u_j = h[Π_u − (DΠ_u')]_j`, `∂V/∂v_j = hΠ_v`,
+    /// `∂V/∂w_j = hΠ_w`, assembled as in (D5.4).
+    fn law_terms<const ENERGY: bool>(
+        &self,
+        pos: &[V3],
+        disc: &DiscState,
+        grad: Option<(&mut [V3], f64)>,
+        u: &mut [f64],
+        v: &mut [f64],
+        w: &mut [f64],
+    ) -> Result<(f64, [f64; 5]), (usize, SidewallRangeError)> {
+        let n = self.n;
+        let r = self.radius;
+        let inv_r = 1.0 / r;
+        let h = self.h;
+        let q = rotation(disc.yaw, disc.spin);
+        let (pos, u, v, w) = (&pos[..n], &mut u[..n], &mut v[..n], &mut w[..n]);
+        let (cos, sin) = (&self.cos[..n], &self.sin[..n]);
+        let nodes = u.iter_mut().zip(v.iter_mut()).zip(w.iter_mut());
+        for ((((uj, vj), wj), p), (&cj, &sj)) in nodes.zip(pos).zip(cos.iter().zip(sin)) {
+            let y = mul_t(&q, sub(*p, disc.position));
+            *uj = (y[0] * cj - y[2] * sj) * inv_r - 1.0;
+            *vj = -(y[0] * sj + y[2] * cj) * inv_r;
+            *wj = y[1] * inv_r;
+        }
+        let inv_2h = 0.5 / h;
+        let mut terms = vec![DensityTerms::default(); n];
+        let mut energy = 0.0;
+        for (j, t) in terms.iter_mut().enumerate() {
+            let jm = if j == 0 { n - 1 } else { j - 1 };
+            let jp = if j + 1 == n { 0 } else { j + 1 };
+            let du = (u[jp] - u[jm]) * inv_2h;
+            *t = self
+                .sidewall
+                .try_density(u[j], v[j], w[j], du)
+                .map_err(|e| (j, e))?;
+            if ENERGY {
+                energy += t.value;
+            }
+        }
+        let mut force_sum = [0.0; 3];
+        let mut torque = [0.0; 3];
+        if let Some((g, scale)) = grad {
+            let g = &mut g[..n];
+            for j in 0..n {
+                let jm = if j == 0 { n - 1 } else { j - 1 };
+                let jp = if j + 1 == n { 0 } else { j + 1 };
+                let t = &terms[j];
+                let vu = h * t.d_u - 0.5 * (terms[jp].d_du - terms[jm].d_du);
+                let vv = h * t.d_v;
+                let vw = h * t.d_w;
+                let (cj, sj) = (cos[j], sin[j]);
+                let (uj, vj, wj) = (u[j], v[j], w[j]);
+                let gy = [
+                    (vu * cj - vv * sj) * inv_r,
+                    vw * inv_r,
+                    (-vu * sj - vv * cj) * inv_r,
+                ];
+                let gr = mul(&q, gy);
+                g[j] = [scale * gr[0], scale * gr[1], scale * gr[2]];
+                for k in 0..3 {
+                    force_sum[k] += gr[k];
+                }
+                let y = [
+                    r * ((1.0 + uj) * cj - vj * sj),
+                    r * wj,
+                    r * (-(1.0 + uj) * sj - vj * cj),
+                ];
+                let t = cross(y, gy);
+                for k in 0..3 {
+                    torque[k] += t[k];
+                }
+            }
+        }
+        let (st, ct) = disc.spin.sin_cos();
+        let disc_grad = [
+            -force_sum[0],
+            -force_sum[1],
+            -force_sum[2],
+            st * torque[0] - ct * torque[2],
+            -torque[1],
+        ];
+        Ok((h * energy, disc_grad))
+    }
+
+    /// [`RingModel::potential_terms`] of the quadratic law, (D5.4) with the coefficients inline.
+    fn quadratic_terms<const ENERGY: bool>(
         &self,
         pos: &[V3],
         disc: &DiscState,
@@ -677,18 +800,30 @@ impl RingModel {
         generalized_forces(&self.loads, yaw)
     }
 
-    /// Computes the accelerations of the unconstrained forces into the state's cache; returns
-    /// whether the sidewall's resultants are finite (a non-finite force makes them so).
+    /// Computes the accelerations of the unconstrained forces into the state's cache.
+    ///
+    /// Errors: [`DynamicsError::SidewallOutOfRange`] when a node leaves the range of the sidewall
+    /// law (the cache is then left invalid), [`DynamicsError::NonFinite`] when the sidewall's
+    /// resultants are not finite (a non-finite force makes them so).
     pub(crate) fn accelerations(
         &self,
         state: &mut State,
         u: &mut [f64],
         v: &mut [f64],
         w: &mut [f64],
-    ) -> bool {
+    ) -> Result<(), DynamicsError> {
         let im = -1.0 / self.m_node;
         let accel = Some((state.accel.as_mut_slice(), im));
-        let (_, dg) = self.potential_terms::<false>(&state.pos, &state.disc, accel, u, v, w);
+        let (_, dg) = self
+            .potential_terms::<false>(&state.pos, &state.disc, accel, u, v, w)
+            .map_err(|(node, reason)| {
+                state.accel_valid = false;
+                DynamicsError::SidewallOutOfRange {
+                    time: state.time,
+                    node,
+                    reason,
+                }
+            })?;
         let f = self.applied(state.disc.yaw);
         let inertia = [
             self.disc_mass,
@@ -702,7 +837,11 @@ impl RingModel {
         }
         state.disc_grad = dg;
         state.accel_valid = true;
-        dg.iter().all(|x| x.is_finite())
+        if dg.iter().all(|x| x.is_finite()) {
+            Ok(())
+        } else {
+            Err(DynamicsError::NonFinite { time: state.time })
+        }
     }
 
     fn check_nodes(&self, state: &State) -> Result<(), DynamicsError> {
@@ -717,7 +856,9 @@ impl RingModel {
         }
     }
 
-    /// The discrete potential `V` of (D5.4), J (the pressure and sidewall energy `Π_p`).
+    /// The discrete potential `V` of (D5.4), J (the pressure and sidewall energy `Π_p`): NaN if
+    /// the state has the wrong number of nodes, `+∞` if a node is outside the range of the
+    /// sidewall law (no arc reaches it, D1.16).
     pub fn potential_energy(&self, state: &State) -> f64 {
         let n = state.pos.len();
         let (mut u, mut v, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
@@ -725,25 +866,28 @@ impl RingModel {
             return f64::NAN;
         }
         self.potential(&state.pos, &state.disc, None, &mut u, &mut v, &mut w)
-            .0
+            .map_or(f64::INFINITY, |(energy, _)| energy)
     }
 
     /// `∂V/∂R_j` (N, one per node) and `[∂V/∂X1, ∂V/∂X2, ∂V/∂X3, ∂V/∂β, ∂V/∂θ]` (N, N·m) of the
     /// potential (D5.4): the sidewall forces on the tread (reversed) and their resultants on the
-    /// disc. `None` if the state has the wrong number of nodes.
+    /// disc. `None` if the state has the wrong number of nodes or a node outside the range of
+    /// the sidewall law.
     pub fn potential_gradient(&self, state: &State) -> Option<(Vec<[f64; 3]>, [f64; 5])> {
         self.check_nodes(state).ok()?;
         let n = self.n;
         let (mut u, mut v, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         let mut g = vec![[0.0; 3]; n];
-        let (_, dg) = self.potential(
-            &state.pos,
-            &state.disc,
-            Some(&mut g),
-            &mut u,
-            &mut v,
-            &mut w,
-        );
+        let (_, dg) = self
+            .potential(
+                &state.pos,
+                &state.disc,
+                Some(&mut g),
+                &mut u,
+                &mut v,
+                &mut w,
+            )
+            .ok()?;
         Some((g, dg))
     }
 
@@ -781,7 +925,8 @@ impl RingModel {
         let n = state.pos.len();
         let (mut u, mut v, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         if self.check_nodes(state).is_ok() {
-            self.potential(&state.pos, &state.disc, None, &mut u, &mut v, &mut w);
+            // The displacements are written also when a node is outside the law's range.
+            let _ = self.potential(&state.pos, &state.disc, None, &mut u, &mut v, &mut w);
         }
         TreadSamples {
             phi: (0..n).map(|j| self.h * j as f64).collect(),
@@ -793,13 +938,18 @@ impl RingModel {
 
     /// The link tensions `T_k = 2μ_kℓ0` (N) of the exact motion at `state` (D5.6): the
     /// multipliers of the index-1 form, `J M⁻¹ Jᵀ μ = J M⁻¹ F + 2|Δ̇_k|²`, one cyclic tridiagonal
-    /// solve. Link k joins nodes k and k+1. `None` if the state has the wrong number of nodes.
+    /// solve. Link k joins nodes k and k+1. `None` if the state has the wrong number of nodes or
+    /// a node outside the range of the sidewall law.
     pub fn link_tensions(&self, state: &State) -> Option<Vec<f64>> {
         self.check_nodes(state).ok()?;
         let n = self.n;
         let mut st = state.clone();
         let (mut u, mut v, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-        self.accelerations(&mut st, &mut u, &mut v, &mut w);
+        if let Err(DynamicsError::SidewallOutOfRange { .. }) =
+            self.accelerations(&mut st, &mut u, &mut v, &mut w)
+        {
+            return None;
+        }
         let mut l = vec![[0.0; 3]; n];
         constraints::links(&st.pos, &mut l);
         let rhs: Vec<f64> = (0..n)
@@ -813,5 +963,65 @@ impl RingModel {
         ws.solve_symmetric(&l, Uniform(1.0 / self.m_node), |b| b.copy_from_slice(&rhs));
         let l0 = self.link_length();
         Some(ws.multipliers().iter().map(|mu| 2.0 * mu * l0).collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Tyre;
+    use crate::sidewall::Reading;
+
+    /// D5.4a reduces to D5.4: the generic path through the density, fed the quadratic law, gives
+    /// the inline path's energy and forces to round-off (1e-13 relative; the sums are ordered
+    /// differently, so not bit for bit).
+    #[test]
+    fn the_density_path_of_the_quadratic_law_is_the_inline_path() {
+        let t = Tyre::preset("passenger").unwrap();
+        let model =
+            RingModel::new(&RollingTyre::new(&t, Reading::Consistent), t.mass(), 16).unwrap();
+        let n = model.nodes();
+        let mut f = TreadField::zeros(n);
+        for j in 0..n {
+            let p = model.spacing() * j as f64;
+            f.u[j] = 0.02 * (2.0 * p).sin();
+            f.v[j] = 0.01 * (3.0 * p).cos() + 0.003;
+            f.w[j] = 0.015 * (p + 0.4).cos();
+        }
+        let disc = DiscState {
+            position: [0.01, 0.0, -0.02],
+            yaw: 0.1,
+            spin: 0.5,
+            ..DiscState::default()
+        };
+        let st = model.state_from_tread(disc, &f).unwrap();
+        let (mut u, mut v, mut w) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let (mut g1, mut g2) = (vec![[0.0; 3]; n], vec![[0.0; 3]; n]);
+        let (e1, d1) = model.quadratic_terms::<true>(
+            &st.pos,
+            &st.disc,
+            Some((&mut g1, 1.0)),
+            &mut u,
+            &mut v,
+            &mut w,
+        );
+        let (e2, d2) = model
+            .law_terms::<true>(
+                &st.pos,
+                &st.disc,
+                Some((&mut g2, 1.0)),
+                &mut u,
+                &mut v,
+                &mut w,
+            )
+            .unwrap();
+        let scale = g1.iter().flatten().fold(0.0_f64, |m, x| m.max(x.abs()));
+        assert!((e1 - e2).abs() <= 1e-13 * e1.abs());
+        for (a, b) in g1.iter().flatten().zip(g2.iter().flatten()) {
+            assert!((a - b).abs() <= 1e-13 * scale, "{a} vs {b}");
+        }
+        for (a, b) in d1.iter().zip(d2) {
+            assert!((a - b).abs() <= 1e-13 * scale.max(a.abs()), "{a} vs {b}");
+        }
     }
 }

@@ -75,7 +75,9 @@ impl<'m> RigSim<'m> {
         let model = self.model;
         let st = &mut self.state;
         if !st.accel_valid {
-            model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
+            // A failure here (a node outside the sidewall law's range, a non-finite force)
+            // leaves the cache invalid and is reported by the next step.
+            let _ = model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw);
         }
         debug_assert!({
             let mut fresh = vec![[0.0; 3]; st.pos.len()];

@@ -264,9 +264,9 @@ impl<'m> RigSim<'m> {
             1.0 / dt,
             (&self.mu, 0.5 * dt * dt),
         );
-        if !model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw) {
+        if let Err(e) = model.accelerations(st, &mut self.su, &mut self.sv, &mut self.sw) {
             links(&st.pos, &mut self.links);
-            return Err(DynamicsError::NonFinite { time: st.time });
+            return Err(e);
         }
         self.compute_damping();
         let a1 = self.hub_accelerations(t1);

@@ -8,7 +8,12 @@
 //!   `Π = n0u + ½n1u² + ½n2v² + ½n3w² + n12u'v` (D1.8, D5.4);
 //! * [`SidewallLaw::ExactArcs`]: `−pΔV` with the enclosed volume computed exactly for finite
 //!   tread displacements under the paper's kinematic hypotheses (inextensible meridian
-//!   half-fibres that stay circular arcs between the clamped bead and the displaced tread point).
+//!   half-fibres that stay circular arcs between the clamped bead and the displaced tread point),
+//!   (D1.17): `Π = −p[Q(u, w) − Q(0, 0)] + ½n2v² + n12u'v`, with `Q = ∬ρ dA` of the meridian
+//!   section in closed form (D1.15). Exact for `v = 0`; the `v` terms are kept at second order
+//!   (their cost at finite `v`: D1.18). Defined only where an arc of length `bψ0` reaches the
+//!   tread point (D1.16): [`SidewallPotential::try_density`] says why not; the infallible
+//!   accessors return `+∞` there, never NaN.
 //!
 //! Both the finite-deformation steady solver (`steady`, theory "finite") and the simulator's
 //! ring (`dynamics`, D5.4) evaluate the law through [`SidewallPotential`]; the linear theory sees

@@ -173,16 +173,20 @@ fn exact_law_conserves_energy_like_the_quadratic_law() {
     let steps = 4000;
     let mut errors = Vec::new();
     for law in [SidewallLaw::Quadratic, SidewallLaw::ExactArcs] {
+        let clock = std::time::Instant::now();
         let (e0, err1, drift1, c1) = energy_run(law, n, dt, steps);
+        let seconds = clock.elapsed().as_secs_f64();
         let (_, err2, drift2, c2) = energy_run(law, n, 0.5 * dt, 2 * steps);
         eprintln!(
             "{law}: E0 = {e0:.4} J; max|E − E0|/E0 = {:.3e} (Δt), {:.3e} (Δt/2), ratio {:.3}; \
-             drift {:.1e}, {:.1e} of the error; constraints {c1:.1e}, {c2:.1e}",
+             drift {:.1e}, {:.1e} of the error; constraints {c1:.1e}, {c2:.1e}; \
+             {:.1} µs per step at Δt",
             err1 / e0,
             err2 / e0,
             err1 / err2,
             drift1 / err1,
-            drift2 / err2
+            drift2 / err2,
+            seconds / steps as f64 * 1e6
         );
         assert!(
             (3.5..4.5).contains(&(err1 / err2)),

@@ -28,6 +28,7 @@ pub(super) struct Dual {
 }
 
 impl Dual {
+    #[inline]
     fn constant(v: f64) -> Self {
         Self {
             v,
@@ -37,6 +38,7 @@ impl Dual {
     }
 
     /// `v + slope · (variable k)`.
+    #[inline]
     fn variable(v: f64, k: usize, slope: f64) -> Self {
         let mut g = [0.0; 2];
         g[k] = slope;
@@ -44,6 +46,7 @@ impl Dual {
     }
 
     /// `f(self)` from `f, f', f''` at `self.v` (the chain rule to second order).
+    #[inline]
     fn chain(self, f0: f64, f1: f64, f2: f64) -> Self {
         let g = self.g;
         Self {
@@ -57,34 +60,41 @@ impl Dual {
         }
     }
 
+    #[inline]
     fn recip(self) -> Self {
         let i = 1.0 / self.v;
         self.chain(i, -i * i, 2.0 * i * i * i)
     }
 
+    #[inline]
     fn sqrt(self) -> Self {
         let s = self.v.sqrt();
         self.chain(s, 0.5 / s, -0.25 / (s * self.v))
     }
 
-    fn sin_cos(self) -> (Self, Self) {
-        let (s, c) = self.v.sin_cos();
+    /// `(sin self, cos self)` from `sin, cos` of `self.v`, already known.
+    #[inline]
+    fn sin_cos_from(self, s: f64, c: f64) -> (Self, Self) {
         (self.chain(s, c, -s), self.chain(c, -s, -c))
     }
 
-    /// `x ∈ (0, π)` with `sin x / x = self` (for `0 < self < 1`): Newton in f64, then the
-    /// derivatives by implicit differentiation, `x' = 1/sinc'(x)`, `x'' = −sinc''(x)/sinc'(x)³`.
-    fn inverse_sinc(self, guess: f64) -> Self {
-        let x = inverse_sinc(self.v, guess);
-        let (s, c) = x.sin_cos();
+    /// `x ∈ (0, π)` with `sin x / x = self` (for `0 < self < 1`) and `sin x, cos x`: Halley in
+    /// f64, then the derivatives by implicit differentiation, `x' = 1/sinc'(x)`,
+    /// `x'' = −sinc''(x)/sinc'(x)³`.
+    #[inline]
+    fn inverse_sinc(self, guess: f64) -> (Self, Self, Self) {
+        let (x, s, c) = inverse_sinc(self.v, guess);
         let d1 = (x * c - s) / (x * x);
         let d2 = (2.0 * s - 2.0 * x * c - x * x * s) / (x * x * x);
-        self.chain(x, 1.0 / d1, -d2 / (d1 * d1 * d1))
+        let xd = self.chain(x, 1.0 / d1, -d2 / (d1 * d1 * d1));
+        let (sd, cd) = xd.sin_cos_from(s, c);
+        (xd, sd, cd)
     }
 }
 
 impl Add for Dual {
     type Output = Dual;
+    #[inline]
     fn add(self, o: Dual) -> Dual {
         Dual {
             v: self.v + o.v,
@@ -96,6 +106,7 @@ impl Add for Dual {
 
 impl Sub for Dual {
     type Output = Dual;
+    #[inline]
     fn sub(self, o: Dual) -> Dual {
         self + o * -1.0
     }
@@ -103,6 +114,7 @@ impl Sub for Dual {
 
 impl Mul for Dual {
     type Output = Dual;
+    #[inline]
     fn mul(self, o: Dual) -> Dual {
         let (a, b) = (self, o);
         Dual {
@@ -119,6 +131,7 @@ impl Mul for Dual {
 
 impl Mul<f64> for Dual {
     type Output = Dual;
+    #[inline]
     fn mul(self, k: f64) -> Dual {
         Dual {
             v: self.v * k,
@@ -130,6 +143,7 @@ impl Mul<f64> for Dual {
 
 impl Add<f64> for Dual {
     type Output = Dual;
+    #[inline]
     fn add(self, k: f64) -> Dual {
         Dual {
             v: self.v + k,
@@ -138,32 +152,39 @@ impl Add<f64> for Dual {
     }
 }
 
-/// Solves `sin x / x = s` for `x ∈ (0, π)`, `0 < s < 1`. `sinc` is strictly decreasing there, so
-/// the root is unique. Newton from `guess`, safeguarded by bisection on the bracket; stops at a
-/// step of a few ulps.
-fn inverse_sinc(s: f64, guess: f64) -> f64 {
+/// Solves `sin x / x = s` for `x ∈ (0, π)`, `0 < s < 1`, and returns `(x, sin x, cos x)`.
+/// `sinc` is strictly decreasing there, so the root is unique. Halley's iteration from `guess`
+/// (cubic convergence: from the undeformed half-angle, two or three steps), safeguarded by
+/// bisection on the bracket. A step `δ ≤ 1e-6 x` leaves an error `O(δ³)` below round-off, so it
+/// is the last, and `sin, cos` at the root follow from those at the last iterate by the
+/// rotation by `−δ` (to `O(δ⁴)`), with no further evaluation.
+fn inverse_sinc(s: f64, guess: f64) -> (f64, f64, f64) {
     let (mut lo, mut hi) = (0.0, std::f64::consts::PI);
     let mut x = guess.clamp(1e-3, 3.1);
     for _ in 0..100 {
         let (sx, cx) = x.sin_cos();
-        let gx = sx / x - s;
-        if gx > 0.0 {
+        let g = sx / x - s;
+        let g1 = (x * cx - sx) / (x * x);
+        let g2 = (2.0 * sx - 2.0 * x * cx - x * x * sx) / (x * x * x);
+        let step = g * g1 / (g1 * g1 - 0.5 * g * g2);
+        if step.abs() <= 1e-6 * x {
+            let (cd, sd) = (1.0 - 0.5 * step * step, step * (1.0 - step * step / 6.0));
+            return (x - step, sx * cd - cx * sd, cx * cd + sx * sd);
+        }
+        if g > 0.0 {
             lo = x;
         } else {
             hi = x;
         }
-        let dg = (x * cx - sx) / (x * x);
-        let mut next = x - gx / dg;
-        if !(next > lo && next < hi) {
-            next = 0.5 * (lo + hi);
-        }
-        let step = (next - x).abs();
-        x = next;
-        if step <= 4.0 * f64::EPSILON * x {
-            break;
-        }
+        let next = x - step;
+        x = if next > lo && next < hi {
+            next
+        } else {
+            0.5 * (lo + hi)
+        };
     }
-    x
+    let (sx, cx) = x.sin_cos();
+    (x, sx, cx)
 }
 
 /// Why a tread point has no exact-arcs section.
@@ -235,8 +256,7 @@ impl Section {
                 chord_over_length: ratio.v,
             });
         }
-        let x = ratio.inverse_sinc(self.half_angle);
-        let (s, c) = x.sin_cos();
+        let (x, s, c) = ratio.inverse_sinc(self.half_angle);
         let inv_x2 = (x * x).recip();
         // α = (2x − sin 2x)/(8x²): segment area / L²; β = [⅔ sin³x − (x − sin x cos x) cos x]/(8x³):
         // first moment about the chord / L³.
@@ -278,8 +298,9 @@ mod tests {
         for x in [1e-2, 0.3, 1.0, 2.0, 3.0] {
             let s = f64::sin(x) / x;
             for guess in [0.01, 1.0, 3.0] {
-                let y = inverse_sinc(s, guess);
+                let (y, sy, cy) = inverse_sinc(s, guess);
                 assert!((y - x).abs() <= 1e-13 * x.max(1.0), "{x} from {guess}: {y}");
+                assert!((sy - y.sin()).abs() <= 1e-15 && (cy - y.cos()).abs() <= 1e-15);
             }
         }
     }

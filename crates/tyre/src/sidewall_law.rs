@@ -139,6 +139,22 @@ pub enum SidewallRangeError {
         /// Chord bead–tread point over `bψ0` (≥ 1 here).
         chord_over_length: f64,
     },
+    /// The two half-fibres would meet at the tread point at an interior angle ≤ 0, folding
+    /// onto each other (D1.16).
+    #[error(
+        "exact-arcs sidewall law: at the tread point (u = {u}, w = {w}) the two half-fibres would meet at an interior angle of {angle_deg}° and cross (valid range: > 0°, D1.16)",
+        u = fmt_num(.u),
+        w = fmt_num(.w),
+        angle_deg = fmt_num(.angle.to_degrees())
+    )]
+    FibresFold {
+        /// `u`, dimensionless.
+        u: f64,
+        /// `w`, dimensionless.
+        w: f64,
+        /// The interior angle of the section at the tread point, rad (π on the torus).
+        angle: f64,
+    },
     /// The tread point is not outside the line of the beads (D1.16).
     #[error(
         "exact-arcs sidewall law: the tread point (u = {u}) is not outside the bead radius a + b cos ψ0 (valid range: u > {u_min}, D1.16)",
@@ -369,6 +385,7 @@ impl SidewallPotential {
                 side,
                 chord_over_length,
             },
+            NoSection::FibresFold { angle } => SidewallRangeError::FibresFold { u, w, angle },
             NoSection::InsideBeadLine { .. } => SidewallRangeError::InsideBeadLine {
                 u,
                 u_min: self.geometry.bead_radius() / self.geometry.tread_radius() - 1.0,

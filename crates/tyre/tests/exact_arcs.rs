@@ -165,6 +165,87 @@ fn arc_through(p: P2, q: P2, len: f64) -> (P2, f64, f64, f64) {
     (centre, radius, start, 2.0 * x)
 }
 
+/// `k + 1` points of the arc `(centre, radius, start, turn)`.
+fn polyline(arc: (P2, f64, f64, f64), k: usize) -> Vec<P2> {
+    let (c, r, start, turn) = arc;
+    (0..=k)
+        .map(|i| {
+            let a = start + turn * i as f64 / k as f64;
+            [c[0] + r * a.cos(), c[1] + r * a.sin()]
+        })
+        .collect()
+}
+
+/// Whether the open segments `ab` and `cd` cross.
+fn segments_cross(a: P2, b: P2, c: P2, d: P2) -> bool {
+    let orient =
+        |p: P2, q: P2, r: P2| (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+    orient(a, b, c) * orient(a, b, d) < 0.0 && orient(c, d, a) * orient(c, d, b) < 0.0
+}
+
+/// D1.16: wherever the law has a value, the section it measures is a simple region: the two
+/// half-fibres cross neither each other nor the rim line between the beads (the closing chord
+/// of the section) — the condition on the interior angle at the tread point (D1.16) is what
+/// excludes the fold near the bead line. Checked on a 25 × 25 grid over a box 5 % larger than
+/// the range in u and w for three geometries, with the arcs as polylines of 120 chords.
+#[test]
+fn the_section_is_simple_wherever_the_law_is_defined() {
+    for (g, p) in [
+        passenger(),
+        (geometry(60.0, 5.0), 2.2e5),
+        (geometry(150.0, 1.5), 3.0e5),
+    ] {
+        let (exact, _) = laws(&g, p);
+        let (r, rho_b, hw) = (g.tread_radius(), g.bead_radius(), g.bead_half_width());
+        let len = g.tube_radius() * g.bead_half_angle();
+        let u_min = rho_b / r - 1.0;
+        let u_max = straightening(&g);
+        let x0 = g.tube_radius() * (1.0 - g.bead_half_angle().cos());
+        let w_max = ((len * len - x0 * x0).sqrt() - hw) / r;
+        let mut defined = 0;
+        for i in 0..25 {
+            for j in 0..25 {
+                let u = u_min + (1.05 * u_max - u_min) * (i as f64 + 0.5) / 25.0;
+                let w = 1.05 * w_max * (2.0 * (j as f64 + 0.5) / 25.0 - 1.0);
+                if exact.try_density(u, 0.0, w, 0.0).is_err() {
+                    continue;
+                }
+                defined += 1;
+                let tread = [r * (1.0 + u) - rho_b, r * w];
+                let top = polyline(arc_through(tread, [0.0, hw], len), 120);
+                let bottom = polyline(arc_through([0.0, -hw], tread, len), 120);
+                let rim = ([0.0, -hw], [0.0, hw]);
+                // The chord that ends at a bead touches the rim line there: skip it.
+                for arc in [&top[..top.len() - 1], &bottom[1..]] {
+                    for s in arc.windows(2) {
+                        assert!(
+                            !segments_cross(s[0], s[1], rim.0, rim.1),
+                            "u = {u}, w = {w}: a fibre crosses the rim line"
+                        );
+                    }
+                }
+                for (k, a) in top.windows(2).enumerate() {
+                    for (m, b) in bottom.windows(2).enumerate() {
+                        // The two arcs meet at the tread point: the end chords share it.
+                        if k == 0 && m == bottom.len() - 2 {
+                            continue;
+                        }
+                        assert!(
+                            !segments_cross(a[0], a[1], b[0], b[1]),
+                            "u = {u}, w = {w}: the fibres cross"
+                        );
+                    }
+                }
+            }
+        }
+        eprintln!(
+            "ψ0 = {:.1}°: {defined} of 625 grid states inside the range, all simple",
+            g.bead_half_angle().to_degrees()
+        );
+        assert!(defined > 100);
+    }
+}
+
 /// Tread fields `(u, v, w)` as functions of φ.
 type Field = dyn Fn(f64) -> [f64; 3];
 
@@ -532,7 +613,8 @@ fn exact_law_against_1_13_at_the_deflection_of_4_kn() {
 }
 
 /// Outside its range the law says so: a tread point too far from a bead (no arc of length
-/// bψ0 reaches it) or inside the bead line is an error naming the value and the limit, and the
+/// bψ0 reaches it), where the fibres would fold onto each other, or inside the bead line is an
+/// error naming the value and the limit, and the
 /// infallible accessors give +∞, never NaN.
 #[test]
 fn the_exact_law_names_its_range() {
@@ -548,6 +630,9 @@ fn the_exact_law_names_its_range() {
     let err = exact.try_density(-0.6, 0.0, 0.0, 0.0).unwrap_err();
     assert!(matches!(err, SidewallRangeError::InsideBeadLine { .. }));
     assert!(err.to_string().contains("valid range: u > "), "{err}");
+    let err = exact.try_density(-0.35, 0.0, 0.0, 0.0).unwrap_err();
+    assert!(matches!(err, SidewallRangeError::FibresFold { .. }));
+    assert!(err.to_string().contains("interior angle"), "{err}");
     let err = exact.try_density(0.0, f64::NAN, 0.0, 0.0).unwrap_err();
     assert!(matches!(err, SidewallRangeError::NonFinite { .. }));
     let t = exact.density(0.2, 0.0, 0.0, 0.0);

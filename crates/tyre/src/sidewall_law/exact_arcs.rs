@@ -195,6 +195,9 @@ pub(super) enum NoSection {
     ChordTooLong { side: i8, chord_over_length: f64 },
     /// The tread point is not outside the bead line: `X = r(1 + u) − ρ_b` (m) is given.
     InsideBeadLine { offset: f64 },
+    /// The two fibres meet at the tread point at an interior angle (rad, given) ≤ 0: they
+    /// would cross.
+    FibresFold { angle: f64 },
 }
 
 /// The constants of one torus's section.
@@ -236,8 +239,14 @@ impl Section {
             return Err(NoSection::InsideBeadLine { offset: xt.v });
         }
         let hw = Dual::constant(self.half_width);
-        let top = self.segments(xt, hw - yt, 1)?;
-        let bottom = self.segments(xt, hw + yt, -1)?;
+        let (top, turn_top) = self.segments(xt, hw - yt, 1)?;
+        let (bottom, turn_bottom) = self.segments(xt, hw + yt, -1)?;
+        // The interior angle of the section at the tread point, between the two fibres (π on
+        // the torus): at 0 they are tangent, below they cross (D1.16).
+        let angle = 2.0 * std::f64::consts::PI - turn_top - turn_bottom;
+        if angle.is_nan() || angle <= 0.0 {
+            return Err(NoSection::FibresFold { angle });
+        }
         // Triangle (tread point, both beads): area X·H, first moment ∬X dA = area·X/3.
         let triangle = xt * (xt * (1.0 / 3.0) + self.rho_b) * self.half_width;
         Ok(triangle + top + bottom)
@@ -245,8 +254,10 @@ impl Section {
 
     /// `∬ ρ dA` of the circular segment between the chord from the tread point
     /// `(X, Y)` to the bead `(0, ±H)` and its arc of length `L`, with `h = H ∓ Y` (D1.15):
-    /// `L²α(x)(ρ_b + X/2) + L³β(x) h/c`, `c = √(X² + h²)`, `sin x / x = c/L`.
-    fn segments(&self, xt: Dual, h: Dual, side: i8) -> Result<Dual, NoSection> {
+    /// `L²α(x)(ρ_b + X/2) + L³β(x) h/c`, `c = √(X² + h²)`, `sin x / x = c/L`; with the angle
+    /// `atan2(h, X) + x` between the fibre's tangent at the tread point and the −X direction
+    /// (so the interior angle at the tread point is 2π minus the sum over both fibres).
+    fn segments(&self, xt: Dual, h: Dual, side: i8) -> Result<(Dual, f64), NoSection> {
         let l = self.length;
         let chord = (xt * xt + h * h).sqrt();
         let ratio = chord * (1.0 / l);
@@ -265,7 +276,7 @@ impl Section {
         let beta = (s * s * s * (2.0 / 3.0) - (x - sc) * c) * inv_x2 * x.recip() * 0.125;
         let area_part = alpha * (xt * 0.5 + self.rho_b) * (l * l);
         let moment_part = beta * h * chord.recip() * (l * l * l);
-        Ok(area_part + moment_part)
+        Ok((area_part + moment_part, h.v.atan2(xt.v) + x.v))
     }
 }
 
@@ -338,6 +349,12 @@ mod tests {
             s.first_moment(-0.5, 0.0),
             Err(NoSection::InsideBeadLine { .. })
         ));
+        // Between the fold (u ≈ −0.294) and the bead line (u ≈ −0.393).
+        assert!(matches!(
+            s.first_moment(-0.35, 0.0),
+            Err(NoSection::FibresFold { .. })
+        ));
+        assert!(s.first_moment(-0.29, 0.0).is_ok());
         assert!(matches!(
             s.first_moment(f64::NAN, 0.0),
             Err(NoSection::InsideBeadLine { .. })

@@ -419,6 +419,28 @@ mod tests {
         assert_eq!(SidewallLaw::from_name("cubic"), None);
     }
 
+    /// The mirror `y → −y` maps `w` to `−w` and leaves the tyre as it is: `Π` is even in `w`,
+    /// `Π_w` odd; and `with_law` builds the same law as `new`.
+    #[test]
+    fn exact_law_is_even_in_w() {
+        let tyre = Tyre::preset("passenger").unwrap();
+        let c = tyre.coefficients(Reading::Consistent);
+        let quad =
+            SidewallPotential::new(SidewallLaw::Quadratic, c, *tyre.geometry(), tyre.pressure());
+        let law = quad.with_law(SidewallLaw::ExactArcs);
+        assert_eq!(
+            law,
+            SidewallPotential::new(SidewallLaw::ExactArcs, c, *tyre.geometry(), tyre.pressure())
+        );
+        for (u, v, w, du) in [(-0.08, 0.01, 0.03, 0.02), (0.04, -0.02, 0.1, -0.05)] {
+            let a = law.try_density(u, v, w, du).unwrap();
+            let b = law.try_density(u, v, -w, du).unwrap();
+            assert!((a.value - b.value).abs() <= 1e-12 * a.value.abs());
+            assert!((a.d_u - b.d_u).abs() <= 1e-12 * a.d_u.abs());
+            assert!((a.d_w + b.d_w).abs() <= 1e-12 * a.d_w.abs());
+        }
+    }
+
     #[test]
     fn quadratic_partials_match_finite_differences() {
         let tyre = Tyre::preset("passenger").unwrap();

@@ -173,13 +173,26 @@ pub enum SidewallRangeError {
 /// torus and the pressure alone.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 #[error(
-    "the exact-arcs sidewall law computes its coefficients from the geometry and the pressure ({implied:?} N·m), but the tyre carries different ones ({given:?} N·m): a `coefficients` override (or the printed reading of (1.12)) cannot be used with sidewall = \"exact-arcs\""
+    "the exact-arcs sidewall law computes its coefficients from the geometry and the pressure ({implied}), but the tyre carries different ones ({given}): a `coefficients` override (or the printed reading of (1.12)) cannot be used with sidewall = \"exact-arcs\"",
+    implied = coefficient_list(.implied),
+    given = coefficient_list(.given)
 )]
 pub struct CoefficientsIgnored {
     /// The coefficients given to the law, `[n0, n1, n2, n3, n12]`, N·m.
     pub given: [f64; 5],
     /// The coefficients the law implies, `[n0, n1, n2, n3, n12]`, N·m.
     pub implied: [f64; 5],
+}
+
+/// `n0 = …, n1 = …, n2 = …, n3 = …, n12 = … N·m`, for messages.
+fn coefficient_list(c: &[f64; 5]) -> String {
+    let names = ["n0", "n1", "n2", "n3", "n12"];
+    let parts: Vec<String> = names
+        .iter()
+        .zip(c)
+        .map(|(n, x)| format!("{n} = {}", fmt_num(x)))
+        .collect();
+    format!("{} N·m", parts.join(", "))
 }
 
 /// The constants of the exact-arcs law of one tyre.

@@ -664,7 +664,8 @@ fn the_exact_law_refuses_coefficients_it_would_ignore() {
     for given in [printed, other] {
         let law = SidewallPotential::new(SidewallLaw::ExactArcs, given, g, p);
         let err = law.check_coefficients().unwrap_err();
-        assert!(err.to_string().contains("exact-arcs"), "{err}");
+        let msg = err.to_string();
+        assert!(msg.contains("exact-arcs") && msg.contains("n3 = "), "{msg}");
         assert_eq!(law.implied_coefficients(), c);
         assert!(SidewallPotential::new(SidewallLaw::Quadratic, given, g, p)
             .check_coefficients()

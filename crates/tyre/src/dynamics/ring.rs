@@ -387,6 +387,7 @@ impl RingModel {
     pub fn sidewall(&self) -> &SidewallPotential {
         &self.sidewall
     }
+
     /// The applied loads.
     pub fn loads(&self) -> DiscLoads {
         self.loads

@@ -11,6 +11,7 @@ use std::io::Write;
 
 use tyre::steady::{characteristics_loads, characteristics_row, RollingTyre};
 use tyre::Reading;
+use tyre_output::table::characteristics::LoadFailure;
 use tyre_output::text::{model_line, value as quote};
 
 use crate::cli::CharacteristicsArgs;
@@ -61,7 +62,7 @@ pub fn run(args: &CharacteristicsArgs) -> Result<(), Failure> {
     let results: Vec<_> = rows
         .iter()
         .zip(&loads)
-        .map(|(r, &p)| r.as_ref().map_err(|e| (p, e.to_string())))
+        .map(|(r, &p)| r.as_ref().map_err(|e| LoadFailure::new(p, e)))
         .collect();
     let mut out = std::io::stdout().lock();
     if args.json {
@@ -87,19 +88,35 @@ pub fn run(args: &CharacteristicsArgs) -> Result<(), Failure> {
         out.write_all(table.as_bytes())?;
     }
     out.flush()?;
-    let failed: Vec<String> = results
-        .iter()
-        .filter_map(|r| r.as_ref().err())
-        .map(|(p, _)| quote(*p))
-        .collect();
-    if failed.is_empty() {
-        Ok(())
-    } else {
+    // A failed solve fails the command; a load beyond the theory's hypotheses fails it only
+    // when the user asked for it (`--loads`) or no load has characteristics: the default span
+    // (0.25–2× nominal) may reach past what the theory describes, and the table says so.
+    let loads_failing = |beyond: bool| -> Vec<String> {
+        results
+            .iter()
+            .filter_map(|r| r.as_ref().err())
+            .filter(|f| f.beyond_theory == beyond)
+            .map(|f| quote(f.load))
+            .collect()
+    };
+    let failed = loads_failing(false);
+    let beyond = loads_failing(true);
+    let none_computed = results.iter().all(|r| r.is_err());
+    if !failed.is_empty() {
         Err(Failure::Other(anyhow::anyhow!(
             "the steady state failed at {} of {} loads (P = {} N; rows marked FAILED)",
             failed.len(),
             loads.len(),
             failed.join(", ")
         )))
+    } else if !beyond.is_empty() && (args.loads.is_some() || none_computed) {
+        Err(Failure::Usage(format!(
+            "{} of {} loads lie beyond the hypotheses of the theory (P = {} N; rows marked BEYOND)",
+            beyond.len(),
+            loads.len(),
+            beyond.join(", ")
+        )))
+    } else {
+        Ok(())
     }
 }

@@ -37,7 +37,11 @@ pub struct CharacteristicsJson<'a> {
 #[serde(untagged)]
 enum Entry<'a> {
     Row(RowJson<'a>),
-    Failed { load_n: f64, error: &'a str },
+    Failed {
+        load_n: f64,
+        error: &'a str,
+        beyond_hypotheses: bool,
+    },
 }
 
 /// The JSON object of `tyre characteristics --json` for `rows` of `tyre` under `reading`, in
@@ -62,15 +66,16 @@ pub fn characteristics_with_failures<'a>(
     tyre: &'a Tyre,
     reading: Reading,
     theory: Theory,
-    results: &'a [Result<&'a CharacteristicsRow, (f64, String)>],
+    results: &'a [crate::table::characteristics::LoadResult<'a>],
 ) -> CharacteristicsJson<'a> {
     let rows = results
         .iter()
         .map(|r| match r {
             Ok(r) => Entry::Row(row_json(r)),
-            Err((load, error)) => Entry::Failed {
-                load_n: *load,
-                error,
+            Err(f) => Entry::Failed {
+                load_n: f.load,
+                error: &f.reason,
+                beyond_hypotheses: f.beyond_theory,
             },
         })
         .collect();

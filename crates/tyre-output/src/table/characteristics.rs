@@ -11,11 +11,35 @@ pub fn characteristics(rows: &[CharacteristicsRow], heading: &str) -> String {
     characteristics_with_failures(&rows, heading)
 }
 
-/// The characteristics at one load, or the load (N) and why its steady state failed.
-pub type LoadResult<'a> = Result<&'a CharacteristicsRow, (f64, String)>;
+/// The characteristics at one load, or why there are none.
+pub type LoadResult<'a> = Result<&'a CharacteristicsRow, LoadFailure>;
 
-/// The table of `results` in their order, under `heading`: as [`characteristics`], a failed
-/// load keeping its row (`FAILED` in the validity column) with the reason listed below.
+/// A load without characteristics.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LoadFailure {
+    /// `P`, N.
+    pub load: f64,
+    /// Why, in the library's words.
+    pub reason: String,
+    /// Whether the load lies beyond the hypotheses of the theory (a state the theory does not
+    /// describe, such as a tread that has lost its tension), rather than a failed solve.
+    pub beyond_theory: bool,
+}
+
+impl LoadFailure {
+    /// The failure of the steady state at `load` (N) with `error`.
+    pub fn new(load: f64, error: &SteadyError) -> Self {
+        Self {
+            load,
+            reason: error.to_string(),
+            beyond_theory: matches!(error, SteadyError::BeyondHypotheses { .. }),
+        }
+    }
+}
+
+/// The table of `results` in their order, under `heading`: as [`characteristics`], a load
+/// without characteristics keeping its row (`BEYOND` in the validity column when it lies beyond
+/// the theory's hypotheses, `FAILED` when the solve failed) with the reason listed below.
 pub fn characteristics_with_failures(results: &[LoadResult], heading: &str) -> String {
     let rows: Vec<&CharacteristicsRow> = results
         .iter()
@@ -25,7 +49,7 @@ pub fn characteristics_with_failures(results: &[LoadResult], heading: &str) -> S
         "{heading} (straight rolling, F1 = 0, forward; derivative at ε = 0)"
     ));
     t.row([
-        "P", "C_Fα", "C_Fα", "C_Mα", "trail", "σ_relax", "contact", "k_z", "r·d2", "linear",
+        "P", "C_Fα", "C_Fα", "C_Mα", "trail", "σ_relax", "contact", "k_z", "r·d2", "",
     ]);
     t.row([
         "N", "N/rad", "N/deg", "N·m/rad", "mm", "mm", "mm", "N/mm", "mm", "validity",
@@ -33,10 +57,10 @@ pub fn characteristics_with_failures(results: &[LoadResult], heading: &str) -> S
     for result in results {
         let r = match result {
             Ok(r) => r,
-            Err((load, _)) => {
-                let mut cells = vec![num(*load, SIG_COLUMNS)];
+            Err(f) => {
+                let mut cells = vec![num(f.load, SIG_COLUMNS)];
                 cells.extend(std::iter::repeat("—".to_string()).take(8));
-                cells.push("FAILED".into());
+                cells.push(if f.beyond_theory { "BEYOND" } else { "FAILED" }.into());
                 t.row(cells);
                 continue;
             }
@@ -63,24 +87,43 @@ pub fn characteristics_with_failures(results: &[LoadResult], heading: &str) -> S
     out.push_str(
         "  C_Fα = ∂F2/∂ε, C_Mα = −∂M3/∂ε (aligning > 0), trail = C_Mα/C_Fα, σ_relax = relaxation length,\n  contact = r(α2 − α1), k_z = ∂P/∂(r·d2) vertical stiffness, r·d2 = deflection.\n",
     );
-    let failed: Vec<_> = results.iter().filter_map(|r| r.as_ref().err()).collect();
-    if !failed.is_empty() {
-        out.push_str(&format!(
+    let failures = |beyond: bool| -> Vec<&LoadFailure> {
+        results
+            .iter()
+            .filter_map(|r| r.as_ref().err())
+            .filter(|f| f.beyond_theory == beyond)
+            .collect()
+    };
+    for (failed, what) in [
+        (
+            failures(true),
+            "NOTE: {} of {} loads lie beyond the theory's hypotheses:\n",
+        ),
+        (
+            failures(false),
             "ERROR: the steady state failed at {} of {} loads:\n",
-            failed.len(),
-            results.len()
+        ),
+    ] {
+        if failed.is_empty() {
+            continue;
+        }
+        out.push_str(&what.replacen("{}", &failed.len().to_string(), 1).replacen(
+            "{}",
+            &results.len().to_string(),
+            1,
         ));
-        for (load, reason) in &failed {
+        for f in failed {
             out.push_str(&format!(
-                "  ! P = {} N: {reason}\n",
-                num(*load, SIG_COLUMNS)
+                "  ! P = {} N: {}\n",
+                num(f.load, SIG_COLUMNS),
+                f.reason
             ));
         }
     }
     let outside: Vec<_> = rows.iter().filter(|r| !r.warnings.is_empty()).collect();
     if !outside.is_empty() {
         out.push_str(&format!(
-            "WARNING: {} of {} loads are outside the linear theory's validity (warnings of the exact state at ε = {VALIDITY_SLIP_ANGLE_DEG}°):\n",
+            "WARNING: {} of {} loads are outside the theory's validity (warnings of the state at ε = {VALIDITY_SLIP_ANGLE_DEG}°):\n",
             outside.len(),
             rows.len()
         ));
@@ -125,7 +168,7 @@ pub fn nominal_load_section(
     match row {
         Ok(r) => {
             let mut s = characteristics(std::slice::from_ref(r), &heading);
-            s.push_str("  The linear theory's validity is limited to small loads (docs/derivation-steady.md D3.15).\n  Other loads: `tyre characteristics [--loads P1,P2,...]`; other theories: `--theory finite|linear`.\n");
+            s.push_str("  Other loads: `tyre characteristics [--loads P1,P2,...]`; other theories: `--theory finite|linear`.\n");
             s
         }
         Err(e) => format!("{heading}\n  not available: {e}\n"),

@@ -7,7 +7,7 @@ use super::SteadyMethod;
 /// The steady method used when none is chosen: the command line's `--theory` and `--method`
 /// default to it. [`SteadyMethod::Exact`] (the linear theory's problem E) until the finite
 /// theory passes its checks; then [`SteadyMethod::Finite`].
-pub const DEFAULT_METHOD: SteadyMethod = SteadyMethod::Exact;
+pub const DEFAULT_METHOD: SteadyMethod = SteadyMethod::Finite;
 
 /// Default speed `c` of the wheel centre, m/s (the steady state's geometry and loads do not
 /// depend on it, D3.14; the edge reactions do).

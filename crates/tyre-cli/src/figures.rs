@@ -18,7 +18,8 @@ use std::f64::consts::TAU;
 use clap::ValueEnum as _;
 use tyre::dynamics::final_point;
 use tyre::steady::{
-    self, load_span, OperatingPoint, RollingTyre, SteadyMethod, SteadyState, DEFAULT_SPEED,
+    self, load_span, OperatingPoint, RollingTyre, SteadyError, SteadyMethod, SteadyState,
+    DEFAULT_SPEED,
 };
 use tyre::stretched_string::StretchedString;
 use tyre::Tyre;
@@ -256,6 +257,7 @@ fn lateral_force(
             "lateral-force is drawn for straight rolling: --path-radius does not apply".into(),
         ));
     }
+    let defaulted = args.loads.is_none() && args.load.is_none();
     let loads = match (&args.loads, args.load) {
         (Some(_), Some(_)) => {
             return Err(Failure::Usage(
@@ -294,8 +296,16 @@ fn lateral_force(
     }
     let mut curves = Vec::new();
     for &p in &loads {
-        // The string uses the model's own contact half-length a at this load (ε = 0).
-        let reference = steady::solve(rolling, &point(args, p, 0.0)?, method)?;
+        // The string uses the model's own contact half-length a at this load (ε = 0). A default
+        // load beyond the theory's hypotheses (0.25–2× nominal may reach past them) is left out
+        // with a note; a load the user asked for is an error.
+        let reference = match steady::solve(rolling, &point(args, p, 0.0)?, method) {
+            Err(e @ SteadyError::BeyondHypotheses { .. }) if defaulted => {
+                eprintln!("note: the curve at P = {} N is not drawn: {e}", num(p, 6));
+                continue;
+            }
+            other => other?,
+        };
         let string =
             StretchedString::of_tyre(rolling, 0.5 * reference.contact_length).map_err(|e| {
                 Failure::Other(anyhow::Error::new(e).context("the stretched string of this tyre"))
@@ -311,14 +321,34 @@ fn lateral_force(
             outside_validity: !reference.warnings.is_empty(),
         };
         for &e in &eps {
-            let s = steady::solve(rolling, &point(args, p, e)?, method)?;
-            c.outside_validity |= !s.warnings.is_empty();
-            c.f2.push(s.loads.f2);
-            c.m3.push(s.loads.m3);
+            // A slip angle beyond the theory's hypotheses leaves a gap in the curve.
+            match steady::solve(rolling, &point(args, p, e)?, method) {
+                Ok(s) => {
+                    c.outside_validity |= !s.warnings.is_empty();
+                    c.f2.push(s.loads.f2);
+                    c.m3.push(s.loads.m3);
+                }
+                Err(SteadyError::BeyondHypotheses { .. }) => {
+                    c.outside_validity = true;
+                    c.f2.push(f64::NAN);
+                    c.m3.push(f64::NAN);
+                }
+                Err(e) => return Err(e.into()),
+            }
             c.string_f2.push(cf * e.to_radians());
             c.string_m3.push(-cm * e.to_radians());
         }
         curves.push(c);
+    }
+    if curves.is_empty() {
+        return Err(Failure::Usage(format!(
+            "no load of {} N lies within the theory's hypotheses",
+            loads
+                .iter()
+                .map(|p| num(*p, 6))
+                .collect::<Vec<_>>()
+                .join(", ")
+        )));
     }
     Ok(LateralForce {
         title: format!(
@@ -356,6 +386,26 @@ fn load_sweep(
     loads.dedup();
     let eps = args.slip_angle_deg.unwrap_or(defaults::SLIP_ANGLE_DEG);
     let template = point(args, loads[0], eps)?;
+    // The default axis (0.25–2× nominal) may reach past the theory's hypotheses: it ends at the
+    // last load the theory describes, with a note.
+    if args.loads.is_none() {
+        while let Some(&top) = loads.last() {
+            match steady::solve(
+                rolling,
+                &OperatingPoint {
+                    load: top,
+                    ..template
+                },
+                method,
+            ) {
+                Err(e @ SteadyError::BeyondHypotheses { .. }) if loads.len() > 2 => {
+                    eprintln!("note: the load axis ends below P = {} N: {e}", num(top, 6));
+                    loads.pop();
+                }
+                _ => break,
+            }
+        }
+    }
     let points = steady::load_sweep(rolling, &template, &loads, method)?
         .iter()
         .map(LoadPoint::from)

@@ -147,13 +147,20 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
 
     // Characteristics: the rows of `tyre characteristics --json`.
     let ch = json_of(tyre().args(["characteristics", "--preset", "passenger", "--json"]));
-    let want_rows = ch["rows"].as_array().unwrap();
+    let all_rows = ch["rows"].as_array().unwrap();
+    assert_eq!(all_rows.len(), tyre::steady::CHARACTERISTICS_LOAD_COUNT);
+    // Loads beyond the theory's hypotheses are listed under the table, not in it.
+    let (beyond, want_rows): (Vec<&Value>, Vec<&Value>) =
+        all_rows.iter().partition(|r| r.get("error").is_some());
+    let listed = doc
+        .select(&sel("#characteristics-beyond + ul li[data-load]"))
+        .count();
+    assert_eq!(listed, beyond.len());
     let rows: Vec<_> = doc
         .select(&sel("#characteristics-table tr[data-load]"))
         .collect();
     assert_eq!(rows.len(), want_rows.len());
-    assert_eq!(rows.len(), tyre::steady::CHARACTERISTICS_LOAD_COUNT);
-    for (row, want) in rows.iter().zip(want_rows) {
+    for (row, want) in rows.iter().zip(want_rows.iter().copied()) {
         let cells: Vec<_> = row.select(&sel("td[data-key]")).collect();
         assert_eq!(cells.len(), 10);
         for c in &cells {
@@ -198,7 +205,22 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
         polylines(f)
     };
     let lf = svg("plot-lateral-force");
-    for c in [C0, C1, C2] {
+    // The curves at 0.25, 1 and 2 × nominal, but for a load beyond the theory's hypotheses (one of
+    // the characteristics loads marked so above).
+    let beyond_loads: Vec<f64> = beyond
+        .iter()
+        .map(|r| r["load_n"].as_f64().unwrap())
+        .collect();
+    let nominal = tyre::Tyre::preset("passenger")
+        .unwrap()
+        .nominal_load()
+        .unwrap();
+    let curves = [0.25, 1.0, 2.0]
+        .iter()
+        .filter(|k| !beyond_loads.iter().any(|p| same(*p, *k * nominal)))
+        .count();
+    assert!(curves >= 2, "{beyond_loads:?}");
+    for c in [C0, C1, C2].into_iter().take(curves) {
         assert_eq!(
             long_lines(&lf, c, 41),
             2,
@@ -211,7 +233,8 @@ fn report_page_has_the_numbers_plots_errata_and_model() {
     }
     let load = svg("plot-load");
     for c in [C0, C1, C2] {
-        assert_eq!(long_lines(&load, c, 40), 1, "load: {c}");
+        // 40 loads over 0.25–2 × nominal, the axis ending at the theory's last load.
+        assert_eq!(long_lines(&load, c, 30), 1, "load: {c}");
     }
     let shape = svg("plot-tread-shape");
     for c in [C0, C1, C2] {

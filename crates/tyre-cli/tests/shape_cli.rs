@@ -172,8 +172,8 @@ fn check_glb(scale: Option<&str>) {
                     .iter()
                     .map(|q| q[c])
                     .fold(f32::NEG_INFINITY, f32::max);
-                assert_eq!(min[c], f64::from(lo));
-                assert_eq!(max[c], f64::from(hi));
+                assert_eq!(min[c] as f32, lo, "serde_json parses to within one f64 ulp");
+                assert_eq!(max[c] as f32, hi);
             }
             // Normals are unit vectors.
             for v in reader.read_normals().unwrap() {

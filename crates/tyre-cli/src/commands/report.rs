@@ -13,12 +13,13 @@ use tyre::coefficient_report::CoefficientReport;
 use tyre::dynamics::DEFAULT_NODES;
 use tyre::mesh;
 use tyre::steady::{
-    self, characteristics_loads, characteristics_row, validity_limit, RollingTyre, SteadyMethod,
-    DEFAULT_SPEED,
+    self, characteristics_loads, characteristics_row, validity_limit, RollingTyre, SteadyError,
+    SteadyMethod, DEFAULT_SPEED,
 };
 use tyre::{Reading, Sidewall, Tyre};
 use tyre_output::export::glb;
 use tyre_output::report::{self, errata, Model, Page, Plot};
+use tyre_output::table::characteristics::LoadFailure;
 use tyre_output::text::{model_line, num, warning_line};
 
 use crate::cli::{PlotArgs, PlotKind, PointArgs, ReportArgs, ScenarioArgs};
@@ -256,11 +257,26 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
     };
     let reading = Reading::from(args.tyre.reading);
     let rolling = RollingTyre::new(&tyre, reading);
-    let characteristics = loads
-        .iter()
-        .map(|&p| characteristics_row(&rolling, p, method))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(|e| e.to_string());
+    // A default load beyond the theory's hypotheses (0.25–2× nominal may reach past them) is
+    // listed under the table; any other failure replaces the table by its reason.
+    let mut characteristics_beyond = Vec::new();
+    let mut rows = Vec::new();
+    let mut failure = None;
+    for &p in &loads {
+        match characteristics_row(&rolling, p, method) {
+            Ok(row) => rows.push(row),
+            Err(e @ SteadyError::BeyondHypotheses { .. }) => {
+                characteristics_beyond.push(LoadFailure::new(p, &e))
+            }
+            Err(e) => {
+                failure.get_or_insert(e.to_string());
+            }
+        }
+    }
+    let characteristics = match failure {
+        None => Ok(rows),
+        Some(e) => Err(e),
+    };
     // The validity limit is searched over the table's range of loads.
     let validity_search_max = loads.last().copied().unwrap_or(nominal);
     let validity_limit = validity_limit(&rolling, validity_search_max).map_err(|e| e.to_string());
@@ -275,6 +291,7 @@ pub fn run(args: &ReportArgs) -> Result<(), Failure> {
         coeffs_json,
         model_line,
         characteristics,
+        characteristics_beyond,
         validity_limit,
         validity_search_max,
         plots,

@@ -75,6 +75,9 @@ pub struct Page<'a> {
     pub model_line: String,
     /// Characteristics against load, or why they are missing.
     pub characteristics: Result<Vec<CharacteristicsRow>, String>,
+    /// The loads of the characteristics table that lie beyond the theory's hypotheses (left out
+    /// of the table, listed under it).
+    pub characteristics_beyond: Vec<crate::table::characteristics::LoadFailure>,
     /// Where this tyre leaves the linear validity ([`tyre::steady::validity_limit`] up to
     /// [`Page::validity_search_max`]; `None`: not up to there), or why it is not known.
     pub validity_limit: Result<Option<ValidityLimit>, String>,
@@ -268,7 +271,7 @@ fn validity(o: &mut String, page: &Page<'_>) {
             let _ = writeln!(
                 o,
                 "<p id=\"validity-summary\">Of the {} loads of the characteristics table, {} \
-                 {} outside the linear validity (warnings of the exact steady state at ε = {}°){}</p>",
+                 {} outside the validity of the theory (warnings of the steady state at ε = {}°){}</p>",
                 rows.len(),
                 outside.len(),
                 if outside.len() == 1 { "is" } else { "are" },
@@ -564,9 +567,9 @@ fn characteristics(o: &mut String, page: &Page<'_>) {
                 "<p>Straight rolling, F1 = 0, forward; derivatives at ε = 0 \
                  (<code>tyre::steady::characteristics</code>, as <code>tyre characteristics</code>). \
                  C_Fα = ∂F2/∂ε, C_Mα = −∂M3/∂ε, trail = C_Mα/C_Fα, k_z = ∂P/∂(r·d2). The last column \
-                 flags loads outside the linear validity (exact state at ε = {VALIDITY_SLIP_ANGLE_DEG}°).</p>"
+                 flags loads outside the validity of the theory (its warnings at ε = {VALIDITY_SLIP_ANGLE_DEG}°).</p>"
             );
-            o.push_str("<table id=\"characteristics-table\">\n<tr><th>P (N)</th><th>C_Fα (N/rad)</th><th>C_Fα (N/deg)</th><th>C_Mα (N·m/rad)</th><th>trail (mm)</th><th>σ_relax (mm)</th><th>contact (mm)</th><th>k_z (N/mm)</th><th>r·d2 (mm)</th><th>linear validity</th></tr>\n");
+            o.push_str("<table id=\"characteristics-table\">\n<tr><th>P (N)</th><th>C_Fα (N/rad)</th><th>C_Fα (N/deg)</th><th>C_Mα (N·m/rad)</th><th>trail (mm)</th><th>σ_relax (mm)</th><th>contact (mm)</th><th>k_z (N/mm)</th><th>r·d2 (mm)</th><th>validity</th></tr>\n");
             for r in rows {
                 let c = &r.characteristics;
                 let _ = write!(
@@ -610,6 +613,19 @@ fn characteristics(o: &mut String, page: &Page<'_>) {
                 );
             }
             o.push_str("</table>\n");
+            if !page.characteristics_beyond.is_empty() {
+                o.push_str("<p id=\"characteristics-beyond\">Beyond the theory's hypotheses, left out of the table:</p>\n<ul>\n");
+                for f in &page.characteristics_beyond {
+                    let _ = writeln!(
+                        o,
+                        "<li data-load=\"{}\">P = {} N: {}</li>",
+                        f.load,
+                        num(f.load, SIG),
+                        esc(&f.reason)
+                    );
+                }
+                o.push_str("</ul>\n");
+            }
         }
         Err(e) => {
             let _ = writeln!(o, "<p>Not available: {}</p>", esc(e));

@@ -109,11 +109,12 @@ fn mean_last(s: &[Sample], period: f64, k: usize, f: impl Fn(&Sample) -> f64) ->
 fn constant_state_stays_near_the_steady_state() {
     // Started in the steady state at 300 N, ε = 1°, 20 m/s, under load control, the rolling
     // wheel stays there up to the discretisation error. Measured over the last 60 node passages
-    // of 0.15 s: F2 = 69.454 N at N = 64 and 68.201 N at N = 128 against the steady 72.331 N
-    // (F2/F2_steady = 0.9602 and 0.9429); M3 negative (aligning); one touchdown and one release
+    // of 0.15 s: F2 = 69.516 N at N = 64 and 67.998 N at N = 128 against the linear theory's
+    // steady 72.331 N (F2/F2_steady = 0.9611 and 0.9401; the finite theory's, which the run
+    // starts from, is 67.59 N, D5.28); M3 negative (aligning); one touchdown and one release
     // per passage.
     let mut ratios = Vec::new();
-    for (n, published) in [(64, 69.454), (128, 68.201)] {
+    for (n, published) in [(64, 69.516), (128, 67.998)] {
         let sim = builtin("constant", n, Some(0.15));
         let r = &sim.runs[0];
         let s = &r.samples;
@@ -142,10 +143,11 @@ fn constant_state_stays_near_the_steady_state() {
         assert!((st.loads.f2 - 72.331).abs() <= 5e-4, "{}", st.loads.f2);
         ratios.push(f2 / st.loads.f2);
     }
-    // Within 10 % at N = 64 and 128 (measured −4.0 % and −5.7 %: with one to three nodes in
-    // the contact the difference is not yet monotonic in N; check 1 is in dynamics_contact.rs).
+    // Within 10 % at N = 64 and 128 (measured −3.9 % and −6.0 % from the linear theory, most of
+    // it the linear theory's own error at 300 N; check 1 is in dynamics_contact.rs, the finite
+    // theory against the rig in finite_vs_rig.rs).
     assert!(ratios.iter().all(|r| (r - 1.0).abs() < 0.1), "{ratios:?}");
-    for (r, published) in ratios.iter().zip([-4.0, -5.7]) {
+    for (r, published) in ratios.iter().zip([-3.9, -6.0]) {
         assert!((100.0 * (r - 1.0) - published).abs() <= 0.05, "{ratios:?}");
     }
 }
@@ -155,8 +157,9 @@ fn slip_step_relaxes_to_the_constant_state() {
     // ε steps from 0 to 1° (over 1 mm of travel, at t = 0.01 s) at 2 m/s and 300 N. The
     // passage-averaged F2 rises from 0 to the F2 of the model's own constant state at ε = 1°
     // (run here from the steady state) over the relaxation length. N = 128: at N = 64 the
-    // 60 mm contact holds only two nodes. Measured: end F2 67.80 N against the constant state's
-    // 67.80 N (6.26 % below the steady solver's 72.33 N: the N = 128 error); F2 reaches 63 % of
+    // 60 mm contact holds only two nodes. Measured: end F2 67.88 N against the constant state's
+    // 67.88 N (6.16 % below the linear steady solver's 72.33 N: mostly the linear theory's own
+    // error at 300 N, D5.28); F2 reaches 63 % of
     // its final value after 100.0 mm of travel (passage means, so to within a passage of
     // 7.7 mm of travel; stretched string: 86.3 mm, script L).
     let n = 128;
@@ -176,12 +179,12 @@ fn slip_step_relaxes_to_the_constant_state() {
         .all(|x| x.loads.f2.abs() < 0.5));
     assert!((f_end / f_constant - 1.0).abs() < 0.01);
     assert!((f_end / steady - 1.0).abs() < 0.2);
-    assert!((f_end - 67.802).abs() <= 5e-4, "end F2 {f_end} N");
+    assert!((f_end - 67.876).abs() <= 5e-4, "end F2 {f_end} N");
     assert!(
-        (f_constant - 67.801).abs() <= 5e-4,
+        (f_constant - 67.880).abs() <= 5e-4,
         "constant {f_constant} N"
     );
-    assert!((100.0 * (f_end / steady - 1.0) + 6.26).abs() <= 0.005);
+    assert!((100.0 * (f_end / steady - 1.0) + 6.16).abs() <= 0.005);
     // Passage means after the step: a small dip, then a rise without setbacks larger than
     // 6 % of the final value (measured 2.6 %), to the end value.
     let t_step = 0.01025;
@@ -240,7 +243,7 @@ fn curve_entry_follows_the_path_and_builds_the_circle_force() {
     // then the heading χ = β + ε equals ∫cκ dt to round-off (with the default step a breakpoint
     // inside a step costs up to Δ(cκ̇) dt²/8 ≈ 6e-8 rad). F2 is 0 on the straight and ends at
     // the steady F2 on the circle R = 30 m (69.50 N, mostly the centripetal force m c²/R =
-    // 66.7 N of the wheel); measured 69.12 N (−0.5 %) at N = 64.
+    // 66.7 N of the wheel); measured 69.08 N (−0.6 %) at N = 64.
     let n = 64;
     let sim = run(
         &Scenario::builtin("curve-entry").unwrap(),
@@ -285,8 +288,8 @@ fn curve_entry_follows_the_path_and_builds_the_circle_force() {
     assert!(straight.abs() < 0.5);
     assert!(circle.loads.f2 > 60.0);
     assert!((end / circle.loads.f2 - 1.0).abs() < 0.03);
-    // Measured: 69.075 N against the steady circle's 69.496 N (−0.61 %).
-    assert!((end - 69.075).abs() <= 5e-4, "end F2 {end} N");
+    // Measured: 69.076 N against the steady circle's 69.496 N (−0.61 %).
+    assert!((end - 69.076).abs() <= 5e-4, "end F2 {end} N");
     assert!((circle.loads.f2 - 69.496).abs() <= 5e-4);
 }
 
@@ -397,8 +400,8 @@ fn sine_steer_lags_like_the_stretched_string() {
     assert!((p.phase_deg + 28.1).abs() < 1.0, "{}", p.phase_deg);
     assert!((p.gain / static_gain - 0.942).abs() < 0.005);
     assert!((p.phase_deg + 27.33).abs() <= 5e-3, "{}", p.phase_deg);
-    assert!((p.gain / static_gain - 0.9445).abs() <= 5e-5);
-    assert!((p.gain_ratio - 0.8716).abs() <= 5e-5, "{}", p.gain_ratio);
+    assert!((p.gain / static_gain - 0.9440).abs() <= 5e-5);
+    assert!((p.gain_ratio - 0.8715).abs() <= 5e-5, "{}", p.gain_ratio);
     assert!(p.f2_mean.abs() < 1.0);
 }
 
@@ -444,10 +447,20 @@ fn snapshots_and_progress() {
             } else if z < 0.0 {
                 // Only the two free nodes behind the trailing edge may dip below the plane, by
                 // O(h²) (they are not captured: D5.15b releases them with the load still
-                // downwards; measured −0.65 mm here).
-                let behind = snap.stuck[(j + 63) % 64] || snap.stuck[(j + 62) % 64];
-                assert!(behind, "node {j} at z = {z} m");
+                // downwards; measured −0.65 mm here). At t = 0 the free node in front of the
+                // leading edge may too, by O(rh³): the finite steady shape is laid with the
+                // material spacing rh, and the projection onto the link lengths ℓ0 < rh pulls
+                // it down (measured −8.7 µm, 0.03 rh³; D5.28). It lands in the first step.
                 let h = 2.0 * PI / 64.0;
+                let behind = snap.stuck[(j + 63) % 64] || snap.stuck[(j + 62) % 64];
+                let ahead_at_start = snap.time == 0.0
+                    && snap.stuck[(j + 1) % 64]
+                    && z > -0.1 * t.tread_radius * h.powi(3);
+                assert!(
+                    behind || ahead_at_start,
+                    "node {j} at z = {z} m, t = {}",
+                    snap.time
+                );
                 assert!(z > -t.tread_radius * h * h, "node {j} at z = {z} m");
             }
             assert!(snap.u[j].abs() < 0.05 && snap.v[j].abs() < 0.05 && snap.w[j].abs() < 0.05);
@@ -539,11 +552,13 @@ fn study_builtins() {
     }
 }
 
-/// Contact chatter is reported (D5.25): at N = 4096, 10 N and 2 m/s (0.02 m of travel, 42
-/// node passages), 0.8 of the free ring's stability limit lands 5.3 nodes per node passage and
-/// the run carries a warning. The default step at this N is half the limit
-/// (`DEFAULT_STABILITY_FRACTION`): 1.4 landings per passage (the start settling, mostly the
-/// patch's growth; one per passage after it), and no warning.
+/// Contact chatter is reported (D5.25): at N = 4096, 10 N and 2 m/s (0.1 m of travel, 208
+/// node passages), 0.8 of the free ring's stability limit lands 3.4 nodes per node passage
+/// beyond the patch's growth and the run carries a warning. The default step at this N is half
+/// the limit (`DEFAULT_STABILITY_FRACTION`): 1.01 landings per passage, and no warning. From the
+/// finite steady state (D5.24, D5.28) the chatter takes longer to build up than from the linear
+/// state the runs used to start from (over the first 0.02 m: 1.5 landings per passage, against
+/// 5.3 from the linear start), hence the longer run.
 #[test]
 fn contact_chatter_at_large_n_near_the_stability_limit_is_reported() {
     let (t, m) = passenger();
@@ -551,7 +566,7 @@ fn contact_chatter_at_large_n_near_the_stability_limit_is_reported() {
     let dt_max = tyre::dynamics::RingModel::new(&t, &m, nodes)
         .unwrap()
         .dt_max(2.0);
-    let text = "duration = 0.01\n[rig]\nspeed = 2.0\nload = 10.0\nslip_angle_deg = 0.25\n";
+    let text = "duration = 0.05\n[rig]\nspeed = 2.0\nload = 10.0\nslip_angle_deg = 0.25\n";
     let at = |dt: Option<f64>| {
         let options = SimOptions {
             nodes: Some(nodes),

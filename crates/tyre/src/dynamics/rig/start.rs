@@ -1,6 +1,11 @@
 //! The start of a run from a steady state (D5.24): the steady tread shape laid on the nodes,
 //! the contact nodes stuck on the exact steady contact line, the hub at the steady height and
 //! speed, then one projection onto the link lengths (D5.6).
+//!
+//! A state of either theory can be laid. The finite theory's (the default start of a run,
+//! D5.24) is the steady state of the rig's own model: its shape samples are exact tread points,
+//! so they are laid as they are. The linear theory's samples satisfy the linearised (1.5) only,
+//! and the second-order part of (1.4) is restored on the free arc.
 
 use std::f64::consts::{FRAC_PI_2, TAU};
 
@@ -10,7 +15,7 @@ use crate::dynamics::contact::ContactSet;
 use crate::dynamics::hub::{self, HubDrive, HubPath};
 use crate::dynamics::ring::{DiscState, RingModel, TreadField};
 use crate::dynamics::DynamicsError;
-use crate::steady::SteadyState;
+use crate::steady::{SteadyMethod, SteadyState};
 
 fn interp(alpha: &[f64], y: &[f64], a: f64) -> f64 {
     let n = alpha.len();
@@ -48,6 +53,31 @@ fn contact_line_position(steady: &SteadyState, r: f64, x3: f64, phi: f64) -> V3 
     let a = a1 + (phi - FRAC_PI_2 - a1).rem_euclid(TAU);
     let (p1, p2) = (at(a1), at(a2));
     let t = (a - a1) / (a2 - a1);
+    [0, 1, 2].map(|c| p1[c] + t * (p2[c] - p1[c]))
+}
+
+/// Position of the contact point at `α ∈ [α1, α2]` of a finite steady state (hub at height 0),
+/// m: linear between the two neighbouring contact samples. The finite contact samples are
+/// exact points of the contact line (D3.3; (4.5)–(4.6) on a circle), so this is exact on the
+/// straight line and within `κr δα²/8` of the arc on a circle (`δα` the sample spacing).
+fn finite_contact_position(steady: &SteadyState, r: f64, a: f64) -> V3 {
+    let shape = &steady.shape;
+    let nc = shape.in_contact.iter().take_while(|c| **c).count();
+    let point = |i: usize| -> V3 {
+        let (u, v, w) = (shape.radial[i], shape.circumferential[i], shape.lateral[i]);
+        let (s, c) = (shape.alpha[i] + FRAC_PI_2).sin_cos();
+        [
+            r * ((1.0 + u) * c - v * s),
+            r * w,
+            r * (-(1.0 + u) * s - v * c),
+        ]
+    };
+    let i = shape.alpha[..nc]
+        .partition_point(|x| *x <= a)
+        .clamp(1, nc - 1)
+        - 1;
+    let t = (a - shape.alpha[i]) / (shape.alpha[i + 1] - shape.alpha[i]);
+    let (p1, p2) = (point(i), point(i + 1));
     [0, 1, 2].map(|c| p1[c] + t * (p2[c] - p1[c]))
 }
 
@@ -100,6 +130,7 @@ impl<'m> RigSim<'m> {
         let (a1, a2) = (steady.alpha1, steady.alpha2);
         let mut field = TreadField::zeros(n);
         let mut stuck = vec![false; n];
+        let finite = steady.method == SteadyMethod::Finite;
         let da = 1e-3;
         for j in 0..n {
             let mut a = h * j as f64 - FRAC_PI_2;
@@ -125,17 +156,26 @@ impl<'m> RigSim<'m> {
             } else {
                 (val, der)
             };
-            // The steady free arc satisfies the linearised (1.5) `u + v' = 0`; the second-order
-            // part of (1.4) is restored here, so that the projection below only has O(α³) to do
-            // (the SHAKE-type projection does not converge from the O(α²) defect at large N).
+            // The linear theory's free arc satisfies the linearised (1.5) `u + v' = 0`; the
+            // second-order part of (1.4) is restored here, so that the projection below only
+            // has O(α³) to do (the SHAKE-type projection does not converge from the O(α²)
+            // defect at large N). The finite theory's free arc is exactly inextensible.
             if a <= a2 {
-                // On the straight steady contact line (exact, see `contact_line_position`).
                 let r = model.radius();
-                let p = contact_line_position(steady, r, 0.0, h * j as f64);
+                let p = if finite {
+                    finite_contact_position(steady, r, a)
+                } else {
+                    // On the straight steady contact line (see `contact_line_position`).
+                    contact_line_position(steady, r, 0.0, h * j as f64)
+                };
                 let (s, c) = (h * j as f64).sin_cos();
                 field.u[j] = (p[0] * c - p[2] * s) / r - 1.0;
                 field.v[j] = -(p[0] * s + p[2] * c) / r;
                 field.w[j] = p[1] / r;
+            } else if finite {
+                field.u[j] = val[0];
+                field.v[j] = val[1];
+                field.w[j] = val[2];
             } else {
                 field.u[j] = val[0] - 0.5 * ((val[1] - der[0]).powi(2) + der[2].powi(2));
                 field.v[j] = val[1];

@@ -303,10 +303,15 @@ mod test_rig {
 
     /// The exact steady state (problem E) at 300 N, ε = 1°, 20 m/s.
     pub(super) fn steady() -> SteadyState {
+        steady_by(SteadyMethod::Exact)
+    }
+
+    /// The steady state by `method` at 300 N, ε = 1°, 20 m/s.
+    pub(super) fn steady_by(method: SteadyMethod) -> SteadyState {
         let (t, _) = passenger();
         let mut point = OperatingPoint::straight(300.0, 1f64.to_radians());
         point.speed = 20.0;
-        solve(&t, &point, SteadyMethod::Exact).unwrap()
+        solve(&t, &point, method).unwrap()
     }
 
     /// The rig at the steady state with the benchmark's 3.62 steps per node passage (the

@@ -265,6 +265,7 @@ mod tests {
     use std::f64::consts::{FRAC_PI_2, TAU};
 
     use super::super::test_rig::{self, length_residual, velocity_residual};
+    use crate::steady::{SteadyMethod, SteadyState};
 
     #[test]
     fn the_start_lies_on_the_constraints_with_the_contact_nodes_on_the_plane() {
@@ -272,10 +273,15 @@ mod tests {
         // where they were laid; the links with a free end are at their lengths
         // (the initial projection goes to the round-off tolerance of the free ring), the
         // velocities satisfy `J q̇ = 0`, and the hub starts at the steady operating point with
-        // the discrete rolling rate `θ̇ = c h/ℓ0`.
+        // the discrete rolling rate `θ̇ = c h/ℓ0`. For a state of either theory.
+        for method in [SteadyMethod::Exact, SteadyMethod::Finite] {
+            starts_on_the_constraints(&test_rig::steady_by(method));
+        }
+    }
+
+    fn starts_on_the_constraints(steady: &SteadyState) {
         let model = test_rig::model(256);
-        let steady = test_rig::steady();
-        let sim = test_rig::rig(&model, &steady);
+        let sim = test_rig::rig(&model, steady);
         let (n, h) = (model.nodes(), model.spacing());
         let (a1, a2) = (steady.alpha1, steady.alpha2);
         let st = &sim.state;

@@ -420,11 +420,13 @@ fn free_mode_from_a_file_keeps_the_speed() {
 fn contact_chatter_is_reported_in_the_summary_and_the_json() {
     // N = 4096 at 0.8 of the free ring's stability limit (dt = 1.746e-5 s; the limit is
     // 2.18e-5 s at 2 m/s): the contact chatters (D5.25), and the run says so; at half the limit
-    // it does not.
+    // it does not. 0.05 s: from the finite steady state (D5.24) the chatter takes longer to
+    // build up than from the linear one (3.5 touchdowns per passage over 0.05 s, 1.5 over the
+    // first 0.01 s).
     let dir = TempDir::new();
     let scenario = dir.write(
         "slow.toml",
-        "name = \"slow\"\nduration = 0.01\n[rig]\nspeed = 2.0\nload = 10.0\nslip_angle_deg = 0.25\n",
+        "name = \"slow\"\nduration = 0.05\n[rig]\nspeed = 2.0\nload = 10.0\nslip_angle_deg = 0.25\n",
     );
     let out = dir.0.join("slow.csv");
     let args = |dt: &str| {

@@ -158,8 +158,9 @@ fn a_run_starts_in_its_own_steady_state() {
     // * the transient amplitude from the finite start is smaller than from the linear start, by
     //   at least 10 times in P and 2.5 times in F2 and M3 (measured 19 and 17 in P, 2.8 and
     //   10.4 in F2, 4.9 and 3.7 in M3 at 300 and 4000 N). What is left from the finite start is
-    //   a lateral ringing (F2 ±3 %, M3 ±13 % at 4000 N, gone in 0.01 s) started by the O(h) offset of
-    //   the rig's own contact edges from the continuum's (D5.28), not by the O(h²) mismatch.
+    //   a lateral ringing (F2 ±3 %, M3 ±13 % at 4000 N, within 1 % after 0.015 s) started by
+    //   the O(h) offset of the rig's own contact edges from the continuum's (D5.28), not by the
+    //   O(h²) mismatch.
     let (t, _) = tyre("passenger");
     for (load, early_tol) in [(300.0, [0.02, 0.015, 0.08]), (4000.0, [0.01, 0.015, 0.015])] {
         let finite = steady(&t, load, SteadyMethod::Finite);

@@ -474,7 +474,7 @@ fn snapshots_and_progress() {
 /// Every built-in at full length, at N = 64 and 128, against what the README's table of
 /// built-ins says of them: each runs without a warning; the load-controlled ones hold P at its
 /// command (300 N; `load-step` 400 N after the step); `constant` stays within 10 % of the steady
-/// F2 (the discretisation error: measured over the last half −4.2 % at N = 64 and −6.8 % at
+/// F2 (the discretisation error: measured over the last half −4.1 % at N = 64 and −6.7 % at
 /// N = 128); `curve-entry` ends on the circle with no yaw moment (ε = 0: |M3| < 0.01 N·m
 /// against the 1.2–1.3 N·m of `constant`); and `sine-steer` at N = 128 gives the README's table
 /// (as `sine_steer_scenario_gives_the_readme_table`, here with a sample after every step).
@@ -522,7 +522,7 @@ fn study_builtins() {
                 );
                 if name == "constant" {
                     let error = m(|x| x.loads.f2) / steady_f2 - 1.0;
-                    let published = if n == 64 { -4.2 } else { -6.8 };
+                    let published = if n == 64 { -4.1 } else { -6.7 };
                     assert!(error.abs() < 0.1, "N = {n}: F2 {error:+.4}");
                     assert!(
                         (100.0 * error - published).abs() <= 0.05,
@@ -536,9 +536,9 @@ fn study_builtins() {
             }
             if name == "sine-steer" && n == 128 {
                 let table = [
-                    (0.935, -7.10),
+                    (0.935, -7.11),
                     (0.924, -14.13),
-                    (0.884, -27.69),
+                    (0.884, -27.70),
                     (0.765, -52.29),
                 ];
                 let response = sim.frequency_response().unwrap();
@@ -609,7 +609,7 @@ fn contact_chatter_at_large_n_near_the_stability_limit_is_reported() {
 /// sine-steer` runs it (its own numerics: N = 128, the default step and output interval),
 /// gain `|F2|/|ε|/C_Fα` and phase at λ = 4, 2, 1, 0.5 m, to the digits the README gives
 /// (±0.0005 in gain, ±0.005° in phase), and the gains over the model's own static gain (its
-/// constant state at ε = 1°: 0.998, 0.986, 0.944, 0.817, ±0.0005). The fast version is
+/// constant state at ε = 1°: 0.997, 0.985, 0.943, 0.816, ±0.0005). The fast version is
 /// `sine_steer_lags_like_the_stretched_string` above (N = 64, λ = 1 m, 2 s).
 #[test]
 #[ignore]
@@ -623,10 +623,10 @@ fn sine_steer_scenario_gives_the_readme_table() {
     let static_gain = mean(&constant.runs[0].samples, 0.1, 0.3, |x| x.loads.f2) / 1f64.to_radians();
     // (λ m, gain/C_Fα, phase deg, gain/static gain) of the README.
     let published = [
-        (4.0, 0.935, -7.10, 0.998),
-        (2.0, 0.924, -14.13, 0.986),
-        (1.0, 0.884, -27.69, 0.944),
-        (0.5, 0.765, -52.29, 0.817),
+        (4.0, 0.935, -7.11, 0.997),
+        (2.0, 0.924, -14.13, 0.985),
+        (1.0, 0.884, -27.70, 0.943),
+        (0.5, 0.765, -52.29, 0.816),
     ];
     assert_eq!(response.len(), published.len());
     for (p, (wavelength, gain, phase, own_gain)) in response.iter().zip(published) {

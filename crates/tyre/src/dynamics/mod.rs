@@ -75,11 +75,11 @@ pub use integrator::Rattle;
 pub use rig::{EventCounts, ReleaseRule, RigDrive, RigSample, RigSim, MAX_EVENTS};
 pub use ring::{DiscState, RingModel, State, TreadField, TreadSamples};
 pub use scenario::{
-    chatter_warning, simulate, Channel, ContactEdges, FreeInputs, Inputs, Mode, ResponsePoint,
-    RigInputs, Run, Sample, Scenario, ScenarioError, SimOptions, SimulateError, Simulation,
-    SineSteer, SlipAngleInput, TooMuchWork, TreadSnapshot, VerticalInput, WorkEstimate, WorkSource,
-    DEFAULT_STABILITY_FRACTION, MAX_NODE_STEPS, MAX_ROWS, MAX_SNAPSHOT_VALUES,
-    MIN_STEPS_PER_PERIOD,
+    chatter_warning, simulate, simulate_interruptible, Channel, ContactEdges, FreeInputs, Inputs,
+    Mode, ResponsePoint, RigInputs, Run, Sample, Scenario, ScenarioError, SimOptions,
+    SimulateError, Simulation, SineSteer, SlipAngleInput, TooMuchWork, TreadSnapshot,
+    VerticalInput, WorkEstimate, WorkSource, DEFAULT_STABILITY_FRACTION, MAX_NODE_STEPS, MAX_ROWS,
+    MAX_SNAPSHOT_VALUES, MIN_STEPS_PER_PERIOD,
 };
 pub use scenario::{DEFAULT_DAMPING, DEFAULT_NODES};
 pub use sine_fit::{fit_sinusoid, SineFit};

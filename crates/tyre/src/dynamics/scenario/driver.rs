@@ -1,6 +1,7 @@
 //! The simulation driver: [`simulate`] runs a scenario on a tyre and records its runs.
 
 use std::f64::consts::TAU;
+use std::ops::ControlFlow;
 use std::sync::Arc;
 
 use super::chatter::chatter_warning;
@@ -79,6 +80,14 @@ pub enum SimulateError {
         #[source]
         source: DynamicsError,
     },
+    /// The caller's progress callback asked to stop ([`simulate_interruptible`]), e.g. on Ctrl-C.
+    #[error("run `{run}`: interrupted at t = {time} s", time = fmt_num(.time))]
+    Interrupted {
+        /// The run label.
+        run: String,
+        /// Time reached, s.
+        time: f64,
+    },
     /// A recorded quantity became non-finite.
     #[error("run `{run}`: `{quantity}` became non-finite at t = {time} s (the motion left the model's range)", time = fmt_num(.time))]
     NonFinite {
@@ -111,7 +120,7 @@ impl SimulateError {
                     | DynamicsError::UnsuitableTyre { .. }
                     | DynamicsError::TimeStepTooLarge { .. }
             ),
-            SimulateError::NonFinite { .. } => false,
+            SimulateError::NonFinite { .. } | SimulateError::Interrupted { .. } => false,
         }
     }
 }
@@ -229,6 +238,22 @@ pub fn simulate(
     scenario: &Scenario,
     options: &SimOptions,
     progress: &mut dyn FnMut(f64),
+) -> Result<Simulation, SimulateError> {
+    simulate_interruptible(tyre, mass, scenario, options, &mut |f| {
+        progress(f);
+        ControlFlow::Continue(())
+    })
+}
+
+/// As [`simulate`], with a `progress` callback that can stop the run: a
+/// [`ControlFlow::Break`] ends it with [`SimulateError::Interrupted`] at the next report (about
+/// 200 a run). Front ends that must answer an interrupt (the Python bindings' Ctrl-C) use it.
+pub fn simulate_interruptible(
+    tyre: &RollingTyre,
+    mass: &MassProperties,
+    scenario: &Scenario,
+    options: &SimOptions,
+    progress: &mut dyn FnMut(f64) -> ControlFlow<()>,
 ) -> Result<Simulation, SimulateError> {
     // The scenario's own values were checked when it was read: only the options are here.
     if let Some(n) = options.nodes {
@@ -364,7 +389,7 @@ pub fn simulate(
     let total = (steps * frequencies.len()) as f64;
     let report_every = (steps / 200).max(1);
     let mut runs = Vec::with_capacity(frequencies.len());
-    progress(0.0);
+    let _ = progress(0.0);
     for (k, f) in frequencies.iter().enumerate() {
         let label = run_label(scenario, k, *f);
         let (run_rig, drive, steady) = match &scenario.inputs {
@@ -468,8 +493,13 @@ pub fn simulate(
                     }
                 }
             }
-            if i % report_every == 0 {
-                progress(((k * steps + i) as f64 / total).min(1.0));
+            if i % report_every == 0
+                && progress(((k * steps + i) as f64 / total).min(1.0)).is_break()
+            {
+                return Err(SimulateError::Interrupted {
+                    run: label,
+                    time: i as f64 * dt,
+                });
             }
         }
         let response = match (window, fit_f2, fit_eps) {
@@ -529,7 +559,7 @@ pub fn simulate(
             response,
         });
     }
-    progress(1.0);
+    let _ = progress(1.0);
     Ok(Simulation {
         scenario: scenario.name.clone(),
         mode: scenario.mode(),
@@ -750,6 +780,31 @@ mod tests {
             sim.steps + 1,
             "one snapshot a step and one at t = 0"
         );
+    }
+
+    #[test]
+    fn a_progress_callback_that_breaks_stops_the_run() {
+        // The callback breaks at its third report: the run stops there, not at its end.
+        let t = crate::Tyre::preset("passenger").unwrap();
+        let rolling = RollingTyre::new(&t, crate::Reading::Consistent);
+        let text = "duration = 0.05\n[numerics]\nnodes = 32\n[rig]\nspeed = 2\nload = 300\n";
+        let s = Scenario::from_toml_str(text, "s.toml").unwrap();
+        let mut reports = Vec::new();
+        let e = simulate_interruptible(&rolling, t.mass(), &s, &SimOptions::default(), &mut |f| {
+            reports.push(f);
+            if reports.len() == 3 {
+                ControlFlow::Break(())
+            } else {
+                ControlFlow::Continue(())
+            }
+        })
+        .unwrap_err();
+        let SimulateError::Interrupted { time, .. } = e else {
+            panic!("{e}")
+        };
+        assert_eq!(reports.len(), 3);
+        assert!(time > 0.0 && time < 0.05, "{time}");
+        assert!(!e.is_input_error());
     }
 
     #[test]

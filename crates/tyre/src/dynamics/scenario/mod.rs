@@ -49,7 +49,7 @@ mod validate;
 mod work;
 
 pub use chatter::chatter_warning;
-pub use driver::{simulate, SimulateError, DEFAULT_STABILITY_FRACTION};
+pub use driver::{simulate, simulate_interruptible, SimulateError, DEFAULT_STABILITY_FRACTION};
 pub use inputs::{
     Channel, FreeInputs, Inputs, Mode, RigInputs, SineSteer, SlipAngleInput, VerticalInput,
 };

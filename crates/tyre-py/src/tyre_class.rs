@@ -11,8 +11,9 @@ use rayon::prelude::*;
 use tyre::coefficient_report::CoefficientReport;
 use tyre::dynamics::SimOptions;
 use tyre::steady::{
-    characteristics_row, RollingTyre, DEFAULT_CHARACTERISTICS_LOADS, DEFAULT_LOAD, DEFAULT_SPEED,
+    characteristics_row, RollingTyre, DEFAULT_CHARACTERISTICS_LOADS, DEFAULT_SPEED,
 };
+use tyre::stretched_string::StretchedString;
 use tyre::{Coefficients, Reading, SidewallLaw, Tyre, PRESETS};
 
 use crate::convert::{json_to_py, to_json};
@@ -233,21 +234,21 @@ impl PyTyre {
     }
 
     /// The steady state at one operating point (sections 3 and 4 of the paper): vertical load
-    /// `load` (N, default 300), slip angle `slip_angle_deg` (degrees), longitudinal force
+    /// `load` (N), slip angle `slip_angle_deg` (degrees), longitudinal force
     /// `longitudinal_force` (N, applied to the disc), centre speed `speed` (m/s), path radius
     /// `path_radius` (m; `None` rolls straight), `direction` (`"forward"`, `"backward"`),
     /// `closure` (`"leading-edge"`: F2 an output; `"paper"`: F2 = `lateral_force`, N, an
     /// input), `theory` (`"linear"`, `"finite"`), `method` (the linear theory's `"exact"` or
     /// `"closed-form"`) and `sidewall` (`"quadratic"`, `"exact-arcs"`; default the tyre's).
     /// Raises `ValueError` for bad input, `tyre.SolveError` when no steady state is found.
-    #[pyo3(signature = (load=None, slip_angle_deg=0.0, longitudinal_force=0.0, speed=None,
+    #[pyo3(signature = (load, slip_angle_deg=0.0, longitudinal_force=0.0, speed=None,
         path_radius=None, direction="forward", closure="leading-edge", lateral_force=None,
         theory=None, method=None, sidewall=None))]
     #[allow(clippy::too_many_arguments)]
     fn steady(
         &self,
         py: Python<'_>,
-        load: Option<f64>,
+        load: f64,
         slip_angle_deg: f64,
         longitudinal_force: f64,
         speed: Option<f64>,
@@ -260,7 +261,7 @@ impl PyTyre {
         sidewall: Option<&str>,
     ) -> PyResult<PySteadyState> {
         let args = SteadyArgs {
-            load: load.unwrap_or(DEFAULT_LOAD),
+            load,
             slip_angle_deg,
             longitudinal_force,
             speed: speed.unwrap_or(DEFAULT_SPEED),
@@ -283,14 +284,14 @@ impl PyTyre {
     /// an object array with the reason of each failed point (`None` where it succeeded; the
     /// point's values are NaN). `progress`: `True`, `False`, or `None` for a tqdm bar when
     /// tqdm is installed and the sweep has more than 200 points. Ctrl-C stops it.
-    #[pyo3(signature = (load=None, slip_angle_deg=None, longitudinal_force=None, speed=None,
+    #[pyo3(signature = (load, slip_angle_deg=None, longitudinal_force=None, speed=None,
         path_radius=None, direction="forward", closure="leading-edge", lateral_force=None,
         theory=None, method=None, sidewall=None, progress=None))]
     #[allow(clippy::too_many_arguments)]
     fn sweep<'py>(
         &self,
         py: Python<'py>,
-        load: Option<Bound<'py, PyAny>>,
+        load: Bound<'py, PyAny>,
         slip_angle_deg: Option<Bound<'py, PyAny>>,
         longitudinal_force: Option<Bound<'py, PyAny>>,
         speed: Option<Bound<'py, PyAny>>,
@@ -310,22 +311,22 @@ impl PyTyre {
             }
         };
         let inputs = SweepInputs {
-            load: number(load, DEFAULT_LOAD)?,
+            load,
             slip_angle_deg: number(slip_angle_deg, 0.0)?,
             longitudinal_force: number(longitudinal_force, 0.0)?,
             speed: number(speed, DEFAULT_SPEED)?,
             path_radius,
             lateral_force: lateral_force.clone(),
         };
+        // The choices of every point; each point takes its numbers from `inputs`.
         let args = SteadyArgs {
-            load: DEFAULT_LOAD,
-            slip_angle_deg: 0.0,
-            longitudinal_force: 0.0,
-            speed: DEFAULT_SPEED,
+            load: f64::NAN,
+            slip_angle_deg: f64::NAN,
+            longitudinal_force: f64::NAN,
+            speed: f64::NAN,
             path_radius: None,
             direction,
             closure,
-            // Only whether it is given matters here; each point takes its own value.
             lateral_force: lateral_force.map(|_| 0.0),
             theory,
             method,
@@ -388,7 +389,7 @@ impl PyTyre {
     /// The deformed sidewall of the steady state of the keywords of `steady`, as mesh arrays
     /// (`tyre.Shape`, with `write(path)` for `.vtu` and `.glb`): `scale` multiplies the
     /// displacements (default 5), `resolution = (n_phi, n_psi)` (default (360, 41)).
-    #[pyo3(signature = (load=None, slip_angle_deg=0.0, longitudinal_force=0.0, speed=None,
+    #[pyo3(signature = (load, slip_angle_deg=0.0, longitudinal_force=0.0, speed=None,
         path_radius=None, direction="forward", closure="leading-edge", lateral_force=None,
         theory=None, method=None, sidewall=None, scale=DEFAULT_SCALE,
         resolution=DEFAULT_RESOLUTION))]
@@ -396,7 +397,7 @@ impl PyTyre {
     fn shape(
         &self,
         py: Python<'_>,
-        load: Option<f64>,
+        load: f64,
         slip_angle_deg: f64,
         longitudinal_force: f64,
         speed: Option<f64>,
@@ -411,7 +412,7 @@ impl PyTyre {
         resolution: (usize, usize),
     ) -> PyResult<PyShape> {
         let args = SteadyArgs {
-            load: load.unwrap_or(DEFAULT_LOAD),
+            load,
             slip_angle_deg,
             longitudinal_force,
             speed: speed.unwrap_or(DEFAULT_SPEED),
@@ -455,6 +456,39 @@ impl PyTyre {
             snapshot_interval: None,
         };
         simulate::simulate(py, self, scenario, options, progress)
+    }
+
+    /// The classic stretched string of this tyre (D3.12: `σ = r/γ`, `c_y = n3/r³`) with the
+    /// contact half-length `half_length` (m, e.g. half the `contact_length_m` of a steady
+    /// state): a dict of `cornering_stiffness_n_per_rad` (`2c_y(σ + a)²`),
+    /// `aligning_stiffness_n_m_per_rad` (`2c_y a(σ² + σa + a²/3)`),
+    /// `lateral_shift_stiffness_n_per_m` (`2c_y(σ + a)`) and
+    /// `first_order_relaxation_length_m` (`σ + a`). The reference curves of `tyre.plot`.
+    fn stretched_string<'py>(
+        &self,
+        py: Python<'py>,
+        half_length: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let string = StretchedString::of_tyre(&self.rolling(None), half_length)
+            .map_err(|e| PyValueError::new_err(e.to_string()))?;
+        let d = PyDict::new(py);
+        d.set_item(
+            "cornering_stiffness_n_per_rad",
+            string.cornering_stiffness(),
+        )?;
+        d.set_item(
+            "aligning_stiffness_n_m_per_rad",
+            string.aligning_stiffness(),
+        )?;
+        d.set_item(
+            "lateral_shift_stiffness_n_per_m",
+            string.lateral_shift_stiffness(),
+        )?;
+        d.set_item(
+            "first_order_relaxation_length_m",
+            string.first_order_relaxation_length(),
+        )?;
+        Ok(d)
     }
 
     fn __repr__(&self) -> String {

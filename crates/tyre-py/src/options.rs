@@ -37,11 +37,10 @@ pub fn closure(name: &str, lateral_force: Option<f64>) -> PyResult<LateralClosur
     match (name, lateral_force) {
         ("leading-edge", None) => Ok(LateralClosure::LeadingEdge),
         ("paper", Some(f2)) => Ok(LateralClosure::Paper { lateral_force: f2 }),
-        ("leading-edge", Some(f2)) => Err(PyValueError::new_err(format!(
-            "lateral_force = {} N is only an input with closure=\"paper\"; under the default \
+        ("leading-edge", Some(_)) => Err(PyValueError::new_err(
+            "lateral_force is only an input with closure=\"paper\"; under the default \
              closure=\"leading-edge\" the lateral force F2 is an output",
-            tyre::fmt_num(f2)
-        ))),
+        )),
         ("paper", None) => Err(PyValueError::new_err(
             "closure=\"paper\" needs the lateral force F2: give lateral_force=F2 (N)",
         )),

@@ -9,6 +9,7 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
 use tyre::dynamics::{simulate_interruptible, Sample, Scenario, SimOptions, Simulation};
+use tyre::SidewallLaw;
 
 use crate::convert::{json_to_py, py_to_toml, to_json};
 use crate::errors;
@@ -49,16 +50,18 @@ pub fn scenario_of(scenario: &Bound<'_, PyAny>) -> PyResult<Scenario> {
     Scenario::from_path(&path).map_err(errors::scenario)
 }
 
-/// Runs `scenario` on `tyre` with `options`, the GIL released; the progress callback takes it
+/// Runs `scenario` on `tyre` (with the sidewall law `law`, the tyre's own if `None`) with
+/// `options`, the GIL released; the progress callback takes it
 /// back to move the bar and to check for Ctrl-C (a `KeyboardInterrupt` stops the run).
 pub fn simulate(
     py: Python<'_>,
     tyre: &PyTyre,
+    law: Option<SidewallLaw>,
     scenario: Scenario,
     options: SimOptions,
     progress: Option<bool>,
 ) -> PyResult<PySimulation> {
-    let rolling = tyre.rolling(None);
+    let rolling = tyre.rolling(law);
     let mass = *tyre.tyre.mass();
     let desc = format!("simulating `{}`", scenario.name());
     let bar = Progress::new(py, PROGRESS_STEPS, &desc, progress, true)?;

@@ -32,15 +32,24 @@ const KEYWORD_ORIGIN: &str = "tyre.Tyre()";
 pub struct PyTyre {
     pub(crate) tyre: Arc<Tyre>,
     pub(crate) reading: Reading,
+    /// What the steady solvers need (the coefficients evaluated once).
+    rolling: RollingTyre,
 }
 
 impl PyTyre {
     /// What the steady solvers need, with the sidewall law `law` (the tyre's own if `None`).
     pub(crate) fn rolling(&self, law: Option<SidewallLaw>) -> RollingTyre {
-        let rolling = RollingTyre::new(&self.tyre, self.reading);
         match law {
-            Some(law) => rolling.with_sidewall(law),
-            None => rolling,
+            Some(law) => self.rolling.with_sidewall(law),
+            None => self.rolling,
+        }
+    }
+
+    fn build(tyre: Tyre, reading: Reading) -> Self {
+        Self {
+            rolling: RollingTyre::new(&tyre, reading),
+            tyre: Arc::new(tyre),
+            reading,
         }
     }
 
@@ -171,30 +180,29 @@ impl PyTyre {
         );
         let tyre = Tyre::from_toml_str(&text, KEYWORD_ORIGIN)
             .map_err(|e| errors::without_line(e.to_string(), KEYWORD_ORIGIN))?;
-        Ok(Self {
-            tyre: Arc::new(tyre),
-            reading,
-        })
+        Ok(Self::build(tyre, reading))
     }
 
     /// A built-in tyre by name (see `tyre.presets()`).
     #[staticmethod]
     #[pyo3(signature = (name, *, reading="consistent"))]
     fn preset(name: &str, reading: &str) -> PyResult<Self> {
-        Ok(Self {
-            tyre: Arc::new(Tyre::preset(name).map_err(errors::tyre_file)?),
-            reading: options::reading(reading)?,
-        })
+        let reading = options::reading(reading)?;
+        Ok(Self::build(
+            Tyre::preset(name).map_err(errors::tyre_file)?,
+            reading,
+        ))
     }
 
     /// A tyre from a tyre file (TOML; the format of `tyre --tyre FILE`).
     #[staticmethod]
     #[pyo3(signature = (path, *, reading="consistent"))]
     fn from_file(path: PathBuf, reading: &str) -> PyResult<Self> {
-        Ok(Self {
-            tyre: Arc::new(Tyre::from_path(&path).map_err(errors::tyre_file)?),
-            reading: options::reading(reading)?,
-        })
+        let reading = options::reading(reading)?;
+        Ok(Self::build(
+            Tyre::from_path(&path).map_err(errors::tyre_file)?,
+            reading,
+        ))
     }
 
     /// The tyre's name.
@@ -341,12 +349,15 @@ impl PyTyre {
     /// vertical stiffness (N/m), deflection (m) and the linear validity. Returns a
     /// `tyre.CharacteristicsResult`: a dict of arrays keyed as the rows of
     /// `tyre characteristics --json` (a failed load has NaN values and its reason in `error`).
-    #[pyo3(signature = (loads=None))]
+    /// `sidewall` as in `steady`.
+    #[pyo3(signature = (loads=None, *, sidewall=None))]
     fn characteristics<'py>(
         &self,
         py: Python<'py>,
         loads: Option<Vec<f64>>,
+        sidewall: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
+        let law = options::sidewall(sidewall)?;
         let loads = loads.unwrap_or_else(|| DEFAULT_CHARACTERISTICS_LOADS.to_vec());
         if loads.is_empty() {
             return Err(PyValueError::new_err("loads needs at least one load (N)"));
@@ -363,7 +374,7 @@ impl PyTyre {
                 bad.join(", ")
             )));
         }
-        let rolling = self.rolling(None);
+        let rolling = self.rolling(law);
         let rows: Vec<_> = py.detach(|| {
             loads
                 .par_iter()
@@ -430,10 +441,11 @@ impl PyTyre {
     /// Runs a scenario of the time-domain model: `scenario` is a built-in name (see
     /// `tyre.scenarios()`), a scenario file (path) or a dict with the keys of a scenario file.
     /// The options override the scenario's: `nodes` (tread nodes N), `dt` (s), `damping`
-    /// (N·s/(m·rad)), `duration` (s), `output_interval` (s). `progress`: a tqdm bar (`None`:
+    /// (N·s/(m·rad)), `duration` (s), `output_interval` (s); `sidewall` as in `steady`.
+    /// `progress`: a tqdm bar (`None`:
     /// when tqdm is installed). Ctrl-C stops the run (`KeyboardInterrupt`).
     #[pyo3(signature = (scenario, *, nodes=None, dt=None, damping=None, duration=None,
-        output_interval=None, progress=None))]
+        output_interval=None, sidewall=None, progress=None))]
     #[allow(clippy::too_many_arguments)]
     fn simulate(
         &self,
@@ -444,8 +456,10 @@ impl PyTyre {
         damping: Option<f64>,
         duration: Option<f64>,
         output_interval: Option<f64>,
+        sidewall: Option<&str>,
         progress: Option<bool>,
     ) -> PyResult<PySimulation> {
+        let law = options::sidewall(sidewall)?;
         let scenario = simulate::scenario_of(scenario)?;
         let options = SimOptions {
             nodes,
@@ -455,7 +469,7 @@ impl PyTyre {
             output_interval,
             snapshot_interval: None,
         };
-        simulate::simulate(py, self, scenario, options, progress)
+        simulate::simulate(py, self, law, scenario, options, progress)
     }
 
     /// The classic stretched string of this tyre (D3.12: `σ = r/γ`, `c_y = n3/r³`) with the

@@ -123,3 +123,21 @@ def test_sweeps_from_several_threads_agree_with_one(t):
     for r in results:
         for key in OUTPUTS:
             np.testing.assert_array_equal(r[key], expected[key])
+
+
+def test_ctrl_c_stops_a_long_sweep(t):
+    import _thread
+    import time
+
+    # 10^5 points take several seconds; a simulated Ctrl-C after 0.3 s is answered at the end
+    # of the chunk of 1000 points being solved (a few tens of milliseconds).
+    timer = threading.Timer(0.3, _thread.interrupt_main)
+    start = time.monotonic()
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            t.sweep(load=np.linspace(50, 500, 100), slip_angle_deg=np.linspace(-5, 5, 1000)[:, None],
+                    progress=False)
+    finally:
+        timer.cancel()
+    assert time.monotonic() - start < 3.0

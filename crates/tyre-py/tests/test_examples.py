@@ -64,4 +64,14 @@ def test_plot_helpers(tmp_path):
     axes = tyre.plot.history(sim)
     assert len(axes) == 3 and len(axes[0].lines) == 1
     axes[0].figure.savefig(tmp_path / "history.png")
+    ax = tyre.plot.contact_top_view(t, load=300, slip_angle_deg=1)
+    assert len(ax.lines) == 4
+    sine = {"mode": "rig", "duration": 2.0,
+            "rig": {"speed": 2.0, "load": 300.0,
+                    "slip_angle_deg": {"amplitude_deg": 1.0, "wavelength_m": [2.0, 1.0]}}}
+    sim = t.simulate(sine, nodes=32, progress=False)
+    axes = tyre.plot.response(sim)
+    assert len(axes[0].lines[0].get_xdata()) == 2
+    with pytest.raises(ValueError, match="no sine runs"):
+        tyre.plot.response(t.simulate("constant", nodes=32, duration=0.01, progress=False))
     plt.close("all")

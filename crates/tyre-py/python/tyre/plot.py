@@ -133,3 +133,55 @@ def history(simulation, quantities=("f2_N", "m3_Nm", "slip_angle_rad"), axes=Non
         axs[0].legend(fontsize="small")
     axs[-1].set_xlabel("time_s")
     return axs
+
+
+def contact_top_view(tyre, load=300.0, slip_angle_deg=1.0, ax=None, **steady):
+    """The string picture seen from above: the lower half of the tread (longitudinal
+    ``x = −r sin α (1 + U) − r V cos α`` forward, lateral ``y = r W`` along x₂, both in mm), the
+    contact line highlighted, the wheel plane and the direction of travel (rotated ε from the
+    heading). Matplotlib's axes are not equal: the lateral scale is the data's own. Returns the
+    axes."""
+    if ax is None:
+        ax = _axes(None, 1)[0]
+    s = tyre.steady(load=load, slip_angle_deg=slip_angle_deg, **steady)
+    shape = s.shape
+    alpha = np.asarray(shape["alpha"])
+    r_mm = tyre.tread_radius * 1e3
+    x = -r_mm * (np.sin(alpha) * (1.0 + shape["U"]) + shape["V"] * np.cos(alpha))
+    y = r_mm * shape["W"]
+    lower = np.cos(alpha) > 0.0
+    ax.plot(x[lower], y[lower], color="0.4", lw=1, label="tread centre line (free)")
+    contact = shape["in_contact"]
+    ax.plot(x[contact], y[contact], color="C3", lw=2.5, label="contact line")
+    ax.axhline(0.0, color="k", lw=0.8, ls=":", label="wheel plane")
+    eps = np.radians(slip_angle_deg)
+    span = np.array([-r_mm, r_mm])
+    ax.plot(span, span * np.tan(eps), color="C0", lw=1, ls="--", label="direction of travel (ε)")
+    ax.set_xlabel("x, forward (mm)")
+    ax.set_ylabel("y = r·W, along the axle (mm)")
+    ax.set_title(f"{tyre.name}: contact seen from above, P = {load:g} N, ε = {slip_angle_deg:g}°")
+    ax.legend(fontsize="small")
+    ax.grid(True, alpha=0.3)
+    return ax
+
+
+def response(simulation, axes=None):
+    """The frequency response of a sine-steer simulation (``Simulation.to_dict()``'s
+    ``frequency_response``): the gain of F₂ over the cornering stiffness and the phase (deg)
+    against the frequency (Hz). Returns the two axes."""
+    points = simulation.to_dict()["frequency_response"]
+    if not points:
+        raise ValueError(f"scenario `{simulation.scenario}` has no sine runs: no frequency response")
+    ax_g, ax_p = _axes(axes, 2)
+    f = np.array([p["frequency"] for p in points])
+    order = np.argsort(f)
+    ax_g.plot(f[order], np.array([p["gain_ratio"] for p in points])[order], marker="o")
+    ax_p.plot(f[order], np.array([p["phase_deg"] for p in points])[order], marker="o")
+    ax_g.set_ylabel("gain / C_Fα")
+    ax_p.set_ylabel("phase (deg)")
+    ax_p.set_xlabel("frequency (Hz)")
+    ax_g.set_title(f"scenario `{simulation.scenario}`: frequency response of F₂")
+    for ax in (ax_g, ax_p):
+        ax.set_xscale("log")
+        ax.grid(True, alpha=0.3)
+    return [ax_g, ax_p]

@@ -58,14 +58,13 @@ def test_another_preset_and_the_printed_reading(cli_json, preset):
 
 
 def test_a_tyre_file_equals_the_cli(cli_json, tmp_path):
-    text = tyre.presets()[1]  # the truck's JSON, to write a file of other values
     f = tmp_path / "mine.toml"
     f.write_text(
         'name = "mine"\n[geometry]\na = 0.25\nb = 0.09\npsi0_deg = 110\n[inflation]\npressure = 2.5e5\n'
         "[mass]\ntread_density = 2.2\nwheel_mass = 22\ninertia_axle = 1.0\ninertia_vertical = 0.6\n"
     )
     t = tyre.Tyre.from_file(f)
-    assert t.name == "mine" and text["name"] == "truck"
+    assert t.name == "mine"
     assert_same(t.to_dict(), cli_json("coeffs", "--json", "--tyre", f))
     assert_same(t.steady(load=400, slip_angle_deg=2).to_dict(),
                 cli_json("steady", "--json", "--tyre", f, "--load", 400, "--slip-angle-deg", 2))

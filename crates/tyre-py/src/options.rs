@@ -8,11 +8,6 @@ use tyre::{Reading, SidewallLaw};
 
 use crate::errors::bad_choice;
 
-/// The theory of `theory=None`: the linear theory's exact solution, today's default of the
-/// command line (`tyre steady --method exact`). Issue 12 makes the finite theory the CLI's
-/// default once it passes its checks; this constant follows it then.
-pub const DEFAULT_THEORY: Theory = Theory::Linear;
-
 /// The reading of (1.12) named `name` (`"consistent"` or `"printed"`).
 pub fn reading(name: &str) -> PyResult<Reading> {
     match name {
@@ -48,11 +43,13 @@ pub fn closure(name: &str, lateral_force: Option<f64>) -> PyResult<LateralClosur
     }
 }
 
-/// The steady method of `theory` (`"linear"`, `"finite"`, default [`DEFAULT_THEORY`]) and
-/// `method` (`"exact"`, `"closed-form"`: the linear theory's, default `"exact"`).
+/// The steady method of `theory` (`"linear"`, `"finite"`) and `method` (`"exact"`,
+/// `"closed-form"`: the linear theory's, default `"exact"`), as on the command line: neither
+/// gives the library's [`tyre::steady::DEFAULT_METHOD`], `method` alone the linear theory.
 pub fn steady_method(theory: Option<&str>, method: Option<&str>) -> PyResult<SteadyMethod> {
     let theory = match theory {
-        None => DEFAULT_THEORY,
+        None if method.is_none() => return Ok(tyre::steady::DEFAULT_METHOD),
+        None => Theory::Linear,
         Some("linear") => Theory::Linear,
         Some("finite") => Theory::Finite,
         Some(other) => return Err(bad_choice("theory", other, &["linear", "finite"])),

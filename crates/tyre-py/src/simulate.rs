@@ -95,6 +95,7 @@ pub fn simulate(
         sim,
         scenario,
         tyre: tyre.tyre.name().to_string(),
+        sidewall: rolling.sidewall,
     })
 }
 
@@ -104,6 +105,8 @@ pub struct PySimulation {
     sim: Simulation,
     scenario: Scenario,
     tyre: String,
+    /// The sidewall law the ring integrated.
+    sidewall: SidewallLaw,
 }
 
 /// The columns of the time histories (the CSV of `tyre simulate`, its units in the names).
@@ -222,8 +225,13 @@ impl PySimulation {
 
     /// The JSON summary of `tyre simulate --json` (no files written), as a dict.
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let doc =
-            tyre_output::json::simulation::summary(&self.scenario, &self.tyre, &self.sim, &[]);
+        let doc = tyre_output::json::simulation::summary(
+            &self.scenario,
+            &self.tyre,
+            self.sidewall,
+            &self.sim,
+            &[],
+        );
         json_to_py(py, &to_json(&doc)?)
     }
 

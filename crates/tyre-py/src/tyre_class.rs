@@ -10,11 +10,10 @@ use pyo3::types::PyDict;
 use rayon::prelude::*;
 use tyre::coefficient_report::CoefficientReport;
 use tyre::dynamics::SimOptions;
-use tyre::steady::{
-    characteristics_row, RollingTyre, DEFAULT_CHARACTERISTICS_LOADS, DEFAULT_SPEED,
-};
+use tyre::steady::{characteristics_loads, characteristics_row, RollingTyre, DEFAULT_SPEED};
 use tyre::stretched_string::StretchedString;
 use tyre::{Coefficients, Reading, SidewallLaw, Tyre, PRESETS};
+use tyre_output::table::characteristics::LoadFailure;
 
 use crate::convert::{json_to_py, to_json};
 use crate::errors;
@@ -249,14 +248,14 @@ impl PyTyre {
     /// input), `theory` (`"linear"`, `"finite"`), `method` (the linear theory's `"exact"` or
     /// `"closed-form"`) and `sidewall` (`"quadratic"`, `"exact-arcs"`; default the tyre's).
     /// Raises `ValueError` for bad input, `tyre.SolveError` when no steady state is found.
-    #[pyo3(signature = (load, slip_angle_deg=0.0, longitudinal_force=0.0, speed=None,
+    #[pyo3(signature = (load=None, slip_angle_deg=0.0, longitudinal_force=0.0, speed=None,
         path_radius=None, direction="forward", closure="leading-edge", lateral_force=None,
         theory=None, method=None, sidewall=None))]
     #[allow(clippy::too_many_arguments)]
     fn steady(
         &self,
         py: Python<'_>,
-        load: f64,
+        load: Option<f64>,
         slip_angle_deg: f64,
         longitudinal_force: f64,
         speed: Option<f64>,
@@ -269,7 +268,7 @@ impl PyTyre {
         sidewall: Option<&str>,
     ) -> PyResult<PySteadyState> {
         let args = SteadyArgs {
-            load,
+            load: self.load_or_nominal(load)?,
             slip_angle_deg,
             longitudinal_force,
             speed: speed.unwrap_or(DEFAULT_SPEED),
@@ -349,16 +348,30 @@ impl PyTyre {
     /// vertical stiffness (N/m), deflection (m) and the linear validity. Returns a
     /// `tyre.CharacteristicsResult`: a dict of arrays keyed as the rows of
     /// `tyre characteristics --json` (a failed load has NaN values and its reason in `error`).
-    /// `sidewall` as in `steady`.
-    #[pyo3(signature = (loads=None, *, sidewall=None))]
+    /// `theory`, `method` and `sidewall` as in `steady`; the default loads span 0.25–2 × the
+    /// tyre's nominal load (a load beyond the theory's hypotheses has NaN values and its
+    /// reason in `error`).
+    #[pyo3(signature = (loads=None, *, theory=None, method=None, sidewall=None))]
     fn characteristics<'py>(
         &self,
         py: Python<'py>,
         loads: Option<Vec<f64>>,
+        theory: Option<&str>,
+        method: Option<&str>,
         sidewall: Option<&str>,
     ) -> PyResult<Bound<'py, PyAny>> {
         let law = options::sidewall(sidewall)?;
-        let loads = loads.unwrap_or_else(|| DEFAULT_CHARACTERISTICS_LOADS.to_vec());
+        let steady_method = options::steady_method(theory, method)?;
+        let loads = match loads {
+            Some(loads) => loads,
+            None => characteristics_loads(&self.tyre).ok_or_else(|| {
+                PyValueError::new_err(format!(
+                    "tyre `{}` has no nominal load: give loads=[P1, P2, ...] (N), or add a \
+                     table [load] with nominal = P (N) to its file",
+                    self.tyre.name()
+                ))
+            })?,
+        };
         if loads.is_empty() {
             return Err(PyValueError::new_err("loads needs at least one load (N)"));
         }
@@ -378,17 +391,18 @@ impl PyTyre {
         let rows: Vec<_> = py.detach(|| {
             loads
                 .par_iter()
-                .map(|&p| characteristics_row(&rolling, p))
+                .map(|&p| characteristics_row(&rolling, p, steady_method))
                 .collect()
         });
         let results: Vec<_> = rows
             .iter()
             .zip(&loads)
-            .map(|(r, &p)| r.as_ref().map_err(|e| (p, e.to_string())))
+            .map(|(r, &p)| r.as_ref().map_err(|e| LoadFailure::new(p, e)))
             .collect();
         let doc = tyre_output::json::characteristics::characteristics_with_failures(
             &self.tyre,
             self.reading,
+            steady_method.theory(),
             &results,
         );
         let json = json_to_py(py, &to_json(&doc)?)?;
@@ -400,7 +414,7 @@ impl PyTyre {
     /// The deformed sidewall of the steady state of the keywords of `steady`, as mesh arrays
     /// (`tyre.Shape`, with `write(path)` for `.vtu` and `.glb`): `scale` multiplies the
     /// displacements (default 5), `resolution = (n_phi, n_psi)` (default (360, 41)).
-    #[pyo3(signature = (load, slip_angle_deg=0.0, longitudinal_force=0.0, speed=None,
+    #[pyo3(signature = (load=None, slip_angle_deg=0.0, longitudinal_force=0.0, speed=None,
         path_radius=None, direction="forward", closure="leading-edge", lateral_force=None,
         theory=None, method=None, sidewall=None, scale=DEFAULT_SCALE,
         resolution=DEFAULT_RESOLUTION))]
@@ -408,7 +422,7 @@ impl PyTyre {
     fn shape(
         &self,
         py: Python<'_>,
-        load: f64,
+        load: Option<f64>,
         slip_angle_deg: f64,
         longitudinal_force: f64,
         speed: Option<f64>,
@@ -423,7 +437,7 @@ impl PyTyre {
         resolution: (usize, usize),
     ) -> PyResult<PyShape> {
         let args = SteadyArgs {
-            load,
+            load: self.load_or_nominal(load)?,
             slip_angle_deg,
             longitudinal_force,
             speed: speed.unwrap_or(DEFAULT_SPEED),
@@ -530,4 +544,18 @@ pub fn presets(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
         .map_err(errors::tyre_file)?;
     let json = to_json(&tyre_output::json::presets::presets(&tyres))?;
     json_to_py(py, &json)
+}
+
+impl PyTyre {
+    /// `load` (N), or the tyre's nominal load when it is `None` (`ValueError` when the tyre has
+    /// none).
+    fn load_or_nominal(&self, load: Option<f64>) -> PyResult<f64> {
+        load.or_else(|| self.tyre.nominal_load()).ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "tyre `{}` has no nominal load: give load=P (N), or add a table [load] with \
+                 nominal = P (N) to its file",
+                self.tyre.name()
+            ))
+        })
+    }
 }

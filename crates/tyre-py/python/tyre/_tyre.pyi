@@ -72,7 +72,7 @@ class Tyre:
         """The stretched string of D3.12 with contact half-length `half_length` (m)."""
     def steady(
         self,
-        load: float,
+        load: Optional[float] = None,
         slip_angle_deg: float = 0.0,
         longitudinal_force: float = 0.0,
         speed: Optional[float] = None,
@@ -105,12 +105,17 @@ class Tyre:
         """Steady states over broadcast inputs, in parallel; failed points NaN, reason in
         `error`."""
     def characteristics(
-        self, loads: Optional[Sequence[float]] = None, *, sidewall: Optional[SidewallName] = None
+        self,
+        loads: Optional[Sequence[float]] = None,
+        *,
+        theory: Optional[TheoryName] = None,
+        method: Optional[MethodName] = None,
+        sidewall: Optional[SidewallName] = None,
     ) -> CharacteristicsResult:
-        """The rows of `tyre characteristics` at `loads` (N)."""
+        """The rows of `tyre characteristics` at `loads` (N; default 0.25–2 × nominal)."""
     def shape(
         self,
-        load: float,
+        load: Optional[float] = None,
         slip_angle_deg: float = 0.0,
         longitudinal_force: float = 0.0,
         speed: Optional[float] = None,

@@ -52,7 +52,8 @@ def test_steady_equals_the_cli_json(cli_json, kwargs, flags):
 def test_another_preset_and_the_printed_reading(cli_json, preset):
     t = tyre.Tyre.preset(preset)
     assert_same(t.steady(load=200, slip_angle_deg=1.5, theory="linear").to_dict(),
-                cli_json("steady", "--json", "--preset", preset, "--load", 200, "--slip-angle-deg", 1.5))
+                cli_json("steady", "--json", "--theory", "linear", "--preset", preset, "--load", 200,
+                         "--slip-angle-deg", 1.5))
     printed = tyre.Tyre.preset(preset, reading="printed")
     assert_same(printed.to_dict(), cli_json("coeffs", "--json", "--preset", preset, "--reading", "printed"))
 
@@ -106,9 +107,17 @@ def test_characteristics_equal_the_cli(cli_json):
     assert_same(default.document, cli_json("characteristics", "--json"))
 
 
-def test_the_load_is_required_as_on_the_cli(tyre_cli):
+def test_the_default_load_is_the_nominal_load_as_on_the_cli(cli_json, tmp_path):
+    # The finite theory (the default) at the preset's nominal load (4000 N), as `tyre steady`.
     t = tyre.Tyre.preset("passenger")
-    with pytest.raises(TypeError, match="load"):
-        t.steady()
-    status, _, err = tyre_cli("steady", "--json")
-    assert status == 2 and "--load" in err
+    state = t.steady(slip_angle_deg=1)
+    assert state.P == 4000 and state.to_dict()["theory"] == "finite"
+    assert_same(state.to_dict(), cli_json("steady", "--json", "--slip-angle-deg", 1))
+    # A tyre without a nominal load: the load is required.
+    f = tmp_path / "bare.toml"
+    f.write_text(
+        '[geometry]\na = 0.25\nb = 0.09\npsi0_deg = 110\n[inflation]\npressure = 2.5e5\n'
+        "[mass]\ntread_density = 2.2\nwheel_mass = 22\ninertia_axle = 1.0\ninertia_vertical = 0.6\n"
+    )
+    with pytest.raises(ValueError, match="nominal load"):
+        tyre.Tyre.from_file(f).steady()

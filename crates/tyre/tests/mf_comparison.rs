@@ -98,7 +98,11 @@ fn the_finite_theory_stops_where_the_tread_loses_its_tension() {
                 SteadyMethod::Finite,
             )
         };
-        assert!(at(below).is_ok(), "{law} at {below} N: {:?}", at(below).err());
+        assert!(
+            at(below).is_ok(),
+            "{law} at {below} N: {:?}",
+            at(below).err()
+        );
         let e = at(above).unwrap_err();
         assert!(
             matches!(e, tyre::steady::SteadyError::BeyondHypotheses { .. }),

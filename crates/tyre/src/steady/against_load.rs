@@ -44,7 +44,7 @@ pub fn characteristics_loads(tyre: &Tyre) -> Option<Vec<f64>> {
 }
 
 /// Relative load step `h/P` of the central difference of [`vertical_stiffness`] (the same
-/// step as [`characteristics`]' vertical stiffness).
+/// step as [`characteristics`](super::characteristics)' vertical stiffness).
 pub const VERTICAL_STIFFNESS_STEP: f64 = 1e-3;
 
 /// The characteristics at one load with the validity warnings of the steady state there.
@@ -65,10 +65,10 @@ impl CharacteristicsRow {
 }
 
 /// Characteristics and validity warnings at `load`, N, in the theory of `method`. The linear
-/// theory's are those of problem E whatever the linear method ([`characteristics`], exact
-/// derivatives; the warnings of the exact state); the finite theory's are central differences
-/// of its steady states ([`SLIP_ANGLE_STEP`], [`LATERAL_FORCE_STEP`],
-/// [`VERTICAL_STIFFNESS_STEP`]) with the warnings of its own state.
+/// theory's are those of problem E whatever the linear method
+/// ([`characteristics`](super::characteristics), exact derivatives; the warnings of the exact
+/// state); the finite theory's are those of [`characteristics_with`] (differences of its own
+/// states, warm-started from the state at ε = 0) with the warnings of its own state.
 pub fn characteristics_row(
     rolling: &RollingTyre,
     load: f64,
@@ -90,7 +90,7 @@ pub fn characteristics_row(
 /// Vertical stiffness `k_z = ∂P/∂(r d2)`, N/m, at `point` by `method`: the central difference
 /// `k_z ≈ 2h / (r [d2(P + h) − d2(P − h)])` with `h = `[`VERTICAL_STIFFNESS_STEP`]` · P`, every
 /// other input of `point` held. At straight rolling, ε = 0, `F1 = 0` (exact) it is the
-/// vertical stiffness of [`characteristics`].
+/// vertical stiffness of [`characteristics`](super::characteristics).
 pub fn vertical_stiffness(
     rolling: &RollingTyre,
     point: &OperatingPoint,

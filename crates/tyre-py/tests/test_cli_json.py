@@ -111,7 +111,7 @@ def test_the_default_load_is_the_nominal_load_as_on_the_cli(cli_json, tmp_path):
     # The finite theory (the default) at the preset's nominal load (4000 N), as `tyre steady`.
     t = tyre.Tyre.preset("passenger")
     state = t.steady(slip_angle_deg=1)
-    assert state.P == 4000 and state.to_dict()["theory"] == "finite"
+    assert state.P == pytest.approx(4000, rel=1e-12) and state.to_dict()["theory"] == "finite"
     assert_same(state.to_dict(), cli_json("steady", "--json", "--slip-angle-deg", 1))
     # A tyre without a nominal load: the load is required.
     f = tmp_path / "bare.toml"

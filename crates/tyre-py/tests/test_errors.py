@@ -28,7 +28,8 @@ def t():
         (dict(load=300, path_radius=0.1), "path-radius = 0.1 m is not valid"),
         (dict(load=300, path_radius=50, slip_angle_deg=1), "slip-angle"),
         (dict(load=300, closure="paper", lateral_force=math.nan), "lateral-force = NaN N is not valid"),
-        (dict(load=1e5), "the steady state is outside the model"),
+        (dict(load=1e5, theory="linear"), "the steady state is outside the model"),
+        (dict(load=8000), "outside the finite theory's hypotheses"),
         (dict(load=300, closure="paper"), 'closure="paper" needs the lateral force'),
         (dict(load=300, lateral_force=20), 'only an input with closure="paper"'),
         (dict(load=300, direction="sideways"), 'direction = "sideways" is not valid: one of "forward", "backward"'),
@@ -61,7 +62,7 @@ def test_a_tyre_that_cannot_roll_is_a_value_error():
 
 def test_no_steady_state_is_a_solve_error(t, tyre_cli):
     # At 10 km/s the tread's centrifugal tension leaves no admissible contact.
-    with pytest.raises(tyre.SolveError, match="no steady state found") as e:
+    with pytest.raises(tyre.SolveError, match="steady state found") as e:
         t.steady(load=300, speed=1e4)
     assert isinstance(e.value, RuntimeError) and not isinstance(e.value, ValueError)
     # The command line: the same message, exit status 1 (not the usage status 2).

@@ -24,7 +24,7 @@ def test_lateral_force_figure(tmp_path):
     out = tmp_path / "lateral-force.png"
     text = run("lateral_force.py", out)
     assert out.stat().st_size > 10_000
-    assert "P =    300 N: C_Fα =   4144.8 N/rad" in text
+    assert "P =    300 N: C_Fα =   3869.6 N/rad" in text  # the finite theory, the default
 
 
 def test_cornering_stiffness_study(tmp_path):

@@ -1,7 +1,8 @@
 """A parameter study: cornering stiffness C_Fα against inflation pressure and load.
 
 The built-in passenger tyre's geometry and masses at gauge pressures 1.6 to 3.0 bar, each at
-loads 100 to 1000 N (straight rolling, F1 = 0; the linear theory's exact solution, D3.19). The
+loads 1000 to 4000 N, up to the nominal load (straight rolling, F1 = 0; the finite-deformation
+theory, the default, D6). The
 characteristics of a tyre come from its geometry and pressure alone, so each pressure is a new
 `tyre.Tyre` built from keywords. Writes a table (CSV) and a figure.
 
@@ -20,7 +21,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import tyre  # noqa: E402
 
 PRESSURES_BAR = np.linspace(1.6, 3.0, 8)
-LOADS_N = np.array([100.0, 200.0, 300.0, 500.0, 1000.0])
+LOADS_N = np.array([1000.0, 1500.0, 2000.0, 3000.0, 4000.0])
 
 
 def passenger_at(pressure_pa):

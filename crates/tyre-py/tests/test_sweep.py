@@ -102,8 +102,9 @@ def test_to_pandas(t):
 
 
 def test_sweeps_from_several_threads_agree_with_one(t):
-    slips = np.linspace(-5, 5, 201)
-    loads = np.linspace(50, 1000, 20)[:, None]
+    # The finite theory (the default), 105 points per sweep, five sweeps at once.
+    slips = np.linspace(-5, 5, 21)
+    loads = np.linspace(500, 4000, 5)[:, None]
     expected = t.sweep(load=loads, slip_angle_deg=slips)
     results = [None] * 4
     errors = []

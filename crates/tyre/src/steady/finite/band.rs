@@ -27,18 +27,17 @@ impl DenseLu {
             }
             piv[k] = p;
             if p != k {
-                for j in 0..n {
-                    a.swap(k * n + j, p * n + j);
-                }
+                let (top, bottom) = a.split_at_mut(p * n);
+                top[k * n..(k + 1) * n].swap_with_slice(&mut bottom[..n]);
             }
-            let inv = 1.0 / a[k * n + k];
-            for i in k + 1..n {
-                let f = a[i * n + k] * inv;
-                a[i * n + k] = f;
+            let (top, bottom) = a.split_at_mut((k + 1) * n);
+            let pivot_row = &top[k * n + k..(k + 1) * n];
+            let inv = 1.0 / pivot_row[0];
+            for row in bottom.chunks_exact_mut(n) {
+                let f = row[k] * inv;
+                row[k] = f;
                 if f != 0.0 {
-                    for j in k + 1..n {
-                        a[i * n + j] -= f * a[k * n + j];
-                    }
+                    axpy(&mut row[k + 1..], -f, &pivot_row[1..]);
                 }
             }
         }
@@ -48,39 +47,68 @@ impl DenseLu {
     /// Solves for `cols` right-hand sides stored row-major in `b` (`n × cols`), in place.
     pub(super) fn solve(&self, b: &mut [f64], cols: usize) {
         let n = self.n;
+        let b = &mut b[..n * cols];
         // The factor swapped whole rows (P A = L U): permute b first, then substitute.
         for k in 0..n {
             let p = self.piv[k];
             if p != k {
-                for c in 0..cols {
-                    b.swap(k * cols + c, p * cols + c);
-                }
+                let (top, bottom) = b.split_at_mut(p * cols);
+                top[k * cols..(k + 1) * cols].swap_with_slice(&mut bottom[..cols]);
             }
         }
-        for k in 0..n {
-            for i in k + 1..n {
-                let f = self.a[i * n + k];
+        if cols == 1 {
+            self.solve_one(b);
+            return;
+        }
+        // L y = b: row i less Σ_{k<i} L_ik · row k.
+        for i in 1..n {
+            let (done, rest) = b.split_at_mut(i * cols);
+            let bi = &mut rest[..cols];
+            let lrow = &self.a[i * n..i * n + i];
+            for (bk, &f) in done.chunks_exact(cols).zip(lrow) {
                 if f != 0.0 {
-                    for c in 0..cols {
-                        b[i * cols + c] -= f * b[k * cols + c];
-                    }
+                    axpy(bi, -f, bk);
                 }
             }
         }
+        // U x = y from the last row up.
         for i in (0..n).rev() {
-            for j in i + 1..n {
-                let f = self.a[i * n + j];
+            let (head, solved) = b.split_at_mut((i + 1) * cols);
+            let bi = &mut head[i * cols..];
+            let urow = &self.a[i * n + i + 1..(i + 1) * n];
+            for (bj, &f) in solved.chunks_exact(cols).zip(urow) {
                 if f != 0.0 {
-                    for c in 0..cols {
-                        b[i * cols + c] -= f * b[j * cols + c];
-                    }
+                    axpy(bi, -f, bj);
                 }
             }
             let inv = 1.0 / self.a[i * n + i];
-            for c in 0..cols {
-                b[i * cols + c] *= inv;
-            }
+            bi.iter_mut().for_each(|x| *x *= inv);
         }
+    }
+
+    /// The substitutions for one permuted right-hand side, by row dot products.
+    fn solve_one(&self, b: &mut [f64]) {
+        let n = self.n;
+        for i in 1..n {
+            let s = dot(&self.a[i * n..i * n + i], &b[..i]);
+            b[i] -= s;
+        }
+        for i in (0..n).rev() {
+            let s = dot(&self.a[i * n + i + 1..(i + 1) * n], &b[i + 1..n]);
+            b[i] = (b[i] - s) / self.a[i * n + i];
+        }
+    }
+}
+
+/// `Σ x_i y_i`.
+fn dot(x: &[f64], y: &[f64]) -> f64 {
+    x.iter().zip(y).map(|(a, b)| a * b).sum()
+}
+
+/// `y += a·x` over the common length.
+fn axpy(y: &mut [f64], a: f64, x: &[f64]) {
+    for (yi, xi) in y.iter_mut().zip(x) {
+        *yi += a * xi;
     }
 }
 

@@ -7,7 +7,9 @@
 //! The finite theory (`finite`, D6): one state at the passenger's nominal 4000 N, ε = 1°,
 //! 20 m/s beside the linear exact solve of the same point, and the finite characteristics at
 //! 8 loads from 1000 to 7000 N (the quadratic law's free tread loses its tension near 7.2 kN,
-//! D6.11, so 8000 N has no finite state).
+//! D6.11, so 8000 N has no finite state), and the library part of `tyre characteristics` at
+//! its default loads (`characteristics_rows_default`: `characteristics_row` at the 8 loads of
+//! `characteristics_loads`, 1000…8000 N, the last one the finite theory's refusal).
 //!
 //! Run: `cargo bench -p tyre --bench steady -- --warm-up-time 1 --measurement-time 3`
 //! (`-- finite` for the finite group alone).
@@ -17,7 +19,10 @@ use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use rayon::prelude::*;
-use tyre::steady::{characteristics_with, solve, OperatingPoint, RollingTyre, SteadyMethod};
+use tyre::steady::{
+    characteristics_loads, characteristics_row, characteristics_with, solve, OperatingPoint,
+    RollingTyre, SteadyMethod,
+};
 use tyre::{Reading, Tyre};
 
 /// Points of the parallel sweep.
@@ -109,6 +114,19 @@ fn bench_finite(c: &mut Criterion) {
                 .map(|&p| {
                     characteristics_with(&tyre, p, SteadyMethod::Finite)
                         .map(|c| c.cornering_stiffness)
+                })
+                .collect::<Vec<_>>()
+        })
+    });
+    let loads = characteristics_loads(&Tyre::preset("passenger").expect("built-in preset"))
+        .expect("the preset has a nominal load");
+    group.bench_function("characteristics_rows_default", |b| {
+        b.iter(|| {
+            loads
+                .iter()
+                .map(|&p| {
+                    characteristics_row(&tyre, p, SteadyMethod::Finite)
+                        .map(|r| r.characteristics.cornering_stiffness)
                 })
                 .collect::<Vec<_>>()
         })

@@ -36,10 +36,26 @@ pub(super) const DISCRETISATION: Discretisation = Discretisation {
     largest: 0.6,
 };
 
+/// The coarse discretisation of the first solve from the linear state (D6.10): its converged
+/// state starts the fine solve close enough for one factorisation.
+pub(super) const COARSE: Discretisation = Discretisation {
+    stages: 4,
+    first: 0.1,
+    growth: 1.5,
+    largest: 1.0,
+};
+
+/// Residual to which the coarse solve is converged: below the coarse discretisation's own
+/// error, so that finer would not bring the fine start closer.
+const COARSE_TOLERANCE: f64 = 1e-8;
+
 /// Load at which the continuation starts (or the target, if lighter), N.
 const START_LOAD: f64 = 50.0;
 /// Smallest ratio of consecutive continuation loads before giving up.
 const MIN_RATIO: f64 = 1.01;
+/// Newton iterations of one continuation step before the step is shortened: a step from a
+/// close predictor converges in a few, and a failing one is not worth the full limit.
+const STEP_ITERATIONS: usize = 10;
 /// Most continuation steps.
 const MAX_STEPS: usize = 200;
 
@@ -51,6 +67,10 @@ pub(super) struct Stopped {
     /// The lowest effective tension `(T − ρr²Ω²)/T0` of that state (NaN when none).
     pub(super) tension: f64,
 }
+
+/// A failed continuation: where it stopped, and its last state with the load fraction λ (none
+/// when no state was found).
+type StoppedAt = (Stopped, Option<(f64, Arc)>);
 
 /// The linear state's parameters `[α1, α2, q1, d2, q3]`.
 fn linear_params(lin: &SteadyState) -> Params {
@@ -127,6 +147,46 @@ pub(super) fn start_from_linear(prob: &Problem, lin: &SteadyState, disc: &Discre
     let kappa = lin.spin_ratio.map_or(0.0, |s| 1.0 / s);
     let l = arc_length(&params);
     let mesh = graded_mesh(l, disc.first, disc.growth, disc.largest);
+    let shape = LinearShape::new(&prob.model, lin);
+    let state = |s: f64| linear_state(&prob.model, &shape, kappa, params[1] + l * s);
+    // The accumulators Q = ∫ŷ1,2 dα by the trapezoidal rule over the nodes.
+    let mut nodes: Vec<[f64; 8]> = mesh.iter().map(|&s| state(s)).collect();
+    let mut q = [0.0; 2];
+    for i in 1..nodes.len() {
+        let ds = l * (mesh[i] - mesh[i - 1]);
+        q[0] += 0.5 * ds * (nodes[i - 1][0] + nodes[i][0]);
+        q[1] += 0.5 * ds * (nodes[i - 1][1] + nodes[i][1]);
+        if prob.d == 8 {
+            nodes[i][6] = q[0];
+            nodes[i][7] = q[1];
+        }
+    }
+    if prob.d == 8 {
+        nodes[0][6] = 0.0;
+        nodes[0][7] = 0.0;
+    }
+    build_arc(prob, &params, mesh, disc, &nodes, state)
+}
+
+/// The free arc on `disc` started from the converged arc `coarse` of another discretisation
+/// (its collocation polynomials at the new nodes and stages; the same parameters, D6.7).
+pub(super) fn start_from_arc(prob: &Problem, coarse: &Arc, disc: &Discretisation) -> Arc {
+    let params = coarse.params();
+    let mesh = graded_mesh(arc_length(&params), disc.first, disc.growth, disc.largest);
+    let nodes: Vec<[f64; 8]> = mesh.iter().map(|&s| coarse.state(s)).collect();
+    build_arc(prob, &params, mesh, disc, &nodes, |s| coarse.state(s))
+}
+
+/// The Newton vector on `mesh` with the node states `nodes`, the stage slopes `F(state(s))` at
+/// the stages, and `params`.
+fn build_arc(
+    prob: &Problem,
+    params: &Params,
+    mesh: Vec<f64>,
+    disc: &Discretisation,
+    nodes: &[[f64; 8]],
+    state: impl Fn(f64) -> [f64; 8],
+) -> Arc {
     let scheme = Collocation::cached(disc.stages);
     let layout = Layout {
         d: prob.d,
@@ -135,36 +195,20 @@ pub(super) fn start_from_linear(prob: &Problem, lin: &SteadyState, disc: &Discre
     };
     let mut x = vec![0.0; layout.len()];
     let d = prob.d;
-    let shape = LinearShape::new(&prob.model, lin);
-    let state = |s: f64| linear_state(&prob.model, &shape, kappa, params[1] + l * s);
-    let mut q = [0.0; 2];
-    let mut prev = state(0.0);
-    for i in 0..=layout.elements {
-        let mut y = state(mesh[i]);
-        if i > 0 {
-            let ds = l * (mesh[i] - mesh[i - 1]);
-            q[0] += 0.5 * ds * (prev[0] + y[0]);
-            q[1] += 0.5 * ds * (prev[1] + y[1]);
-        }
-        prev = y;
-        if d == 8 {
-            y[6] = q[0];
-            y[7] = q[1];
-        }
+    for (i, y) in nodes.iter().enumerate() {
         x[layout.node(i)..layout.node(i) + d].copy_from_slice(&y[..d]);
     }
     for i in 0..layout.elements {
         let h = mesh[i + 1] - mesh[i];
         for j in 0..disc.stages {
             let s = mesh[i] + scheme.c[j] * h;
-            let y = state(s);
-            let (f, _) = rhs_value(&prob.model, d, s, &y, &params);
+            let (f, _) = rhs_value(&prob.model, d, s, &state(s), params);
             let o = layout.stage(i, j);
             x[o..o + d].copy_from_slice(&f[..d]);
         }
     }
     let o = layout.params();
-    x[o..o + 5].copy_from_slice(&params);
+    x[o..o + 5].copy_from_slice(params);
     Arc {
         mesh,
         scheme,
@@ -200,52 +244,107 @@ fn linear_at(tyre: &RollingTyre, point: &OperatingPoint, lambda: f64) -> Option<
     solve_any(tyre, &p, SteadyMethod::Exact).ok()
 }
 
-/// Solves `prob` (the finite form of `point` for `tyre`): Newton from the linear state, then,
-/// if that fails, continuation in the applied forces.
+/// Solves `prob` (the finite form of `point` for `tyre`) on two grids (D6.10): the nonlinear
+/// iterations on the [`COARSE`] discretisation — Newton from the linear state, then, if that
+/// fails, continuation in the applied forces — and the fine solve from the coarse state. Where
+/// the coarse continuation stops short (near the tension limit the coarse grid no longer
+/// resolves the edges), the fine grid continues from the last coarse state.
 pub(super) fn solve_with_continuation(
     tyre: &RollingTyre,
     point: &OperatingPoint,
     prob: &Problem,
 ) -> Result<(Arc, f64), Stopped> {
+    let fine_from = match continue_on(tyre, point, prob, &COARSE, COARSE_TOLERANCE, None) {
+        Ok(coarse) => {
+            let mut arc = start_from_arc(prob, &coarse, &DISCRETISATION);
+            if let Ok((res, _)) = newton::solve(prob, &mut arc) {
+                return Ok((arc, res));
+            }
+            None
+        }
+        Err(stopped) => match *stopped {
+            (_, Some((lambda, coarse))) => {
+                let mut arc = start_from_arc(&scaled(prob, lambda), &coarse, &DISCRETISATION);
+                newton::solve(&scaled(prob, lambda), &mut arc)
+                    .ok()
+                    .map(|_| (lambda, arc))
+            }
+            (_, None) => None,
+        },
+    };
+    continue_on(
+        tyre,
+        point,
+        prob,
+        &DISCRETISATION,
+        newton::TOLERANCE,
+        fine_from,
+    )
+    .map(|arc| {
+        let res = newton::residual_norm(prob, &arc);
+        (arc, res)
+    })
+    .map_err(|stopped| stopped.0)
+}
+
+/// Newton from the linear state on `disc`, then, if that fails, continuation in the applied
+/// forces from a light load (or from `from`, a state at a load fraction λ on `disc`), each step
+/// started from the previous state; every solve to the residual
+/// `tolerance`. A failure comes with the last state reached and its λ.
+fn continue_on(
+    tyre: &RollingTyre,
+    point: &OperatingPoint,
+    prob: &Problem,
+    disc: &Discretisation,
+    tolerance: f64,
+    from: Option<(f64, Arc)>,
+) -> Result<Arc, Box<StoppedAt>> {
     let mut last_failure = Failure {
         reason: "the linear theory gives no starting state".into(),
         residual: f64::NAN,
     };
-    if let Some(lin) = linear_at(tyre, point, 1.0) {
-        let mut arc = start_from_linear(prob, &lin, &DISCRETISATION);
-        match newton::solve(prob, &mut arc) {
-            Ok((res, _)) => return Ok((arc, res)),
-            Err(f) => last_failure = f,
-        }
-    }
-    // Continuation from a light load.
-    let p_newton = prob.load * prob.model.t0;
-    let mut lambda = (START_LOAD / p_newton).min(0.5);
-    let mut arc = loop {
-        if let Some(lin) = linear_at(tyre, point, lambda) {
-            let mut a = start_from_linear(&scaled(prob, lambda), &lin, &DISCRETISATION);
-            match newton::solve(&scaled(prob, lambda), &mut a) {
-                Ok(_) => break a,
-                Err(f) => last_failure = f,
+    let (mut lambda, mut arc) = match from {
+        Some(start) => start,
+        None => {
+            if let Some(lin) = linear_at(tyre, point, 1.0) {
+                let mut arc = start_from_linear(prob, &lin, disc);
+                match newton::solve_to(prob, &mut arc, tolerance) {
+                    Ok(_) => return Ok(arc),
+                    Err(f) => last_failure = f,
+                }
             }
-        }
-        lambda *= 0.25;
-        if lambda < 1e-4 {
-            return Err(Stopped {
-                failure: last_failure,
-                lambda: 0.0,
-                tension: f64::NAN,
-            });
+            // Continuation from a light load.
+            let p_newton = prob.load * prob.model.t0;
+            let mut lambda = (START_LOAD / p_newton).min(0.5);
+            let arc = loop {
+                if let Some(lin) = linear_at(tyre, point, lambda) {
+                    let mut a = start_from_linear(&scaled(prob, lambda), &lin, disc);
+                    match newton::solve_to(&scaled(prob, lambda), &mut a, tolerance) {
+                        Ok(_) => break a,
+                        Err(f) => last_failure = f,
+                    }
+                }
+                lambda *= 0.25;
+                if lambda < 1e-4 {
+                    let stop = Stopped {
+                        failure: last_failure,
+                        lambda: 0.0,
+                        tension: f64::NAN,
+                    };
+                    return Err(Box::new((stop, None)));
+                }
+            };
+            (lambda, arc)
         }
     };
     let mut ratio = 2.0_f64;
     for _ in 0..MAX_STEPS {
         let next = (lambda * ratio).min(1.0);
         let mut trial = arc.clone();
-        match newton::solve(&scaled(prob, next), &mut trial) {
-            Ok((res, its)) => {
+        match newton::solve_within(&scaled(prob, next), &mut trial, tolerance, STEP_ITERATIONS) {
+            Ok((_, its)) => {
                 if next >= 1.0 {
-                    return Ok((trial, res));
+                    return Ok(trial);
                 }
                 arc = trial;
                 lambda = next;
@@ -263,9 +362,10 @@ pub(super) fn solve_with_continuation(
             }
         }
     }
-    Err(Stopped {
+    let stop = Stopped {
         failure: last_failure,
         lambda,
         tension: super::assemble::min_tension(&prob.model, &arc),
-    })
+    };
+    Err(Box::new((stop, Some((lambda, arc)))))
 }

@@ -134,18 +134,49 @@ pub(super) fn solve(
     assemble::assemble(&prob, &arc, point, radial_travel(tyre))
 }
 
-/// Slip-angle step of the symmetric differences of the characteristics, rad.
-const SLIP_STEP: f64 = 1e-3;
-/// Lateral shift (of r) of the standing tyre's lateral stiffness.
-const SHIFT_STEP: f64 = 1e-4;
-/// Relative load step of the vertical stiffness.
-const LOAD_STEP: f64 = 1e-3;
+/// Step of the parameter in the derivatives of the characteristics: the residuals' partial
+/// derivative and the outputs along the tangent by central differences (D6.12).
+const DERIVATIVE_STEP: f64 = 1e-4;
+
+/// `d out/dθ` along the solution curve through the converged `arc` of `prob_at(0)` (D6.12): by
+/// the implicit-function theorem the tangent is `ẋ = −J⁻¹ ∂R/∂θ` with the Newton matrix `fac`
+/// of the converged state, `∂R/∂θ` the central difference of the residuals in θ; then
+/// `d out/dθ = [out(θ = h, x + hẋ) − out(θ = −h, x − hẋ)]/(2h)`, exact to `O(h²)`.
+fn derivative(
+    arc: &Arc,
+    fac: &newton::Factored,
+    prob_at: impl Fn(f64) -> Problem,
+    out: impl Fn(&Problem, &Arc) -> f64,
+) -> Option<f64> {
+    let h = DERIVATIVE_STEP;
+    let (plus, minus) = (prob_at(h), prob_at(-h));
+    let (rp, rm) = (
+        newton::residuals(&plus, arc),
+        newton::residuals(&minus, arc),
+    );
+    let dr: Vec<f64> = rp
+        .iter()
+        .zip(&rm)
+        .map(|(a, b)| (a - b) / (2.0 * h))
+        .collect();
+    let tangent = newton::solve_residual(arc, fac, &dr)?;
+    let moved = |sign: f64| {
+        let mut a = arc.clone();
+        a.x.iter_mut()
+            .zip(&tangent)
+            .for_each(|(x, t)| *x += sign * h * t);
+        a
+    };
+    let d = (out(&plus, &moved(1.0)) - out(&minus, &moved(-1.0))) / (2.0 * h);
+    d.is_finite().then_some(d)
+}
 
 /// The characteristics of the finite theory at `load` (D6.12): straight rolling, `F1 = 0`,
-/// forward. `C_Fα`, `C_Mα` by symmetric differences at `ε = ±`[`SLIP_STEP`] (F2 and M3 are odd
-/// in ε, so the error is `O(Δε²)`); the relaxation length `C_Fα/C_Fy` with `C_Fy` the lateral
-/// stiffness of the standing tyre (the contact offset `d3` prescribed, `±`[`SHIFT_STEP`], the
-/// edges free by (2.5)); the vertical stiffness by a central difference of `P` in `r d2`.
+/// forward. Every derivative is taken at the ε = 0 state by the implicit-function theorem
+/// ([`derivative`]: one solve with its Newton matrix each): `C_Fα = dF2/dε`, `C_Mα = −dM3/dε`;
+/// the relaxation length `C_Fα/C_Fy` with `C_Fy` the lateral stiffness of the standing tyre
+/// (the contact offset `d3` prescribed in place of the closure, the edges free by (2.5));
+/// the vertical stiffness `(r dd2/dP)⁻¹`.
 pub(super) fn characteristics(
     tyre: &RollingTyre,
     load: f64,
@@ -155,48 +186,42 @@ pub(super) fn characteristics(
     let base_prob = problem(tyre, &base_point)?;
     let base = solve_problem(tyre, &base_point, &base_prob)?;
     let r = tyre.tread_radius;
-    let t0 = base_prob.model.t0;
-    // Each perturbation starts from the base state.
-    let from_base = |prob: &Problem, point: &OperatingPoint| -> Result<Arc, SteadyError> {
-        let mut arc = base.clone();
-        match newton::solve(prob, &mut arc) {
-            Ok(_) => Ok(arc),
-            Err(_) => solve_problem(tyre, point, prob),
-        }
+    let singular = || SteadyError::FiniteNoConvergence {
+        reason: "the Newton matrix of the ε = 0 state is singular: no derivative there".into(),
+        residual: newton::residual_norm(&base_prob, &base),
+        load_reached: load,
+        load,
+        longitudinal_force: 0.0,
     };
-    let lateral = |eps: f64| -> Result<(f64, f64), SteadyError> {
-        let point = OperatingPoint::straight(load, eps);
-        let prob = problem(tyre, &point)?;
-        let arc = from_base(&prob, &point)?;
-        let l = assemble::loads(&prob, &arc);
-        Ok((l.f2, l.m3))
-    };
-    let (fp, mp) = lateral(SLIP_STEP)?;
-    let (fm, mm) = lateral(-SLIP_STEP)?;
-    let cornering = (fp - fm) / (2.0 * SLIP_STEP);
-    let aligning = -(mp - mm) / (2.0 * SLIP_STEP);
-    let shifted = |d3: f64| -> Result<f64, SteadyError> {
-        let prob = Problem {
-            closure: Closure::Offset(d3),
-            ..base_prob
+    let mut fac = newton::factor(&base_prob, &base).ok_or_else(singular)?;
+    let at_slip = |eps: f64| {
+        let mut prob = base_prob;
+        prob.model.path = Path::Straight {
+            cos_eps: eps.cos(),
+            sin_eps: eps.sin(),
         };
-        let arc = from_base(&prob, &base_point)?;
-        Ok(assemble::loads(&prob, &arc).f2)
+        prob
     };
-    // The wheel shifted by y relative to its contact: d3 = −y/r.
-    let y = SHIFT_STEP * r;
-    let lateral_stiffness = (shifted(-SHIFT_STEP)? - shifted(SHIFT_STEP)?) / (2.0 * y);
-    let d2_at = |p: f64| -> Result<f64, SteadyError> {
-        let prob = Problem {
-            load: p / t0,
-            ..base_prob
-        };
-        let point = OperatingPoint::straight(p, 0.0);
-        Ok(from_base(&prob, &point)?.params()[3])
+    let f2 = |prob: &Problem, arc: &Arc| assemble::loads(prob, arc).f2;
+    let m3 = |prob: &Problem, arc: &Arc| assemble::loads(prob, arc).m3;
+    let cornering = derivative(&base, &fac, at_slip, f2).ok_or_else(singular)?;
+    let aligning = -derivative(&base, &fac, at_slip, m3).ok_or_else(singular)?;
+    let at_load = |dp: f64| Problem {
+        load: base_prob.load * (1.0 + dp),
+        ..base_prob
     };
-    let hp = LOAD_STEP * load;
-    let vertical = 2.0 * hp / (r * (d2_at(load + hp)? - d2_at(load - hp)?));
+    let d2 = |_: &Problem, arc: &Arc| arc.params()[3];
+    // d d2/dP = (d d2/d(relative load))/P.
+    let dd2_dp = derivative(&base, &fac, at_load, d2).ok_or_else(singular)? / load;
     let p = base.params();
+    // The standing tyre with its offset prescribed: the closure row replaced (D6.12). The
+    // wheel shifted by y relative to its contact is d3 = −y/r.
+    let offset = |dq: f64| Problem {
+        closure: Closure::Offset(p[4] + dq),
+        ..base_prob
+    };
+    newton::replace_border(&offset(0.0), &base, &mut fac).ok_or_else(singular)?;
+    let lateral_stiffness = -derivative(&base, &fac, offset, f2).ok_or_else(singular)? / r;
     Ok(Characteristics {
         load,
         cornering_stiffness: cornering,
@@ -204,7 +229,7 @@ pub(super) fn characteristics(
         pneumatic_trail: aligning / cornering,
         relaxation_length: cornering / lateral_stiffness,
         contact_length: r * (p[1] - p[0]),
-        vertical_stiffness: vertical,
+        vertical_stiffness: 1.0 / (r * dd2_dp),
         deflection: r * p[3],
     })
 }

@@ -173,6 +173,36 @@ pub(super) fn factor(prob: &Problem, arc: &Arc) -> Option<Factored> {
         band.solve(col);
     }
     let border: Vec<[f64; ROW_SLOTS]> = rr.border.iter().map(|v| v.d).collect();
+    let schur = schur_complement(&border, &xp, d, ne)?;
+    Some(Factored {
+        elements,
+        band,
+        xp,
+        border,
+        schur,
+        left: nl,
+    })
+}
+
+/// Replaces the border rows of `fac` (factored at `arc`) by those of `prob`, which differs from
+/// the factored problem in its border rows alone (another closure): the band is kept and only
+/// the 5×5 Schur complement is formed again. `None` when it is singular.
+pub(super) fn replace_border(prob: &Problem, arc: &Arc, fac: &mut Factored) -> Option<()> {
+    let (d, ne) = (arc.layout.d, arc.layout.elements);
+    let rr = rows::<ROW_SLOTS>(prob, arc.node(0), arc.node(ne), &arc.params());
+    let border: Vec<[f64; ROW_SLOTS]> = rr.border.iter().map(|v| v.d).collect();
+    fac.schur = schur_complement(&border, &fac.xp, d, ne)?;
+    fac.border = border;
+    Some(())
+}
+
+/// The factored Schur complement `∂b/∂p − ∂b/∂y · X_p` of the border rows `b` (D6.7).
+fn schur_complement(
+    border: &[[f64; ROW_SLOTS]],
+    xp: &[Vec<f64>],
+    d: usize,
+    ne: usize,
+) -> Option<DenseLu> {
     let c_dot = |dv: &[f64; ROW_SLOTS], vec: &[f64]| -> f64 {
         (0..d)
             .map(|q| dv[q] * vec[q] + dv[8 + q] * vec[d * ne + q])
@@ -184,23 +214,20 @@ pub(super) fn factor(prob: &Problem, arc: &Arc) -> Option<Factored> {
             schur[k * 5 + q] = dv[16 + q] - c_dot(dv, &xp[q]);
         }
     }
-    let schur = DenseLu::new(schur, 5)?;
-    Some(Factored {
-        elements,
-        band,
-        xp,
-        border,
-        schur,
-        left: nl,
-    })
+    DenseLu::new(schur, 5)
 }
 
 /// The step `δx` for the residuals at `arc` with the Newton matrix `fac` (of `arc` itself:
 /// Newton's step; of an earlier state: the simplified Newton step).
 pub(super) fn apply(prob: &Problem, arc: &Arc, fac: &Factored) -> Option<Vec<f64>> {
+    solve_residual(arc, fac, &residuals(prob, arc))
+}
+
+/// `δx = −J⁻¹ res` with the factored Newton matrix `fac`, for a vector `res` in the layout of
+/// [`residuals`] (per element the stage rows, then the node rows; then the edge rows).
+pub(super) fn solve_residual(arc: &Arc, fac: &Factored, res: &[f64]) -> Option<Vec<f64>> {
     let (lay, sch) = (&arc.layout, &arc.scheme);
     let (d, m, ne) = (lay.d, sch.m, lay.elements);
-    let p = arc.params();
     let dm = d * m;
     let cols = d + 5;
     let nb = d * (ne + 1);
@@ -209,22 +236,11 @@ pub(super) fn apply(prob: &Problem, arc: &Arc, fac: &Factored) -> Option<Vec<f64
     let mut x0s: Vec<Vec<f64>> = Vec::with_capacity(ne);
     for i in 0..ne {
         let h = arc.mesh[i + 1] - arc.mesh[i];
-        let mut x0 = vec![0.0; dm];
-        let mut next = [0.0; 8];
-        next[..d].copy_from_slice(arc.node(i));
-        for j in 0..m {
-            let y = arc.stage_state(i, j);
-            let (f, _) = rhs_value(&prob.model, d, arc.mesh[i] + sch.c[j] * h, &y, &p);
-            let o = lay.stage(i, j);
-            for k in 0..d {
-                x0[j * d + k] = -(arc.x[o + k] - f[k]);
-                next[k] += h * sch.b[j] * arc.x[o + k];
-            }
-        }
+        let block = &res[i * (dm + d)..(i + 1) * (dm + d)];
+        let mut x0: Vec<f64> = block[..dm].iter().map(|v| -v).collect();
         fac.elements[i].0.solve(&mut x0, 1);
-        let y1 = arc.node(i + 1);
         for k in 0..d {
-            let mut c = -(y1[k] - next[k]);
+            let mut c = -block[dm + k];
             for j in 0..m {
                 c += h * sch.b[j] * x0[j * d + k];
             }
@@ -232,20 +248,22 @@ pub(super) fn apply(prob: &Problem, arc: &Arc, fac: &Factored) -> Option<Vec<f64
         }
         x0s.push(x0);
     }
-    let rr = rows::<0>(prob, arc.node(0), arc.node(ne), &p);
-    for (row, v) in rr.left.iter().enumerate() {
-        rhs_b[row] = -v.v;
+    let edge = &res[ne * (dm + d)..];
+    let (left, rest) = edge.split_at(nl);
+    let (right, border) = rest.split_at(d - nl);
+    for (row, v) in left.iter().enumerate() {
+        rhs_b[row] = -v;
     }
-    for (k, v) in rr.right.iter().enumerate() {
-        rhs_b[nl + d * ne + k] = -v.v;
+    for (k, v) in right.iter().enumerate() {
+        rhs_b[nl + d * ne + k] = -v;
     }
     fac.band.solve(&mut rhs_b);
     let mut r2 = [0.0; 5];
-    for (k, (dv, v)) in fac.border.iter().zip(&rr.border).enumerate() {
+    for (k, (dv, v)) in fac.border.iter().zip(border).enumerate() {
         let c_dot: f64 = (0..d)
             .map(|q| dv[q] * rhs_b[q] + dv[8 + q] * rhs_b[d * ne + q])
             .sum();
-        r2[k] = -v.v - c_dot;
+        r2[k] = -v - c_dot;
     }
     fac.schur.solve(&mut r2, 1);
     let mut dx = vec![0.0; lay.len()];
@@ -287,6 +305,25 @@ const REFACTOR_RATIO: f64 = 0.1;
 /// the simplified steps contract by at least [`REFACTOR_RATIO`]. On success `arc` holds the
 /// solution and the final residual and the iteration count are returned.
 pub(super) fn solve(prob: &Problem, arc: &mut Arc) -> Result<(f64, usize), Failure> {
+    solve_to(prob, arc, TOLERANCE)
+}
+
+/// [`solve`] to the residual `tolerance`.
+pub(super) fn solve_to(
+    prob: &Problem,
+    arc: &mut Arc,
+    tolerance: f64,
+) -> Result<(f64, usize), Failure> {
+    solve_within(prob, arc, tolerance, MAX_ITERATIONS)
+}
+
+/// [`solve`] to the residual `tolerance` in at most `max_iterations` iterations.
+pub(super) fn solve_within(
+    prob: &Problem,
+    arc: &mut Arc,
+    tolerance: f64,
+    max_iterations: usize,
+) -> Result<(f64, usize), Failure> {
     let mut res = residual_norm(prob, arc);
     if !res.is_finite() {
         return Err(Failure {
@@ -299,8 +336,8 @@ pub(super) fn solve(prob: &Problem, arc: &mut Arc) -> Result<(f64, usize), Failu
         residual: res,
     };
     let mut fac: Option<Factored> = None;
-    for it in 0..MAX_ITERATIONS {
-        if res <= TOLERANCE {
+    for it in 0..max_iterations {
+        if res <= tolerance {
             return Ok((res, it));
         }
         let fresh = fac.is_none();
@@ -316,7 +353,7 @@ pub(super) fn solve(prob: &Problem, arc: &mut Arc) -> Result<(f64, usize), Failu
                 *v = x0[k] + lambda * dx[k];
             }
             let r = residual_norm(prob, arc);
-            if r.is_finite() && (r < res * (1.0 - 1e-4 * lambda) || r <= TOLERANCE) {
+            if r.is_finite() && (r < res * (1.0 - 1e-4 * lambda) || r <= tolerance) {
                 accepted = Some(r);
                 break;
             }
@@ -338,7 +375,7 @@ pub(super) fn solve(prob: &Problem, arc: &mut Arc) -> Result<(f64, usize), Failu
             }
             None => {
                 arc.x = x0;
-                if res <= 1e3 * TOLERANCE {
+                if res <= 1e3 * tolerance {
                     return Ok((res, it));
                 }
                 return Err(Failure {
@@ -348,11 +385,11 @@ pub(super) fn solve(prob: &Problem, arc: &mut Arc) -> Result<(f64, usize), Failu
             }
         }
     }
-    if res <= TOLERANCE {
-        return Ok((res, MAX_ITERATIONS));
+    if res <= tolerance {
+        return Ok((res, max_iterations));
     }
     Err(Failure {
-        reason: format!("Newton's method did not converge in {MAX_ITERATIONS} iterations"),
+        reason: format!("Newton's method did not converge in {max_iterations} iterations"),
         residual: res,
     })
 }

@@ -543,3 +543,78 @@ fn timing() {
         t2 - t1,
     );
 }
+
+#[test]
+fn implicit_function_derivatives_match_differences_of_full_solves() {
+    // The characteristics take every derivative at the ε = 0 state by the implicit-function
+    // theorem (D6.12). The same derivatives by symmetric differences of converged solves
+    // (ε = ±1e-4 rad, d3 = ±1e-4, P(1 ± 1e-3)) carry an O(h²) error below 1e-7 relative (at
+    // ε = ±1e-3 it is 3.3e-6 in C_Fα at 1000 N: F2 is not linear in ε to that level), so the
+    // two agree to 1e-6.
+    let t = tyre();
+    let r = t.tread_radius;
+    for load in [1000.0, 4000.0] {
+        let c = characteristics(&t, load).unwrap();
+        let base_point = OperatingPoint::straight(load, 0.0);
+        let base_prob = problem(&t, &base_point).unwrap();
+        let solved = |prob: &Problem, point: &OperatingPoint| {
+            let arc = solve_problem(&t, point, prob).unwrap();
+            (assemble::loads(prob, &arc), arc.params())
+        };
+        let slip = |eps: f64| {
+            let point = OperatingPoint::straight(load, eps);
+            solved(&problem(&t, &point).unwrap(), &point).0
+        };
+        let (plus, minus) = (slip(1e-4), slip(-1e-4));
+        let cornering = (plus.f2 - minus.f2) / 2e-4;
+        let aligning = -(plus.m3 - minus.m3) / 2e-4;
+        let shifted = |d3: f64| {
+            let prob = Problem {
+                closure: Closure::Offset(d3),
+                ..base_prob
+            };
+            solved(&prob, &base_point).0.f2
+        };
+        let lateral = (shifted(-1e-4) - shifted(1e-4)) / (2e-4 * r);
+        let d2_at = |p: f64| {
+            let prob = Problem {
+                load: p / base_prob.model.t0,
+                ..base_prob
+            };
+            solved(&prob, &OperatingPoint::straight(p, 0.0)).1[3]
+        };
+        let hp = 1e-3 * load;
+        let vertical = 2.0 * hp / (r * (d2_at(load + hp) - d2_at(load - hp)));
+        for (name, ift, diff) in [
+            ("C_Fα", c.cornering_stiffness, cornering),
+            ("C_Mα", c.aligning_stiffness, aligning),
+            ("relaxation", c.relaxation_length, cornering / lateral),
+            ("k_z", c.vertical_stiffness, vertical),
+        ] {
+            assert!(
+                (ift / diff - 1.0).abs() < 1e-6,
+                "{load} N {name}: implicit {ift} differences {diff}"
+            );
+        }
+    }
+}
+
+#[test]
+#[ignore = "timing study of the characteristics at the default loads; prints one line per load"]
+fn timing_characteristics() {
+    use std::time::Instant;
+    let t = tyre();
+    for p in crate::steady::characteristics_loads(&Tyre::preset("passenger").unwrap()).unwrap() {
+        let t0 = Instant::now();
+        let c = characteristics(&t, p);
+        let t1 = Instant::now();
+        let s = solve(&t, &OperatingPoint::straight(p, 1f64.to_radians()));
+        eprintln!(
+            "P {p}: characteristics {:?} ({}), state at 1° {:?} ({})",
+            t1 - t0,
+            c.is_ok(),
+            t1.elapsed(),
+            s.is_ok()
+        );
+    }
+}

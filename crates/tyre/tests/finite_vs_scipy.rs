@@ -151,7 +151,6 @@ fn reference_file_matches_the_presets_and_its_own_inputs() {
 }
 
 #[test]
-#[ignore = "steady::finite is not built yet (issue 12): it returns NoConvergence; run with --ignored once SteadyMethod::Finite solves"]
 fn finite_solver_agrees_with_the_scipy_reference() {
     let mut failures = Vec::new();
     for case in cases() {

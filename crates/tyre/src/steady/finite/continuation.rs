@@ -56,6 +56,9 @@ const MIN_RATIO: f64 = 1.01;
 /// Newton iterations of one continuation step before the step is shortened: a step from a
 /// close predictor converges in a few, and a failing one is not worth the full limit.
 const STEP_ITERATIONS: usize = 10;
+/// Smallest ratio of the fine continuation from the last coarse state: the coarse one has
+/// searched the way up to there.
+const FINE_MIN_RATIO: f64 = 1.05;
 /// Most continuation steps.
 const MAX_STEPS: usize = 200;
 
@@ -303,6 +306,11 @@ fn continue_on(
         reason: "the linear theory gives no starting state".into(),
         residual: f64::NAN,
     };
+    // From a coarse state: the target first, then shorter steps down to FINE_MIN_RATIO.
+    let (mut ratio, min_ratio) = match &from {
+        Some((lambda, _)) => (1.0 / lambda, FINE_MIN_RATIO),
+        None => (2.0_f64, MIN_RATIO),
+    };
     let (mut lambda, mut arc) = match from {
         Some(start) => start,
         None => {
@@ -337,7 +345,6 @@ fn continue_on(
             (lambda, arc)
         }
     };
-    let mut ratio = 2.0_f64;
     for _ in 0..MAX_STEPS {
         let next = (lambda * ratio).min(1.0);
         let mut trial = arc.clone();
@@ -356,7 +363,7 @@ fn continue_on(
             Err(f) => {
                 last_failure = f;
                 ratio = ratio.sqrt();
-                if ratio < MIN_RATIO {
+                if ratio < min_ratio {
                     break;
                 }
             }

@@ -618,3 +618,42 @@ fn timing_characteristics() {
         );
     }
 }
+
+#[test]
+fn the_solution_agrees_with_a_refined_discretisation_to_1e_8() {
+    // The two-grid solve (D6.10) ends on the fine discretisation of D6.7; the same problem on a
+    // refined one (8 stages, elements of half the size) moves F2, M3, d2 and the edges by less
+    // than 1e-8 relative (of the contact half-angle for the edges).
+    let t = tyre();
+    let refined = continuation::Discretisation {
+        stages: 8,
+        first: 0.03,
+        growth: 1.3,
+        largest: 0.3,
+    };
+    for point in [
+        OperatingPoint {
+            speed: 20.0,
+            ..OperatingPoint::straight(4000.0, 1f64.to_radians())
+        },
+        OperatingPoint::straight(1000.0, 2f64.to_radians()),
+    ] {
+        let prob = problem(&t, &point).unwrap();
+        let arc = solve_problem(&t, &point, &prob).unwrap();
+        let mut fine = continuation::start_from_arc(&prob, &arc, &refined);
+        newton::solve(&prob, &mut fine).unwrap();
+        let (a, b) = (assemble::loads(&prob, &arc), assemble::loads(&prob, &fine));
+        let (pa, pb) = (arc.params(), fine.params());
+        let half = 0.5 * (pb[1] - pb[0]);
+        let misses = [
+            ("F2", (a.f2 - b.f2) / b.f2),
+            ("M3", (a.m3 - b.m3) / b.m3),
+            ("d2", (pa[3] - pb[3]) / pb[3]),
+            ("α1", (pa[0] - pb[0]) / half),
+            ("α2", (pa[1] - pb[1]) / half),
+        ];
+        for (name, m) in misses {
+            assert!(m.abs() < 1e-8, "{point:?}: {name} {m:e}");
+        }
+    }
+}

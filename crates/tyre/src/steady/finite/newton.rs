@@ -56,7 +56,12 @@ pub(super) fn residuals(prob: &Problem, arc: &Arc) -> Vec<f64> {
 
 /// The max norm of every residual of the discrete problem (NaN if any is not finite).
 pub(super) fn residual_norm(prob: &Problem, arc: &Arc) -> f64 {
-    residuals(prob, arc).iter().fold(0.0_f64, |m, v| {
+    max_norm(&residuals(prob, arc))
+}
+
+/// The max norm of `res` (NaN if any entry is not finite).
+fn max_norm(res: &[f64]) -> f64 {
+    res.iter().fold(0.0_f64, |m, v| {
         if v.is_finite() && m.is_finite() {
             m.max(v.abs())
         } else {
@@ -219,6 +224,7 @@ fn schur_complement(
 
 /// The step `δx` for the residuals at `arc` with the Newton matrix `fac` (of `arc` itself:
 /// Newton's step; of an earlier state: the simplified Newton step).
+#[cfg(test)]
 pub(super) fn apply(prob: &Problem, arc: &Arc, fac: &Factored) -> Option<Vec<f64>> {
     solve_residual(arc, fac, &residuals(prob, arc))
 }
@@ -324,7 +330,9 @@ pub(super) fn solve_within(
     tolerance: f64,
     max_iterations: usize,
 ) -> Result<(f64, usize), Failure> {
-    let mut res = residual_norm(prob, arc);
+    // The residual vector of the current state, kept from the line search for the next step.
+    let mut res_vec = residuals(prob, arc);
+    let mut res = max_norm(&res_vec);
     if !res.is_finite() {
         return Err(Failure {
             reason: "the starting state has a non-finite residual".into(),
@@ -344,7 +352,8 @@ pub(super) fn solve_within(
         if fresh {
             fac = Some(factor(prob, arc).ok_or_else(|| singular(res))?);
         }
-        let dx = apply(prob, arc, fac.as_ref().expect("factored")).ok_or_else(|| singular(res))?;
+        let dx = solve_residual(arc, fac.as_ref().expect("factored"), &res_vec)
+            .ok_or_else(|| singular(res))?;
         let x0 = arc.x.clone();
         let mut lambda = 1.0;
         let mut accepted = None;
@@ -352,9 +361,10 @@ pub(super) fn solve_within(
             for (k, v) in arc.x.iter_mut().enumerate() {
                 *v = x0[k] + lambda * dx[k];
             }
-            let r = residual_norm(prob, arc);
+            let rv = residuals(prob, arc);
+            let r = max_norm(&rv);
             if r.is_finite() && (r < res * (1.0 - 1e-4 * lambda) || r <= tolerance) {
-                accepted = Some(r);
+                accepted = Some((r, rv));
                 break;
             }
             if !fresh {
@@ -363,11 +373,12 @@ pub(super) fn solve_within(
             lambda *= 0.5;
         }
         match accepted {
-            Some(r) => {
+            Some((r, rv)) => {
                 if !fresh && r > REFACTOR_RATIO * res || lambda < 1.0 {
                     fac = None;
                 }
                 res = r;
+                res_vec = rv;
             }
             None if !fresh => {
                 arc.x = x0;

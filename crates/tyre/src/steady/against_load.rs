@@ -66,9 +66,8 @@ impl CharacteristicsRow {
 
 /// Characteristics and validity warnings at `load`, N, in the theory of `method`. The linear
 /// theory's are those of problem E whatever the linear method ([`characteristics`], exact
-/// derivatives; the warnings of the exact state); the finite theory's are central differences
-/// of its steady states ([`SLIP_ANGLE_STEP`], [`LATERAL_FORCE_STEP`],
-/// [`VERTICAL_STIFFNESS_STEP`]) with the warnings of its own state.
+/// derivatives; the warnings of the exact state); the finite theory's are the derivatives of
+/// its ε = 0 state by the implicit-function theorem (D6.12) with the warnings of its own state.
 pub fn characteristics_row(
     rolling: &RollingTyre,
     load: f64,

@@ -1,7 +1,8 @@
-//! The start and the continuation (D6.10): the free arc is started from the linear theory's
-//! exact state (problem E) at the same point; if Newton's method does not converge from there,
-//! the applied forces are scaled by λ and raised from a light load in steps that adapt to the
-//! convergence, each started from the previous finite state.
+//! The start and the continuation on two grids (D6.10): on a coarse discretisation the free arc
+//! is started from the linear theory's exact state (problem E) at the same point; if Newton's
+//! method does not converge from there, the applied forces are scaled by λ and raised from a
+//! light load in steps that adapt to the convergence, each started from the previous finite
+//! state. The fine discretisation (D6.7) starts from the coarse state.
 
 #![allow(clippy::needless_range_loop)] // index loops over state components and stages are the clearest form here
 

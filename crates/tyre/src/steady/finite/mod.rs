@@ -5,9 +5,10 @@
 //! In the frame that translates (and on the circle yaws) with the hub without spinning, the
 //! shape is stationary (D6.1). The contact is the exact field (D3.3) / (4.5)–(4.6); the free
 //! arc `[α2, 2π + α1]` is a two-point boundary-value problem for `(ŷ, m̂)` (D6.4), six ODEs
-//! (eight on the circle, with two accumulators), solved by Gauss–Legendre collocation on a
-//! graded mesh with a block-banded Newton iteration (D6.7), started from the linear theory's
-//! exact state and continued in load when needed (D6.10).
+//! (eight on the circle, with two accumulators), solved by Radau IIA collocation on a graded
+//! mesh with a block-banded Newton iteration (D6.7), on two grids: a coarse one started from the
+//! linear theory's exact state and continued in load when needed, then the fine one from the
+//! coarse state (D6.10).
 //!
 //! One file per stage: `dual` (dual numbers for the Jacobians), `model` (the physics: law,
 //! right-hand side, contact fields), `free_arc` (the collocation), `edges` (the edge and

@@ -6,6 +6,7 @@
 
 #![allow(clippy::needless_range_loop)] // index loops over state components and stages are the clearest form here
 
+use super::assemble::TENSION_LIMIT;
 use super::dual::{Dual, V3};
 use super::edges::{Closure, Problem};
 use super::free_arc::{arc_length, graded_mesh, rhs_value, Arc, Collocation, Layout, Params};
@@ -57,6 +58,11 @@ const MIN_RATIO: f64 = 1.01;
 /// Newton iterations of one continuation step before the step is shortened: a step from a
 /// close predictor converges in a few, and a failing one is not worth the full limit.
 const STEP_ITERATIONS: usize = 10;
+/// Load fraction below which a coarse continuation stopped by the loss of tension is final: the
+/// coarse and the fine grids lose the tension within a few per cent of the same load (7.06 and
+/// 7.37 kN on the coarse grid against about 7.2 kN on the fine one, passenger), so a stop
+/// further below the target than this margin is not the coarse grid's error.
+const TENSION_STOP_FRACTION: f64 = 0.95;
 /// Smallest ratio of the fine continuation from the last coarse state: the coarse one has
 /// searched the way up to there.
 const FINE_MIN_RATIO: f64 = 1.05;
@@ -252,7 +258,8 @@ fn linear_at(tyre: &RollingTyre, point: &OperatingPoint, lambda: f64) -> Option<
 /// iterations on the [`COARSE`] discretisation — Newton from the linear state, then, if that
 /// fails, continuation in the applied forces — and the fine solve from the coarse state. Where
 /// the coarse continuation stops short (near the tension limit the coarse grid no longer
-/// resolves the edges), the fine grid continues from the last coarse state.
+/// resolves the edges), the fine grid continues from the last coarse state, unless the tension
+/// was lost below [`TENSION_STOP_FRACTION`] of the target.
 pub(super) fn solve_with_continuation(
     tyre: &RollingTyre,
     point: &OperatingPoint,
@@ -267,6 +274,10 @@ pub(super) fn solve_with_continuation(
             None
         }
         Err(stopped) => match *stopped {
+            // The tension is lost well below the target: no grid finds a state there (D6.11).
+            (stop, _) if stop.tension < TENSION_LIMIT && stop.lambda < TENSION_STOP_FRACTION => {
+                return Err(stop);
+            }
             (_, Some((lambda, coarse))) => {
                 let mut arc = start_from_arc(&scaled(prob, lambda), &coarse, &DISCRETISATION);
                 newton::solve(&scaled(prob, lambda), &mut arc)
@@ -363,7 +374,8 @@ fn continue_on(
             }
             Err(f) => {
                 last_failure = f;
-                ratio = ratio.sqrt();
+                // Shorten the step actually tried (the ratio may have been cut at λ = 1).
+                ratio = (next / lambda).sqrt();
                 if ratio < min_ratio {
                     break;
                 }

@@ -67,8 +67,8 @@ impl CharacteristicsRow {
 /// Characteristics and validity warnings at `load`, N, in the theory of `method`. The linear
 /// theory's are those of problem E whatever the linear method
 /// ([`characteristics`](super::characteristics), exact derivatives; the warnings of the exact
-/// state); the finite theory's are those of [`characteristics_with`] (differences of its own
-/// states, warm-started from the state at ε = 0) with the warnings of its own state.
+/// state); the finite theory's are those of [`characteristics_with`], the derivatives of its
+/// ε = 0 state by the implicit-function theorem (D6.12), with the warnings of its own state.
 pub fn characteristics_row(
     rolling: &RollingTyre,
     load: f64,

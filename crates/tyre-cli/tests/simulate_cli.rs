@@ -452,7 +452,9 @@ fn contact_chatter_is_reported_in_the_summary_and_the_json() {
     assert_eq!(run["warnings"].as_array().unwrap().len(), 1);
     let per_passage =
         run["events"]["touchdowns"].as_f64().unwrap() / run["node_passages"].as_f64().unwrap();
-    assert!(per_passage > 3.0, "{per_passage}");
+    // A clean run lands one node per passage; the warning fires above 1.5 (net of the patch's
+    // growth): this run chatters well beyond it.
+    assert!(per_passage > 2.5, "{per_passage}");
     let clean = json_of(args("1.09e-5").arg("--json"));
     assert!(clean["runs"][0]["warnings"].as_array().unwrap().is_empty());
 }

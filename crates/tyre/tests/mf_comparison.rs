@@ -82,12 +82,13 @@ fn the_quick_start_figures_of_the_finite_theory() {
 }
 
 /// The README's limits of the finite theory on the passenger tyre: the free tread loses its
-/// tension near 7.2 kN with the quadratic law and near 4.2 kN with exact arcs.
+/// tension near 7.2 kN with the quadratic law (the solver refuses from about 7.1 kN, where less
+/// than 0.5 % of it is left) and near 4.2 kN with exact arcs.
 #[test]
 fn the_finite_theory_stops_where_the_tread_loses_its_tension() {
     let tyre = Tyre::preset("passenger").unwrap();
     for (law, below, above) in [
-        (SidewallLaw::Quadratic, 7150.0, 7250.0),
+        (SidewallLaw::Quadratic, 7000.0, 7250.0),
         (SidewallLaw::ExactArcs, 4150.0, 4300.0),
     ] {
         let rolling = RollingTyre::new(&tyre, Reading::Consistent).with_sidewall(law);

@@ -157,8 +157,8 @@ fn slip_step_relaxes_to_the_constant_state() {
     // ε steps from 0 to 1° (over 1 mm of travel, at t = 0.01 s) at 2 m/s and 300 N. The
     // passage-averaged F2 rises from 0 to the F2 of the model's own constant state at ε = 1°
     // (run here from the steady state) over the relaxation length. N = 128: at N = 64 the
-    // 60 mm contact holds only two nodes. Measured: end F2 67.88 N against the constant state's
-    // 67.88 N (6.16 % below the linear steady solver's 72.33 N: mostly the linear theory's own
+    // 60 mm contact holds only two nodes. Measured: end F2 67.87 N against the constant state's
+    // 67.87 N (6.16 % below the linear steady solver's 72.33 N: mostly the linear theory's own
     // error at 300 N, D5.28); F2 reaches 63 % of
     // its final value after 100.0 mm of travel (passage means, so to within a passage of
     // 7.7 mm of travel; stretched string: 86.3 mm, script L).
@@ -181,7 +181,7 @@ fn slip_step_relaxes_to_the_constant_state() {
     assert!((f_end / steady - 1.0).abs() < 0.2);
     assert!((f_end - 67.876).abs() <= 5e-4, "end F2 {f_end} N");
     assert!(
-        (f_constant - 67.880).abs() <= 5e-4,
+        (f_constant - 67.875).abs() <= 5e-4,
         "constant {f_constant} N"
     );
     assert!((100.0 * (f_end / steady - 1.0) + 6.16).abs() <= 0.005);

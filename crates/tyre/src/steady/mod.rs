@@ -377,6 +377,52 @@ pub(crate) fn not_finite(n: &Coefficients, r: f64) -> String {
     }
 }
 
+/// The checks every steady theory makes of `tyre` before any work: finite coefficients and
+/// radius, `n0 < 0 < n3` (an inflated tread in tension, a positive lateral stiffness), a stable
+/// second-order potential (D1.11a) and a finite tread density ≥ 0.
+pub(crate) fn check_tyre(tyre: &RollingTyre) -> Result<(), SteadyError> {
+    let n = tyre.coefficients;
+    let r = tyre.tread_radius;
+    let finite = n.to_array().iter().all(|v| v.is_finite());
+    if !(finite && r.is_finite() && r > 0.0) {
+        return Err(SteadyError::UnsuitableTyre {
+            reason: not_finite(&n, r),
+        });
+    }
+    if !(n.n0 < 0.0 && n.n3 > 0.0) {
+        return Err(SteadyError::UnsuitableTyre {
+            reason: format!(
+                "need n0 < 0 < n3 (inflated tread in tension, positive lateral stiffness); \
+                 n0 = {} N·m, n3 = {} N·m",
+                fmt_num(n.n0),
+                fmt_num(n.n3)
+            ),
+        });
+    }
+    let stability = tyre.derived().stability;
+    if !stability.is_stable() {
+        return Err(SteadyError::UnsuitableTyre {
+            reason: format!(
+                "the second-order potential is not positive definite (D1.11a): in-plane \
+                 minimum {} N·m at m = {}, lateral minimum {} N·m at m = {}",
+                fmt_num(stability.in_plane_min),
+                stability.in_plane_min_mode,
+                fmt_num(stability.lateral_min),
+                stability.lateral_min_mode
+            ),
+        });
+    }
+    if !(tyre.tread_density.is_finite() && tyre.tread_density >= 0.0) {
+        return Err(SteadyError::UnsuitableTyre {
+            reason: format!(
+                "tread density {} kg/m must be finite and ≥ 0",
+                fmt_num(tyre.tread_density)
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// The bound on the lateral tread displacement `max|W|` (of `r`) above which a state is flagged
 /// as leaving the small-deformation theory, the same as the in-plane indicators' (D3.15).
 const LATERAL_LIMIT: f64 = 0.1;

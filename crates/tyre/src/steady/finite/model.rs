@@ -11,8 +11,7 @@
 
 use super::dual::{add, cross, dot, scale, sub, Dual, V3};
 use crate::sidewall_law::{SidewallLaw, SidewallPotential};
-use crate::steady::{not_finite, RollingTyre, SteadyError};
-use crate::text::fmt_num;
+use crate::steady::{check_tyre, RollingTyre, SteadyError};
 
 /// Relative step of the central differences of the law's partials (non-quadratic laws).
 const HESSIAN_STEP: f64 = 1e-5;
@@ -86,45 +85,9 @@ impl Model {
     /// Checks the tyre as the linear theory does (`n0 < 0 < n3`, stable potential D1.11a) and
     /// builds the constants.
     pub(super) fn new(tyre: &RollingTyre, path: Path, spin: f64) -> Result<Self, SteadyError> {
+        check_tyre(tyre)?;
         let n = tyre.coefficients;
         let r = tyre.tread_radius;
-        let finite = n.to_array().iter().all(|v| v.is_finite());
-        if !(finite && r.is_finite() && r > 0.0) {
-            return Err(SteadyError::UnsuitableTyre {
-                reason: not_finite(&n, r),
-            });
-        }
-        if !(n.n0 < 0.0 && n.n3 > 0.0) {
-            return Err(SteadyError::UnsuitableTyre {
-                reason: format!(
-                    "need n0 < 0 < n3 (inflated tread in tension, positive lateral stiffness); \
-                     n0 = {} N·m, n3 = {} N·m",
-                    fmt_num(n.n0),
-                    fmt_num(n.n3)
-                ),
-            });
-        }
-        let stability = tyre.derived().stability;
-        if !stability.is_stable() {
-            return Err(SteadyError::UnsuitableTyre {
-                reason: format!(
-                    "the second-order potential is not positive definite (D1.11a): in-plane \
-                     minimum {} N·m at m = {}, lateral minimum {} N·m at m = {}",
-                    fmt_num(stability.in_plane_min),
-                    stability.in_plane_min_mode,
-                    fmt_num(stability.lateral_min),
-                    stability.lateral_min_mode
-                ),
-            });
-        }
-        if !(tyre.tread_density.is_finite() && tyre.tread_density >= 0.0) {
-            return Err(SteadyError::UnsuitableTyre {
-                reason: format!(
-                    "tread density {} kg/m must be finite and ≥ 0",
-                    fmt_num(tyre.tread_density)
-                ),
-            });
-        }
         let law = tyre.sidewall_potential();
         let hessian = (law.law() == SidewallLaw::Quadratic).then_some([
             [n.n1, 0.0, 0.0, 0.0],

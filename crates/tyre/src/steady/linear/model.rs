@@ -5,9 +5,8 @@ use std::f64::consts::TAU;
 
 use super::contact::{Geometry, LateralShape};
 use super::free_arc::InPlaneRoots;
-use crate::steady::{not_finite, RollingTyre, SteadyError};
+use crate::steady::{check_tyre, RollingTyre, SteadyError};
 use crate::stiffness::Coefficients;
-use crate::text::fmt_num;
 
 /// The constants of one solve: tyre, speed and slip angle (step 1 of the implementation notes).
 #[derive(Debug, Clone, Copy)]
@@ -35,45 +34,9 @@ impl Model {
         speed: f64,
         slip_angle: f64,
     ) -> Result<Self, SteadyError> {
+        check_tyre(tyre)?;
         let n = tyre.coefficients;
         let r = tyre.tread_radius;
-        let finite = n.to_array().iter().all(|v| v.is_finite());
-        if !(finite && r.is_finite() && r > 0.0) {
-            return Err(SteadyError::UnsuitableTyre {
-                reason: not_finite(&n, r),
-            });
-        }
-        if !(n.n0 < 0.0 && n.n3 > 0.0) {
-            return Err(SteadyError::UnsuitableTyre {
-                reason: format!(
-                    "need n0 < 0 < n3 (inflated tread in tension, positive lateral stiffness); \
-                     n0 = {} N·m, n3 = {} N·m",
-                    fmt_num(n.n0),
-                    fmt_num(n.n3)
-                ),
-            });
-        }
-        let stability = tyre.derived().stability;
-        if !stability.is_stable() {
-            return Err(SteadyError::UnsuitableTyre {
-                reason: format!(
-                    "the second-order potential is not positive definite (D1.11a): in-plane \
-                     minimum {} N·m at m = {}, lateral minimum {} N·m at m = {}",
-                    fmt_num(stability.in_plane_min),
-                    stability.in_plane_min_mode,
-                    fmt_num(stability.lateral_min),
-                    stability.lateral_min_mode
-                ),
-            });
-        }
-        if !(tyre.tread_density.is_finite() && tyre.tread_density >= 0.0) {
-            return Err(SteadyError::UnsuitableTyre {
-                reason: format!(
-                    "tread density {} kg/m must be finite and ≥ 0",
-                    fmt_num(tyre.tread_density)
-                ),
-            });
-        }
         Ok(Self {
             n,
             r,

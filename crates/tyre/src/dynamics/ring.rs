@@ -213,6 +213,45 @@ fn mul_t(q: &[V3; 3], d: V3) -> V3 {
     ]
 }
 
+/// The force of node `j` on the sidewall in inertial axes and its torque about the centre in
+/// disc axes (D5.4): `g_j = [V_u e_x − V_v e_z + V_w e_y]/r` from the partials `[V_u, V_v, V_w]`
+/// of the discrete potential, at the disc rotation `q`, the node's `(cos φ_j, sin φ_j)` and its
+/// displacements `(u_j, v_j, w_j)`; returns `(Q g_j, y_j × g_j)`.
+#[inline(always)]
+fn node_force(
+    q: &[V3; 3],
+    r: f64,
+    inv_r: f64,
+    (cj, sj): (f64, f64),
+    (uj, vj, wj): (f64, f64, f64),
+    [vu, vv, vw]: [f64; 3],
+) -> (V3, V3) {
+    let gy = [
+        (vu * cj - vv * sj) * inv_r,
+        vw * inv_r,
+        (-vu * sj - vv * cj) * inv_r,
+    ];
+    let y = [
+        r * ((1.0 + uj) * cj - vj * sj),
+        r * wj,
+        r * (-(1.0 + uj) * sj - vj * cj),
+    ];
+    (mul(q, gy), cross(y, gy))
+}
+
+/// `[∂V/∂X1, ∂V/∂X2, ∂V/∂X3, ∂V/∂β, ∂V/∂θ]` from the sum of the nodes' forces (inertial axes)
+/// and of their torques (disc axes) at spin `spin` (D5.4).
+fn disc_gradient(spin: f64, force_sum: V3, torque: V3) -> [f64; 5] {
+    let (st, ct) = spin.sin_cos();
+    [
+        -force_sum[0],
+        -force_sum[1],
+        -force_sum[2],
+        st * torque[0] - ct * torque[2],
+        -torque[1],
+    ]
+}
+
 impl RingModel {
     /// The model of `tyre` (coefficients of (1.13) and tread radius) with the masses `mass`
     /// (`ρ`, `m`, `J1`, `J2` of the whole wheel, D5.2) and `nodes` tread nodes (even, ≥ 8), with
@@ -646,15 +685,9 @@ impl RingModel {
         let inv_r = 1.0 / r;
         let h = self.h;
         let q = rotation(disc.yaw, disc.spin);
-        let (pos, u, v, w) = (&pos[..n], &mut u[..n], &mut v[..n], &mut w[..n]);
+        let (u, v, w) = (&mut u[..n], &mut v[..n], &mut w[..n]);
         let (cos, sin) = (&self.cos[..n], &self.sin[..n]);
-        let nodes = u.iter_mut().zip(v.iter_mut()).zip(w.iter_mut());
-        for ((((uj, vj), wj), p), (&cj, &sj)) in nodes.zip(pos).zip(cos.iter().zip(sin)) {
-            let y = mul_t(&q, sub(*p, disc.position));
-            *uj = (y[0] * cj - y[2] * sj) * inv_r - 1.0;
-            *vj = -(y[0] * sj + y[2] * cj) * inv_r;
-            *wj = y[1] * inv_r;
-        }
+        self.displacements(&pos[..n], disc, &q, u, v, w);
         let inv_2h = 0.5 / h;
         let mut terms = vec![DensityTerms::default(); n];
         let mut energy = 0.0;
@@ -683,36 +716,38 @@ impl RingModel {
                 let vw = h * t.d_w;
                 let (cj, sj) = (cos[j], sin[j]);
                 let (uj, vj, wj) = (u[j], v[j], w[j]);
-                let gy = [
-                    (vu * cj - vv * sj) * inv_r,
-                    vw * inv_r,
-                    (-vu * sj - vv * cj) * inv_r,
-                ];
-                let gr = mul(&q, gy);
+                let (gr, t) = node_force(&q, r, inv_r, (cj, sj), (uj, vj, wj), [vu, vv, vw]);
                 g[j] = [scale * gr[0], scale * gr[1], scale * gr[2]];
                 for k in 0..3 {
                     force_sum[k] += gr[k];
-                }
-                let y = [
-                    r * ((1.0 + uj) * cj - vj * sj),
-                    r * wj,
-                    r * (-(1.0 + uj) * sj - vj * cj),
-                ];
-                let t = cross(y, gy);
-                for k in 0..3 {
                     torque[k] += t[k];
                 }
             }
         }
-        let (st, ct) = disc.spin.sin_cos();
-        let disc_grad = [
-            -force_sum[0],
-            -force_sum[1],
-            -force_sum[2],
-            st * torque[0] - ct * torque[2],
-            -torque[1],
-        ];
+        let disc_grad = disc_gradient(disc.spin, force_sum, torque);
         Ok((h * energy, disc_grad))
+    }
+
+    /// The displacements `u_j, v_j, w_j` (D5.1) of the nodes at `pos` relative to the disc at
+    /// `disc`, whose rotation is `q`.
+    fn displacements(
+        &self,
+        pos: &[V3],
+        disc: &DiscState,
+        q: &[V3; 3],
+        u: &mut [f64],
+        v: &mut [f64],
+        w: &mut [f64],
+    ) {
+        let inv_r = 1.0 / self.radius;
+        let nodes = u.iter_mut().zip(v.iter_mut()).zip(w.iter_mut());
+        for ((((uj, vj), wj), p), (&cj, &sj)) in nodes.zip(pos).zip(self.cos.iter().zip(&self.sin))
+        {
+            let y = mul_t(q, sub(*p, disc.position));
+            *uj = (y[0] * cj - y[2] * sj) * inv_r - 1.0;
+            *vj = -(y[0] * sj + y[2] * cj) * inv_r;
+            *wj = y[1] * inv_r;
+        }
     }
 
     /// [`RingModel::potential_terms`] of the quadratic law, (D5.4) with the coefficients inline.
@@ -731,15 +766,9 @@ impl RingModel {
         let h = self.h;
         let c = &self.coefficients;
         let q = rotation(disc.yaw, disc.spin);
-        let (pos, u, v, w) = (&pos[..n], &mut u[..n], &mut v[..n], &mut w[..n]);
+        let (u, v, w) = (&mut u[..n], &mut v[..n], &mut w[..n]);
         let (cos, sin) = (&self.cos[..n], &self.sin[..n]);
-        let nodes = u.iter_mut().zip(v.iter_mut()).zip(w.iter_mut());
-        for ((((uj, vj), wj), p), (&cj, &sj)) in nodes.zip(pos).zip(cos.iter().zip(sin)) {
-            let y = mul_t(&q, sub(*p, disc.position));
-            *uj = (y[0] * cj - y[2] * sj) * inv_r - 1.0;
-            *vj = -(y[0] * sj + y[2] * cj) * inv_r;
-            *wj = y[1] * inv_r;
-        }
+        self.displacements(&pos[..n], disc, &q, u, v, w);
         let inv_2h = 0.5 / h;
         let mut energy = 0.0;
         let mut force_sum = [0.0; 3];
@@ -764,35 +793,15 @@ impl RingModel {
                 let vv = h * (c.n2 * vj + c.n12 * du);
                 let vw = h * c.n3 * wj;
                 let (cj, sj) = (cos[j], sin[j]);
-                let gy = [
-                    (vu * cj - vv * sj) * inv_r,
-                    vw * inv_r,
-                    (-vu * sj - vv * cj) * inv_r,
-                ];
-                let gr = mul(&q, gy);
+                let (gr, t) = node_force(&q, r, inv_r, (cj, sj), (uj, vj, wj), [vu, vv, vw]);
                 g[j] = [*scale * gr[0], *scale * gr[1], *scale * gr[2]];
                 for k in 0..3 {
                     force_sum[k] += gr[k];
-                }
-                let y = [
-                    r * ((1.0 + uj) * cj - vj * sj),
-                    r * wj,
-                    r * (-(1.0 + uj) * sj - vj * cj),
-                ];
-                let t = cross(y, gy);
-                for k in 0..3 {
                     torque[k] += t[k];
                 }
             }
         }
-        let (st, ct) = disc.spin.sin_cos();
-        let disc_grad = [
-            -force_sum[0],
-            -force_sum[1],
-            -force_sum[2],
-            st * torque[0] - ct * torque[2],
-            -torque[1],
-        ];
+        let disc_grad = disc_gradient(disc.spin, force_sum, torque);
         (h * energy, disc_grad)
     }
 

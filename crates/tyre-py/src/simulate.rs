@@ -8,8 +8,9 @@ use std::path::{Path, PathBuf};
 use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyString};
-use tyre::dynamics::{simulate_interruptible, Sample, Scenario, SimOptions, Simulation};
+use tyre::dynamics::{simulate_interruptible, Scenario, SimOptions, Simulation};
 use tyre::SidewallLaw;
+use tyre_output::csv::simulation::{history_values, HISTORY_COLUMNS};
 
 use crate::convert::{json_to_py, py_to_toml, to_json};
 use crate::errors;
@@ -109,76 +110,6 @@ pub struct PySimulation {
     sidewall: SidewallLaw,
 }
 
-/// The columns of the time histories (the CSV of `tyre simulate`, its units in the names).
-const HISTORY_COLUMNS: [&str; 27] = [
-    "time_s",
-    "x1_m",
-    "x2_m",
-    "x3_m",
-    "v1_m_s",
-    "v2_m_s",
-    "v3_m_s",
-    "yaw_rad",
-    "yaw_rate_rad_s",
-    "spin_rad",
-    "spin_rate_rad_s",
-    "heading_rad",
-    "speed_m_s",
-    "slip_angle_rad",
-    "d2",
-    "f1_N",
-    "f2_N",
-    "p_N",
-    "m2_Nm",
-    "m3_Nm",
-    "ground_fx_N",
-    "ground_fy_N",
-    "ground_fz_N",
-    "ground_m3_Nm",
-    "alpha1_rad",
-    "alpha2_rad",
-    "contact_length_m",
-];
-
-/// One sample as the values of [`HISTORY_COLUMNS`] (the contact edges NaN when the tread is off
-/// the ground).
-fn history_row(s: &Sample) -> [f64; 27] {
-    let h = &s.hub;
-    let l = &s.loads;
-    let (a1, a2, len) = s.edges.map_or((f64::NAN, f64::NAN, f64::NAN), |e| {
-        (e.alpha1, e.alpha2, e.contact_length)
-    });
-    [
-        s.time,
-        h.position[0],
-        h.position[1],
-        h.position[2],
-        h.velocity[0],
-        h.velocity[1],
-        h.velocity[2],
-        h.yaw,
-        h.yaw_rate,
-        h.spin,
-        h.spin_rate,
-        s.heading,
-        s.speed,
-        s.slip_angle,
-        s.d2,
-        l.f1,
-        l.f2,
-        l.p,
-        l.m2,
-        l.m3,
-        s.ground_force[0],
-        s.ground_force[1],
-        s.ground_force[2],
-        s.ground_m3,
-        a1,
-        a2,
-        len,
-    ]
-}
-
 #[pymethods]
 impl PySimulation {
     /// The runs, one dict each: `label`, `drive_frequency_hz` (sine runs, else `None`) and the
@@ -193,7 +124,7 @@ impl PySimulation {
                 let d = PyDict::new(py);
                 d.set_item("label", &run.label)?;
                 d.set_item("drive_frequency_hz", run.drive_frequency)?;
-                let rows: Vec<[f64; 27]> = run.samples.iter().map(history_row).collect();
+                let rows: Vec<[f64; 27]> = run.samples.iter().map(history_values).collect();
                 for (k, name) in HISTORY_COLUMNS.iter().enumerate() {
                     let col: Vec<f64> = rows.iter().map(|r| r[k]).collect();
                     d.set_item(*name, PyArray1::from_vec(py, col))?;

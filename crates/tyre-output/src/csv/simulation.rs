@@ -3,7 +3,7 @@
 use std::fmt::Write as _;
 use std::io::Write;
 
-use tyre::dynamics::Simulation;
+use tyre::dynamics::{Sample, Simulation};
 
 use crate::text::{csv_field, csv_number};
 
@@ -17,6 +17,77 @@ pub const TREAD_HEADER: &str =
 /// The CSV header of the frequency response.
 pub const RESPONSE_HEADER: &str = "run,frequency_hz,wavelength_m,load_N,slip_amplitude_rad,f2_amplitude_N,f2_mean_N,gain_N_per_rad,cornering_stiffness_N_per_rad,gain_ratio,phase_deg,periods,window_start_s,window_end_s";
 
+/// The numeric columns of the time histories, with their units: the first columns of
+/// [`HEADER`], also the keys of the Python package's histories.
+pub const HISTORY_COLUMNS: [&str; 27] = [
+    "time_s",
+    "x1_m",
+    "x2_m",
+    "x3_m",
+    "v1_m_s",
+    "v2_m_s",
+    "v3_m_s",
+    "yaw_rad",
+    "yaw_rate_rad_s",
+    "spin_rad",
+    "spin_rate_rad_s",
+    "heading_rad",
+    "speed_m_s",
+    "slip_angle_rad",
+    "d2",
+    "f1_N",
+    "f2_N",
+    "p_N",
+    "m2_Nm",
+    "m3_Nm",
+    "ground_fx_N",
+    "ground_fy_N",
+    "ground_fz_N",
+    "ground_m3_Nm",
+    "alpha1_rad",
+    "alpha2_rad",
+    "contact_length_m",
+];
+
+/// One sample as the values of [`HISTORY_COLUMNS`] (the contact edges NaN while the tread is
+/// off the ground).
+pub fn history_values(s: &Sample) -> [f64; 27] {
+    let h = &s.hub;
+    let l = &s.loads;
+    let (a1, a2, len) = s.edges.map_or((f64::NAN, f64::NAN, f64::NAN), |e| {
+        (e.alpha1, e.alpha2, e.contact_length)
+    });
+    [
+        s.time,
+        h.position[0],
+        h.position[1],
+        h.position[2],
+        h.velocity[0],
+        h.velocity[1],
+        h.velocity[2],
+        h.yaw,
+        h.yaw_rate,
+        h.spin,
+        h.spin_rate,
+        s.heading,
+        s.speed,
+        s.slip_angle,
+        s.d2,
+        l.f1,
+        l.f2,
+        l.p,
+        l.m2,
+        l.m3,
+        s.ground_force[0],
+        s.ground_force[1],
+        s.ground_force[2],
+        s.ground_m3,
+        a1,
+        a2,
+        len,
+    ]
+}
+
 /// Writes the time histories of every run of `sim` (header [`HEADER`]).
 pub fn histories(w: &mut dyn Write, sim: &Simulation) -> std::io::Result<()> {
     writeln!(w, "{HEADER}")?;
@@ -25,35 +96,10 @@ pub fn histories(w: &mut dyn Write, sim: &Simulation) -> std::io::Result<()> {
         let label = csv_field(&run.label);
         for s in &run.samples {
             line.clear();
-            let h = &s.hub;
-            let l = &s.loads;
-            let values = [
-                s.time,
-                h.position[0],
-                h.position[1],
-                h.position[2],
-                h.velocity[0],
-                h.velocity[1],
-                h.velocity[2],
-                h.yaw,
-                h.yaw_rate,
-                h.spin,
-                h.spin_rate,
-                s.heading,
-                s.speed,
-                s.slip_angle,
-                s.d2,
-                l.f1,
-                l.f2,
-                l.p,
-                l.m2,
-                l.m3,
-                s.ground_force[0],
-                s.ground_force[1],
-                s.ground_force[2],
-                s.ground_m3,
-            ];
-            for (i, x) in values.iter().enumerate() {
+            let values = history_values(s);
+            // The edges (the last three values) are empty fields while the tread is off the
+            // ground.
+            for (i, x) in values[..HISTORY_COLUMNS.len() - 3].iter().enumerate() {
                 if i > 0 {
                     line.push(',');
                 }
@@ -141,6 +187,12 @@ pub fn response(w: &mut dyn Write, sim: &Simulation) -> std::io::Result<()> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_header_begins_with_the_history_columns() {
+        let columns = super::HISTORY_COLUMNS.join(",");
+        assert_eq!(super::HEADER, format!("{columns},stuck_nodes,run"));
+    }
+
     use super::*;
 
     #[test]
